@@ -67,8 +67,8 @@ outputs:
     domain: 42
     interfaces: [127.0.0.1]   # loopback only: nothing leaves this machine
     peers: [127.0.0.1]
-    state_topic: seafuse/demo-boat/state
-    water_quality_topic: seafuse/demo-boat/water_quality
+    state_topic: seafuse/demo_boat/state
+    water_quality_topic: seafuse/demo_boat/water_quality
     # Reliable, so that the demo's subscriber sees every one of the 100 Hz states.
     reliability: reliable
     history_depth: 100

@@ -155,8 +155,8 @@ outputs:                      # optional
     interfaces: [127.0.0.1]   # addresses of the interfaces to use; [] = every interface
     peers: [127.0.0.1]        # unicast discovery peers; [] = multicast discovery
     shared_memory: true       # also use shared memory between processes on this computer
-    state_topic: seafuse/example-boat/state   # required; type sf::msg::FusedState (idl/FusedState.idl)
-    water_quality_topic: seafuse/example-boat/water_quality  # georeferenced samples (sf::msg::WaterQualitySample),
+    state_topic: seafuse/example_boat/state   # required; type sf::msg::FusedState (idl/FusedState.idl)
+    water_quality_topic: seafuse/example_boat/water_quality  # georeferenced samples (sf::msg::WaterQualitySample),
                               #   reliable and transient local: a late subscriber gets the survey so far
     water_quality_history: 100000   # samples kept per sonde for late subscribers
     reliability: best_effort  # best_effort | reliable

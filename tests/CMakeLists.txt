@@ -38,6 +38,8 @@ sf_test(test_runtime core/runtime_replay_test.cpp core/navigation_scenarios_test
         core/survey_test.cpp LINK seafuse_runtime seafuse_sim)
 add_dependencies(test_runtime topcon_gps linear_kf microstrain_gx2 nmea_compass gps_ins_ekf ysi_sonde)
 
+add_subdirectory(interop)
+
 # End to end through the installed program and the README's commands.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_test.sh $<TARGET_FILE:seafuse>)
 add_test(NAME out_of_tree_plugin

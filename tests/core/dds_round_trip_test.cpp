@@ -36,7 +36,7 @@ TEST(DdsRoundTrip, EveryFieldArrivesAsPublished) {
   const int domain = test::test_domain();
   auto publisher_participant = make_participant(DdsParticipantOptions::loopback(domain));
   auto subscriber_participant = make_participant(DdsParticipantOptions::loopback(domain));
-  const std::string topic = "seafuse/test-boat/state";
+  const std::string topic = "seafuse/test_boat/state";
   const TopicQos reliable{true, 100};
 
   std::mutex mutex;

@@ -27,7 +27,7 @@ GeoreferencedSample sample(int i) {
   s.sigma_down_m = 1.1;
   s.h95_m = 0.73;
   s.v95_m = 2.2;
-  s.flags = i % 3 == 0 ? kSampleDeadReckoning : 0;
+  s.flags = i % 3 == 0 ? std::uint32_t{kSampleDeadReckoning} : 0u;
   s.filter = "ekf";
   s.parameters = {{"temperature", "degC", 18.0 + 0.01 * i}, {"turbidity", "NTU", 2.0 + i}};
   return s;
@@ -36,7 +36,7 @@ GeoreferencedSample sample(int i) {
 TEST(DdsWaterQuality, ALateSubscriberReceivesTheSurveySoFar) {
   const int domain = test::test_domain(7);
   auto boat = make_participant(DdsParticipantOptions::loopback(domain));
-  WaterQualityWriter writer(*boat, "seafuse/wq-test/water_quality", water_quality_qos(1000));
+  WaterQualityWriter writer(*boat, "seafuse/wq_test/water_quality", water_quality_qos(1000));
   // Given 50 samples published before any shore station exists,
   const int n = 50;
   for (int i = 0; i < n; ++i) writer.write(to_message(sample(i), "wq-boat"));
@@ -46,7 +46,7 @@ TEST(DdsWaterQuality, ALateSubscriberReceivesTheSurveySoFar) {
   std::mutex mutex;
   std::condition_variable cv;
   std::vector<GeoreferencedSample> received;
-  WaterQualityReader reader(*shore, "seafuse/wq-test/water_quality", water_quality_qos(1000),
+  WaterQualityReader reader(*shore, "seafuse/wq_test/water_quality", water_quality_qos(1000),
                             [&](const msg::WaterQualitySample& m) {
                               std::lock_guard lock(mutex);
                               EXPECT_EQ(m.vessel(), "wq-boat");

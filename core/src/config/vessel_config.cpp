@@ -42,6 +42,15 @@ std::string check_name(const std::string& name) {
                                          "digits, '_' and '-'";
 }
 
+// DDS topic names (OMG DDS 1.4, §2.2.2.3.2 TOPIC_NAME): [A-Za-z_/][A-Za-z0-9_/]*.
+// Fast DDS accepts more (a '-'), but other vendors refuse such a topic outright.
+std::string check_topic(const std::string& name) {
+  static const std::regex kTopic("[A-Za-z_/][A-Za-z0-9_/]*");
+  return std::regex_match(name, kTopic) ? ""
+                                        : "is not a portable DDS topic name: use letters, digits, '_' "
+                                          "and '/' only (Cyclone DDS and ROS 2 refuse '-')";
+}
+
 std::string check_port(const int& port) {
   return port > 0 && port < 65536 ? "" : "must be a port number in 1..65535";
 }
@@ -139,8 +148,10 @@ DdsOutputConfig read_dds(YamlNode node, const std::filesystem::path& base_dir) {
   d.interfaces = p.get<std::vector<std::string>>("interfaces", {});
   d.peers = p.get<std::vector<std::string>>("peers", {});
   d.shared_memory = p.get("shared_memory", true);
-  d.state_topic = p.require<std::string>("state_topic");
-  d.water_quality_topic = p.get<std::string>("water_quality_topic", "");
+  d.state_topic = p.require<std::string>("state_topic", check_topic);
+  d.water_quality_topic = p.get<std::string>("water_quality_topic", "", [](const std::string& t) {
+    return t.empty() ? std::string() : check_topic(t);
+  });
   d.water_quality_history = p.get<int>("water_quality_history", d.water_quality_history, [](const int& v) {
     return v > 0 ? std::string() : "must be greater than 0";
   });
