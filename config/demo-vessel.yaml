@@ -64,14 +64,19 @@ filters:
 
 outputs:
   dds:
-    domain: 42
-    interfaces: [127.0.0.1]   # loopback only: nothing leaves this machine
-    peers: [127.0.0.1]
-    state_topic: seafuse/demo_boat/state
-    water_quality_topic: seafuse/demo_boat/water_quality
-    # Reliable, so that the demo's subscriber sees every one of the 100 Hz states.
-    reliability: reliable
-    history_depth: 100
+    - name: boat              # one DDS participant per link
+      domain: 42
+      interfaces: [127.0.0.1] # loopback only: nothing leaves this machine
+      peers: [127.0.0.1]
+      topics:
+        # Reliable and deep, so that the demo's subscriber sees every 100 Hz state
+        # (the default for states is best effort, keep last 1).
+        - {type: state, reliability: reliable, history_depth: 100}
+        - {type: water_quality}           # reliable, transient local: late joiners get the survey so far
+        - {type: gnss_fix, sensor: gps_main}   # the receiver's raw fixes
+        - {type: ros2_odom, filter: ekf, rate_hz: 50}   # ROS 2: rt/demo_boat/odom (ENU/FLU)
+        - {type: ros2_fix, sensor: gps_main}            # ROS 2: rt/demo_boat/fix
+        - {type: ros2_imu, sensor: imu, filter: ekf}    # ROS 2: rt/demo_boat/imu
   files:
     - {type: csv, path: ../build/demo-out/state.csv}
   survey:

@@ -150,19 +150,52 @@ filters:                      # optional
         gate_probability: 0.9999
 
 outputs:                      # optional
-  dds:                        # publish fused states on DDS
-    domain: 0                 # 0..232
-    interfaces: [127.0.0.1]   # addresses of the interfaces to use; [] = every interface
-    peers: [127.0.0.1]        # unicast discovery peers; [] = multicast discovery
-    shared_memory: true       # also use shared memory between processes on this computer
-    state_topic: seafuse/example_boat/state   # required; type sf::msg::FusedState (idl/FusedState.idl)
-    water_quality_topic: seafuse/example_boat/water_quality  # georeferenced samples (sf::msg::WaterQualitySample),
-                              #   reliable and transient local: a late subscriber gets the survey so far
-    water_quality_history: 100000   # samples kept per sonde for late subscribers
-    reliability: best_effort  # best_effort | reliable
-    history_depth: 10
-    # profiles_file: dds/profiles.xml          # a Fast DDS XML file for anything else,
-    # participant_profile: vessel              #   and the participant profile to take from it
+  dds:                        # DDS publishing: a list of links, one DDS participant each
+    - name: boat              # unique; a dds sensor transport names its link
+      profile: boat           # boat | shore: the defaults below (shore: no shared memory,
+                              #   16000 bytes/s cap, states at 1 Hz; peers or discovery_servers required)
+      domain: 0               # 0..232
+      interfaces: [127.0.0.1] # addresses of the interfaces to use; [] = every interface
+      peers: [127.0.0.1]      # unicast discovery peers; [] = multicast discovery
+      shared_memory: true     # also use shared memory between processes on this computer
+      max_bytes_per_s: 0      # cap on what all of this link's writers send; 0 = none
+      # discovery_servers:    # fleet mode: discover through Fast DDS discovery servers instead
+      #   - {address: 192.168.1.10, port: 11811, id: 0}   # `fastdds discovery -i 0 -l 192.168.1.10 -p 11811`
+      # profiles_file: dds/profiles.xml          # a Fast DDS XML file for anything else,
+      # participant_profile: vessel              #   and the participant profile to take from it
+      topics:                 # required. Each: type (below), name (default seafuse/<vessel>/<type>,
+                              #   ROS 2: rt/<vessel>/odom|fix|imu), rate_hz (0 = every sample),
+                              #   reliability best_effort|reliable, durability volatile|transient_local,
+                              #   history_depth, deadline_ms, lifespan_ms (0 = none)
+        - type: state         # sf::msg::FusedState (idl/FusedState.idl), keyed by vessel and filter
+          name: seafuse/example_boat/state
+          filter: ekf         # optional: one filter only (default: every filter)
+          rate_hz: 50         # decimated by data time
+          reliability: best_effort   # default for states: best effort, volatile, keep last 1
+          history_depth: 1
+          deadline_ms: 100    # promise a state at least every 100 ms
+        - type: water_quality # sf::msg::WaterQualitySample, georeferenced (needs outputs.survey);
+                              #   default reliable, transient local, keep last 100000: a late subscriber gets the survey so far
+          name: seafuse/example_boat/water_quality
+        - {type: gnss_fix, sensor: gps_main}    # raw measurements (idl/Measurements.idl): gnss_fix,
+        - {type: gnss_velocity}                 #   gnss_velocity, imu, attitude; keyed by sensor,
+        - {type: imu, sensor: imu, rate_hz: 10} #   from one sensor or every sensor of the kind
+        - {type: attitude, sensor: compass}
+        - type: ros2_odom     # ROS 2 nav_msgs/Odometry on rt/<vessel>/odom, ENU world / FLU body
+          filter: ekf
+          frame_id: map       # the world frame (default map); child_frame_id default base_link
+          child_frame_id: base_link
+          origin: {lat_deg: 46.49, lon_deg: 6.62, height_m: 372}   # ENU origin; default: the first position
+        - {type: ros2_fix, sensor: gps_main, frame_id: gps}   # sensor_msgs/NavSatFix (or filter: ekf for fused)
+        - {type: ros2_imu, sensor: imu, filter: ekf, frame_id: imu}  # sensor_msgs/Imu; orientation from the filter
+    - name: shore             # a second participant for the radio link to the shore station
+      profile: shore          # no shared memory, 16000 bytes/s, states at 1 Hz, diagnostics every 5 s
+      domain: 1
+      interfaces: [127.0.0.1] # on a boat: the radio modem's address
+      peers: [127.0.0.1]      # on a boat: the shore station's address
+      topics:
+        - {type: state, name: seafuse/example_boat/shore/state, filter: ekf}   # 1 Hz (the shore default)
+        - {type: water_quality, name: seafuse/example_boat/shore/water_quality}
   files:
     - {type: csv, path: out/state.csv}                                 # fused states, one row each
     - {type: jsonl, content: states, path: out/state.jsonl}            # the same as JSON lines

@@ -29,11 +29,14 @@ add_library(seafuse_runtime STATIC
   src/cli/echo.cpp
   src/cli/evaluate.cpp
   src/cli/logging.cpp
+  src/config/dds_config.cpp
   src/config/vessel_config.cpp
   src/dataset/csv_table.cpp
   src/dataset/dataset_reader.cpp
   src/dds/fused_state_topic.cpp
+  src/dds/measurement_topics.cpp
   src/dds/participant.cpp
+  src/dds/ros2_messages.cpp
   src/dds/topic.cpp
   src/dds/water_quality_topic.cpp
   src/evaluation/accuracy_table.cpp
@@ -42,10 +45,12 @@ add_library(seafuse_runtime STATIC
   src/json/json_conversion.cpp
   src/output/async_output.cpp
   src/output/csv_state_output.cpp
+  src/output/dds_outputs.cpp
   src/plugins/plugin_loader.cpp
   src/queue/measurement_queue.cpp
   src/report/survey_data.cpp
   src/report/survey_report.cpp
+  src/runtime/dds_input.cpp
   src/runtime/filter_channel.cpp
   src/runtime/filter_factory.cpp
   src/runtime/replay_driver.cpp

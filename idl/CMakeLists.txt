@@ -2,7 +2,7 @@
 # the build tree (never committed).
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(idl_files FusedState.idl WaterQualitySample.idl)
+set(idl_files FusedState.idl WaterQualitySample.idl Measurements.idl Ros2Messages.idl)
 set(gen_dir "${CMAKE_CURRENT_BINARY_DIR}/gen")
 set(gen_sources)
 foreach(idl IN LISTS idl_files)
@@ -13,7 +13,8 @@ foreach(idl IN LISTS idl_files)
     OUTPUT ${outputs}
     COMMAND ${CMAKE_COMMAND} -E make_directory "${gen_dir}"
     # No -typeobject: Cyclone DDS rejects Fast DDS's type objects (docs/dds.md).
-    COMMAND ${FASTDDSGEN} -replace -d "${gen_dir}" "${CMAKE_CURRENT_SOURCE_DIR}/${idl}"
+    # -cs: ROS-style member names may equal type names ignoring case.
+    COMMAND ${FASTDDSGEN} -replace -cs -d "${gen_dir}" "${CMAKE_CURRENT_SOURCE_DIR}/${idl}"
     DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${idl}"
     COMMENT "fastddsgen ${idl}"
     VERBATIM)

@@ -24,7 +24,7 @@ sf_test(test_topcon_gps plugins/topcon_gps_test.cpp LINK sf_nmea_gps_parser)
 sf_test(test_linear_kf plugins/linear_kf_test.cpp
         LINK sf_linear_kf_math sf_nmea_gps_parser seafuse_sim seafuse_runtime)
 
-sf_test(test_core core/vessel_config_test.cpp core/measurement_queue_test.cpp
+sf_test(test_core core/vessel_config_test.cpp core/dds_config_test.cpp core/measurement_queue_test.cpp
         core/sample_georeferencer_test.cpp
         core/plugin_loader_test.cpp LINK seafuse_runtime)
 add_dependencies(test_core abi_mismatch_plugin not_a_plugin topcon_gps linear_kf)

@@ -148,12 +148,15 @@ int main(int argc, char** argv) {
     if (*echo) {
       if (!echo_vessel.empty()) {
         const sf::VesselConfig v = sf::load_vessel_config(echo_vessel);
-        if (!v.dds) throw std::runtime_error(echo_vessel + ": the vessel publishes no DDS output");
-        echo_options.dds.domain = v.dds->domain;
-        echo_options.dds.interfaces = v.dds->interfaces;
-        echo_options.dds.peers = v.dds->peers;
-        echo_options.reliable = echo_options.reliable || v.dds->reliable;
-        if (echo_options.topic.empty()) echo_options.topic = v.dds->state_topic;
+        // The first link that publishes states: its participant settings and topic.
+        const sf::DdsLinkConfig* link = nullptr;
+        for (const auto& l : v.dds)
+          if (!link && l.find(sf::DdsTopicType::state)) link = &l;
+        if (!link) throw std::runtime_error(echo_vessel + ": the vessel publishes no fused states on DDS");
+        const sf::DdsTopicConfig& topic = *link->find(sf::DdsTopicType::state);
+        echo_options.dds = link->participant;
+        echo_options.reliable = echo_options.reliable || topic.qos.reliable;
+        if (echo_options.topic.empty()) echo_options.topic = topic.name;
       } else {
         echo_options.dds.domain = echo_domain;
         echo_options.dds.interfaces = all_interfaces ? std::vector<std::string>{} : interfaces;

@@ -53,7 +53,9 @@ TEST(ShippedVesselFiles, TheCommentedExampleIsValidAndSetsEveryKey) {
   const auto file = std::filesystem::path(SF_TEST_SOURCE_DIR) / "config/example-vessel.yaml";
   const VesselConfig v = load_vessel_config(file);
   EXPECT_EQ(v.vessel, "example-boat");
-  ASSERT_TRUE(v.dds);
+  ASSERT_EQ(v.dds.size(), 2u);
+  EXPECT_EQ(v.dds[0].topics.size(), 9u);
+  EXPECT_EQ(v.dds[1].profile, DdsLinkConfig::Profile::shore);
   EXPECT_EQ(v.files.size(), 3u);
   EXPECT_EQ(v.sensors.size(), 4u);
   ASSERT_TRUE(v.survey);

@@ -1,5 +1,7 @@
 #include "config/vessel_config.hpp"
 
+#include "config/config_reading.hpp"
+#include "config/dds_config.hpp"
 #include <algorithm>
 #include <fstream>
 #include <map>
@@ -10,50 +12,12 @@ namespace sf {
 
 namespace {
 
-std::filesystem::path resolve(const std::filesystem::path& base_dir, const std::string& p) {
-  std::filesystem::path path(p);
-  return path.is_absolute() ? path : (base_dir / path).lexically_normal();
-}
-
-template <class Enum>
-Enum choose(const YamlNode& node, const std::string& value,
-            const std::vector<std::pair<std::string, Enum>>& choices) {
-  std::vector<std::string> names;
-  for (const auto& [name, e] : choices) {
-    if (name == value) return e;
-    names.push_back(name);
-  }
-  std::string message = "unknown value '" + value + "'";
-  const std::string hint = closest_match(value, names);
-  if (!hint.empty()) {
-    message += " (did you mean '" + hint + "'?)";
-  } else {
-    message += " (expected one of:";
-    for (const auto& n : names) message += " " + n;
-    message += ")";
-  }
-  node.fail(message);
-}
-
-std::string check_name(const std::string& name) {
-  static const std::regex kName("[A-Za-z][A-Za-z0-9_-]*");
-  return std::regex_match(name, kName) ? ""
-                                       : "must start with a letter and hold only letters, "
-                                         "digits, '_' and '-'";
-}
-
-// DDS topic names (OMG DDS 1.4, §2.2.2.3.2 TOPIC_NAME): [A-Za-z_/][A-Za-z0-9_/]*.
-// Fast DDS accepts more (a '-'), but other vendors refuse such a topic outright.
-std::string check_topic(const std::string& name) {
-  static const std::regex kTopic("[A-Za-z_/][A-Za-z0-9_/]*");
-  return std::regex_match(name, kTopic) ? ""
-                                        : "is not a portable DDS topic name: use letters, digits, '_' "
-                                          "and '/' only (Cyclone DDS and ROS 2 refuse '-')";
-}
-
-std::string check_port(const int& port) {
-  return port > 0 && port < 65536 ? "" : "must be a port number in 1..65535";
-}
+using config::check_name;
+using config::check_port;
+using config::check_topic;
+using config::choose;
+using config::read_list;
+using config::resolve;
 
 TransportConfig read_transport(YamlNode node, const std::filesystem::path& base_dir) {
   Params p(node);
@@ -65,7 +29,8 @@ TransportConfig read_transport(YamlNode node, const std::filesystem::path& base_
                                          {{"serial", TransportConfig::Type::serial},
                                           {"udp", TransportConfig::Type::udp},
                                           {"tcp", TransportConfig::Type::tcp},
-                                          {"replay", TransportConfig::Type::replay}});
+                                          {"replay", TransportConfig::Type::replay},
+                                          {"dds", TransportConfig::Type::dds}});
   switch (t.type) {
     case TransportConfig::Type::serial:
       t.device = p.require<std::string>("device");
@@ -82,6 +47,16 @@ TransportConfig read_transport(YamlNode node, const std::filesystem::path& base_
     case TransportConfig::Type::tcp:
       t.host = p.require<std::string>("host");
       t.port = p.require<int>("port", check_port);
+      break;
+    case TransportConfig::Type::dds:
+      t.dds_link = p.get<std::string>("link", "boat");
+      t.dds_topic = p.require<std::string>("topic", check_topic);
+      t.dds_kind = choose<MeasurementKind>(p.at("kind"), p.require<std::string>("kind"),
+                                           {{"gnss_fix", MeasurementKind::gnss_fix},
+                                            {"gnss_velocity", MeasurementKind::gnss_velocity},
+                                            {"imu", MeasurementKind::imu},
+                                            {"attitude", MeasurementKind::attitude}});
+      t.dds_sensor = p.get<std::string>("sensor", "");
       break;
     case TransportConfig::Type::replay: {
       const YamlNode file_node = p.at("file");
@@ -113,12 +88,17 @@ SensorConfig read_sensor(YamlNode node, const std::filesystem::path& base_dir) {
   Params p(node);
   SensorConfig s;
   s.name = p.require<std::string>("name", check_name);
-  const YamlNode plugin = p.at("plugin");
-  s.plugin = p.require<std::string>("plugin", check_name);
-  s.plugin_mark = plugin.mark();
   const YamlNode transport = p.at("transport");
   if (!transport.defined()) p.missing("transport");
   s.transport = read_transport(transport, base_dir);
+  const YamlNode plugin = p.at("plugin");
+  if (s.transport.type == TransportConfig::Type::dds) {
+    // Typed samples need no decoding: the runtime's own DDS input takes them.
+    if (plugin.defined()) plugin.fail("a sensor with a dds transport takes no plugin (its samples are already typed)");
+  } else {
+    s.plugin = p.require<std::string>("plugin", check_name);
+    s.plugin_mark = plugin.mark();
+  }
   s.mounting = read_mounting(p.at("mounting"));
   s.params = p.at("params");
   p.finish();
@@ -137,40 +117,6 @@ FilterConfig read_filter(YamlNode node) {
   f.params = p.at("params");
   p.finish();
   return f;
-}
-
-DdsOutputConfig read_dds(YamlNode node, const std::filesystem::path& base_dir) {
-  Params p(node);
-  DdsOutputConfig d;
-  d.domain = p.get<int>("domain", 0, [](const int& v) {
-    return v >= 0 && v <= 232 ? std::string() : "must be a DDS domain id in 0..232";
-  });
-  d.interfaces = p.get<std::vector<std::string>>("interfaces", {});
-  d.peers = p.get<std::vector<std::string>>("peers", {});
-  d.shared_memory = p.get("shared_memory", true);
-  d.state_topic = p.require<std::string>("state_topic", check_topic);
-  d.water_quality_topic = p.get<std::string>("water_quality_topic", "", [](const std::string& t) {
-    return t.empty() ? std::string() : check_topic(t);
-  });
-  d.water_quality_history = p.get<int>("water_quality_history", d.water_quality_history, [](const int& v) {
-    return v > 0 ? std::string() : "must be greater than 0";
-  });
-  const YamlNode reliability = p.at("reliability");
-  if (reliability.defined()) {
-    d.reliable = choose<bool>(reliability, Params::convert<std::string>(reliability),
-                              {{"best_effort", false}, {"reliable", true}});
-  }
-  d.history_depth = p.get<int>("history_depth", 10, [](const int& v) {
-    return v > 0 ? std::string() : "must be greater than 0";
-  });
-  if (auto profiles = p.optional<std::string>("profiles_file")) {
-    d.profiles_file = resolve(base_dir, *profiles);
-    if (!std::filesystem::is_regular_file(*d.profiles_file))
-      p.at("profiles_file").fail("profiles file '" + d.profiles_file->string() + "' does not exist");
-    d.participant_profile = p.require<std::string>("participant_profile");
-  }
-  p.finish();
-  return d;
 }
 
 FileOutputConfig read_file_output(YamlNode node, const std::filesystem::path& base_dir) {
@@ -195,17 +141,6 @@ FileOutputConfig read_file_output(YamlNode node, const std::filesystem::path& ba
   f.path = resolve(base_dir, p.require<std::string>("path"));
   p.finish();
   return f;
-}
-
-template <class T, class Read>
-std::vector<T> read_list(YamlNode node, Read read) {
-  std::vector<T> out;
-  if (!node.defined()) return out;
-  if (!node.node.IsSequence()) node.fail("expected a list");
-  for (std::size_t i = 0; i < node.node.size(); ++i) {
-    out.push_back(read(YamlNode{node.node[i], node.file, node.path + "[" + std::to_string(i) + "]"}));
-  }
-  return out;
 }
 
 void check_unique_names(const std::vector<SensorConfig>& sensors,
@@ -297,7 +232,12 @@ VesselConfig load_vessel_config(const std::filesystem::path& file) {
 
   {
     Params out(p.at("outputs"));
-    if (YamlNode dds = out.at("dds"); dds.defined()) v.dds = read_dds(dds, base_dir);
+    if (YamlNode dds = out.at("dds"); dds.defined()) {
+      std::vector<std::string> filter_names, sensor_names;
+      for (const auto& f : v.filters) filter_names.push_back(f.name);
+      for (const auto& s : v.sensors) sensor_names.push_back(s.name);
+      v.dds = read_dds_links(dds, base_dir, v.vessel, filter_names, sensor_names);
+    }
     v.files = read_list<FileOutputConfig>(out.at("files"), [&](YamlNode n) {
       return read_file_output(n, base_dir);
     });
@@ -328,6 +268,11 @@ VesselConfig load_vessel_config(const std::filesystem::path& file) {
       t.finish();
     }
     out.finish();
+  }
+  for (const auto& s : v.sensors) {
+    if (s.transport.type == TransportConfig::Type::dds && v.find_link(s.transport.dds_link) == nullptr)
+      throw ConfigError(s.transport.mark, "transport: link '" + s.transport.dds_link +
+                                              "' is not one of outputs.dds (the link whose participant subscribes)");
   }
   p.finish();
   return v;

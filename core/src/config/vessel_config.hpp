@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "config/dds_config.hpp"
+#include "sf/measurement.hpp"
 #include "sf/mounting.hpp"
 #include "sf/params.hpp"
 #include "survey/survey_output.hpp"
@@ -13,7 +15,7 @@
 namespace sf {
 
 struct TransportConfig {
-  enum class Type { serial, udp, tcp, replay };
+  enum class Type { serial, udp, tcp, replay, dds };
   Type type = Type::replay;
   SourceMark mark;
   // serial
@@ -27,6 +29,11 @@ struct TransportConfig {
   double speed = 0;  ///< 0: as fast as possible; else real time × speed
   /// Replay only: bytes handed to the plugin per read.
   std::size_t chunk_bytes = 4096;
+  // dds: measurements another DDS program publishes (types of idl/Measurements.idl)
+  std::string dds_link;   ///< the outputs.dds link whose participant subscribes
+  std::string dds_topic;
+  MeasurementKind dds_kind = MeasurementKind::gnss_fix;
+  std::string dds_sensor;  ///< only samples keyed by this sender's sensor; empty: all
 };
 
 struct SensorConfig {
@@ -51,24 +58,6 @@ struct QueueConfig {
   int capacity = 65536;
 };
 
-struct DdsOutputConfig {
-  int domain = 0;
-  /// Network interfaces (addresses) DDS may use; empty: every interface.
-  std::vector<std::string> interfaces;
-  /// Unicast discovery peers; empty: multicast discovery.
-  std::vector<std::string> peers;
-  bool shared_memory = true;
-  std::string state_topic;
-  /// Georeferenced water-quality samples (reliable, transient local); empty: none.
-  std::string water_quality_topic;
-  /// Samples kept per sensor for late-joining subscribers.
-  int water_quality_history = 100000;
-  bool reliable = false;
-  int history_depth = 10;
-  std::optional<std::filesystem::path> profiles_file;
-  std::string participant_profile;
-};
-
 struct FileOutputConfig {
   enum class Format { csv, jsonl };
   enum class Content { states, measurements };
@@ -91,7 +80,12 @@ struct VesselConfig {
   QueueConfig queue;
   std::vector<SensorConfig> sensors;
   std::vector<FilterConfig> filters;
-  std::optional<DdsOutputConfig> dds;
+  std::vector<DdsLinkConfig> dds;  ///< outputs.dds: one DDS participant per link
+  const DdsLinkConfig* find_link(std::string_view name) const {
+    for (const auto& l : dds)
+      if (l.name == name) return &l;
+    return nullptr;
+  }
   std::vector<FileOutputConfig> files;
   std::optional<TruthConfig> truth;
   std::optional<SurveyOutputConfig> survey;

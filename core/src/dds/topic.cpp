@@ -23,6 +23,7 @@ void apply_common(Qos& q, const TopicQos& qos) {
   q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   q.history().depth = qos.history_depth;
   q.durability().kind = qos.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
+  if (qos.deadline_ms > 0) q.deadline().period = eprosima::fastrtps::Duration_t(qos.deadline_ms * 1e-3);
   // A deep history needs resource limits to match (defaults cap at 5000 samples).
   // Fast DDS requires max_samples ≥ max_instances × max_samples_per_instance.
   constexpr int kMaxInstances = 16;  // vessels × filters or sensors on one topic
@@ -39,6 +40,7 @@ void apply(dds::DataWriterQos& q, const TopicQos& qos) {
   // Asynchronous publication: write() returns at once; a slow network never
   // holds the output thread for long.
   q.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
+  if (qos.lifespan_ms > 0) q.lifespan().duration = eprosima::fastrtps::Duration_t(qos.lifespan_ms * 1e-3);
 }
 
 void apply(dds::DataReaderQos& q, const TopicQos& qos) { apply_common(q, qos); }

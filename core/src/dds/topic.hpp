@@ -20,14 +20,9 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
-namespace sf {
+#include "dds/topic_qos.hpp"
 
-struct TopicQos {
-  bool reliable = false;
-  int history_depth = 10;
-  /// Keep the history for subscribers that join later (writer and reader must both ask).
-  bool transient_local = false;
-};
+namespace sf {
 
 namespace dds_detail {
 

@@ -18,8 +18,8 @@
 #include "evaluation/accuracy_table.hpp"
 #include "output/async_output.hpp"
 #include "output/csv_state_output.hpp"
-#include "output/dds_state_output.hpp"
-#include "output/dds_water_quality_output.hpp"
+#include "output/dds_outputs.hpp"
+#include "runtime/dds_input.hpp"
 #include "survey/sample_georeferencer.hpp"
 #include "survey/survey_output.hpp"
 #include "runtime/filter_factory.hpp"
@@ -47,6 +47,8 @@ std::unique_ptr<Transport> make_transport(const TransportConfig& t, asio::io_con
       return std::make_unique<TcpTransport>(io, t.host, t.port);
     case TransportConfig::Type::replay:
       return std::make_unique<ReplayTransport>(t.file, t.speed, t.chunk_bytes);
+    case TransportConfig::Type::dds:
+      return std::make_unique<DdsInputTransport>("dds " + t.dds_topic + " (link " + t.dds_link + ")");
   }
   throw std::logic_error("unknown transport type");
 }
@@ -62,13 +64,13 @@ struct Runtime::Impl {
 
   PluginLoader loader;
   MeasurementQueue queue;
+  std::map<std::string, ParticipantPtr, std::less<>> participants;  // by link; outlives DDS readers and writers
   std::vector<std::unique_ptr<SensorChannel>> sensors;
   std::vector<std::unique_ptr<FilterChannel>> filters;
   std::vector<std::vector<FilterChannel*>> routes;  // by queue SourceId
   std::optional<TruthEvaluator> evaluator;
   std::optional<SampleGeoreferencer> georeferencer;
   RunSummary::Samples samples;
-  ParticipantPtr participant;                       // outlives the DDS outputs
   std::vector<std::unique_ptr<AsyncOutput>> outputs;
 
   std::mutex mutex;
@@ -126,6 +128,15 @@ Runtime::Runtime(VesselConfig config) : config_(std::move(config)), impl_(std::m
     return s;
   }());
   for (const SensorConfig& s : config_.sensors) {
+    if (s.transport.type == TransportConfig::Type::dds) {
+      // The participant exists once run() has made the links.
+      auto lookup = [impl = impl_.get()](const std::string& link) -> eprosima::fastdds::dds::DomainParticipant& {
+        return *impl->participants.at(link);
+      };
+      impl_->sensors.push_back(
+          std::make_unique<SensorChannel>(s.name, nullptr, make_dds_input(s.transport, lookup), impl_->queue));
+      continue;
+    }
     std::shared_ptr<PluginLibrary> library;
     try {
       library = impl_->loader.load(s.plugin, PluginKind::sensor);
@@ -168,32 +179,17 @@ RunSummary Runtime::run(bool handle_signals) {
     return s.transport.type == TransportConfig::Type::replay;
   });
   // Outputs first: a path that cannot be written fails before any sensor opens.
-  if (config_.dds) {
-    const DdsOutputConfig& d = *config_.dds;
-    DdsParticipantOptions options;
-    options.domain = d.domain;
-    options.name = "seafuse/" + config_.vessel;
-    options.interfaces = d.interfaces;
-    options.peers = d.peers;
-    options.shared_memory = d.shared_memory;
-    if (d.profiles_file) {
-      options.profiles_file = d.profiles_file->string();
-      options.participant_profile = d.participant_profile;
+  for (const DdsLinkConfig& link : config_.dds) {
+    auto participant = make_participant(link.participant);
+    spdlog::info("DDS link '{}': domain {}{}", link.name, link.participant.domain,
+                 link.participant.max_bytes_per_s > 0
+                     ? fmt::format(", capped at {} bytes/s", link.participant.max_bytes_per_s)
+                     : std::string());
+    for (auto& output : make_dds_outputs(link, *participant, config_.vessel)) {
+      spdlog::info("publishing {}", output->describe());
+      impl.outputs.push_back(std::make_unique<AsyncOutput>(std::move(output), kOutputQueueCapacity, replay_only));
     }
-    impl.participant = make_participant(options);
-    impl.outputs.push_back(std::make_unique<AsyncOutput>(
-        std::make_unique<DdsStateOutput>(*impl.participant, d.state_topic,
-                                         TopicQos{d.reliable, d.history_depth}, config_.vessel),
-        kOutputQueueCapacity, replay_only));
-    spdlog::info("publishing fused states on DDS domain {} topic '{}'", d.domain, d.state_topic);
-  }
-  if (config_.dds && !config_.dds->water_quality_topic.empty()) {
-    impl.outputs.push_back(std::make_unique<AsyncOutput>(
-        std::make_unique<DdsWaterQualityOutput>(*impl.participant, config_.dds->water_quality_topic,
-                                                config_.dds->water_quality_history, config_.vessel),
-        kOutputQueueCapacity, replay_only));
-    spdlog::info("publishing water-quality samples on '{}' (reliable, transient local)",
-                 config_.dds->water_quality_topic);
+    impl.participants.emplace(link.name, std::move(participant));
   }
   if (config_.survey) {
     const SurveyOutputConfig& sc = *config_.survey;
@@ -232,7 +228,8 @@ RunSummary Runtime::run(bool handle_signals) {
   for (std::size_t i = 0; i < impl.sensors.size(); ++i) {
     SensorChannel& channel = *impl.sensors[i];
     channel.attach(make_transport(config_.sensors[i].transport, io));
-    spdlog::info("{}: {} via {}", channel.name(), config_.sensors[i].plugin,
+    spdlog::info("{}: {} via {}", channel.name(),
+                 config_.sensors[i].plugin.empty() ? "typed samples" : config_.sensors[i].plugin,
                  channel.transport().describe());
     if (auto* replay = dynamic_cast<ReplayTransport*>(&channel.transport())) {
       replays.push_back({&channel, replay});
@@ -329,7 +326,7 @@ RunSummary Runtime::run(bool handle_signals) {
     summary.sensor_errors = impl.evaluator->sensors();
   }
   impl.outputs.clear();
-  impl.participant.reset();
+  impl.participants.clear();
   return summary;
 }
 

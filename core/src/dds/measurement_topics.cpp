@@ -1,0 +1,180 @@
+#include "dds/measurement_topics.hpp"
+
+#include <cmath>
+
+namespace sf {
+
+namespace {
+
+msg::MeasurementHeader header(const Measurement& m, const std::string& vessel) {
+  msg::MeasurementHeader h;
+  h.vessel(vessel);
+  h.sensor(std::string(m.header.sensor));
+  h.t_valid_ns(m.header.t_valid_ns);
+  h.t_receive_ns(m.header.t_receive_ns);
+  h.seq(m.header.seq);
+  return h;
+}
+
+Measurement measurement(const msg::MeasurementHeader& h) {
+  Measurement m;
+  m.header.t_valid_ns = h.t_valid_ns();
+  m.header.t_receive_ns = h.t_receive_ns();
+  return m;
+}
+
+template <std::size_t N>
+std::array<double, N> flat(const Eigen::Matrix<double, 3, 3>& m) {
+  std::array<double, N> out{};
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out.data()) = m;
+  return out;
+}
+Eigen::Matrix3d matrix(const std::array<double, 9>& a) {
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(a.data());
+}
+std::array<double, 3> flat(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d vector(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+template <class... T>
+bool finite(T... values) {
+  return (std::isfinite(values) && ...);
+}
+
+}  // namespace
+
+msg::GnssFix to_message(const Measurement& m, const GnssFix& f, const std::string& vessel) {
+  msg::GnssFix out;
+  out.header(header(m, vessel));
+  out.lat_deg(f.lat_deg);
+  out.lon_deg(f.lon_deg);
+  out.height_m(f.height_m);
+  out.height_msl_m(f.height_msl_m);
+  out.fix(static_cast<std::uint8_t>(f.fix));
+  out.satellites(f.satellites);
+  out.hdop(f.hdop);
+  out.cov_ned_m2(flat<9>(f.cov_ned_m2));
+  out.cov_from_receiver(f.cov_from_receiver);
+  return out;
+}
+
+msg::GnssVelocity to_message(const Measurement& m, const GnssVelocity& v, const std::string& vessel) {
+  msg::GnssVelocity out;
+  out.header(header(m, vessel));
+  out.v_ned_mps(flat(v.v_ned_mps));
+  out.has_vertical(v.has_vertical);
+  out.speed_mps(v.speed_mps);
+  out.course_deg(v.course_deg);
+  out.cov_ned_m2ps2(flat<9>(v.cov_ned_m2ps2));
+  return out;
+}
+
+msg::Imu to_message(const Measurement& m, const ImuSample& imu, const std::string& vessel) {
+  msg::Imu out;
+  out.header(header(m, vessel));
+  out.f_b_mps2(flat(imu.f_b_mps2));
+  out.omega_b_rps(flat(imu.omega_b_rps));
+  out.has_specific_force(imu.has_specific_force);
+  out.has_angular_rate(imu.has_angular_rate);
+  out.has_mag(imu.mag_b_gauss.has_value());
+  if (imu.mag_b_gauss) out.mag_b_gauss(flat(*imu.mag_b_gauss));
+  out.has_orientation(imu.q_nb.has_value());
+  if (imu.q_nb) out.q_nb_wxyz({imu.q_nb->w(), imu.q_nb->x(), imu.q_nb->y(), imu.q_nb->z()});
+  return out;
+}
+
+msg::Attitude to_message(const Measurement& m, const Attitude& a, const std::string& vessel) {
+  msg::Attitude out;
+  out.header(header(m, vessel));
+  out.heading_true_deg(a.heading_true_deg);
+  out.sigma_heading_deg(a.sigma_heading_deg);
+  out.has_roll_pitch(a.roll_deg.has_value() && a.pitch_deg.has_value());
+  out.roll_deg(a.roll_deg.value_or(0));
+  out.pitch_deg(a.pitch_deg.value_or(0));
+  out.sigma_roll_pitch_deg(a.sigma_roll_pitch_deg);
+  return out;
+}
+
+std::optional<Measurement> from_message(const msg::GnssFix& in, std::string& why) {
+  GnssFix f;
+  f.lat_deg = in.lat_deg();
+  f.lon_deg = in.lon_deg();
+  f.height_m = in.height_m();
+  f.height_msl_m = in.height_msl_m();
+  f.satellites = in.satellites();
+  f.hdop = in.hdop();
+  f.cov_ned_m2 = matrix(in.cov_ned_m2());
+  f.cov_from_receiver = in.cov_from_receiver();
+  if (in.fix() > static_cast<std::uint8_t>(FixType::simulation)) {
+    why = "fix type " + std::to_string(in.fix()) + " is not a GGA quality (0..8)";
+    return std::nullopt;
+  }
+  f.fix = static_cast<FixType>(in.fix());
+  if (!finite(f.lat_deg, f.lon_deg, f.height_m) || std::abs(f.lat_deg) > 90 || std::abs(f.lon_deg) > 360) {
+    why = "position is not a WGS-84 latitude/longitude/height";
+    return std::nullopt;
+  }
+  const Eigen::Matrix3d& c = f.cov_ned_m2;
+  if (!c.allFinite() || !(c.diagonal().array() > 0).all() || !c.isApprox(c.transpose(), 1e-9)) {
+    why = "covariance is not symmetric with a positive diagonal";
+    return std::nullopt;
+  }
+  Measurement m = measurement(in.header());
+  m.data = f;
+  return m;
+}
+
+std::optional<Measurement> from_message(const msg::GnssVelocity& in, std::string& why) {
+  GnssVelocity v;
+  v.v_ned_mps = vector(in.v_ned_mps());
+  v.has_vertical = in.has_vertical();
+  v.speed_mps = in.speed_mps();
+  v.course_deg = in.course_deg();
+  v.cov_ned_m2ps2 = matrix(in.cov_ned_m2ps2());
+  if (!v.v_ned_mps.allFinite() || !v.cov_ned_m2ps2.allFinite()) {
+    why = "velocity or its covariance is not finite";
+    return std::nullopt;
+  }
+  Measurement m = measurement(in.header());
+  m.data = v;
+  return m;
+}
+
+std::optional<Measurement> from_message(const msg::Imu& in, std::string& why) {
+  ImuSample imu;
+  imu.f_b_mps2 = vector(in.f_b_mps2());
+  imu.omega_b_rps = vector(in.omega_b_rps());
+  imu.has_specific_force = in.has_specific_force();
+  imu.has_angular_rate = in.has_angular_rate();
+  if (in.has_mag()) imu.mag_b_gauss = vector(in.mag_b_gauss());
+  if (in.has_orientation()) {
+    const auto& q = in.q_nb_wxyz();
+    imu.q_nb = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+  }
+  if (!imu.f_b_mps2.allFinite() || !imu.omega_b_rps.allFinite()) {
+    why = "specific force or angular rate is not finite";
+    return std::nullopt;
+  }
+  Measurement m = measurement(in.header());
+  m.data = imu;
+  return m;
+}
+
+std::optional<Measurement> from_message(const msg::Attitude& in, std::string& why) {
+  Attitude a;
+  a.heading_true_deg = in.heading_true_deg();
+  a.sigma_heading_deg = in.sigma_heading_deg();
+  if (in.has_roll_pitch()) {
+    a.roll_deg = in.roll_deg();
+    a.pitch_deg = in.pitch_deg();
+  }
+  a.sigma_roll_pitch_deg = in.sigma_roll_pitch_deg();
+  if (!finite(a.heading_true_deg, a.sigma_heading_deg) || a.sigma_heading_deg <= 0) {
+    why = "heading or its sigma is not a finite, positive value";
+    return std::nullopt;
+  }
+  Measurement m = measurement(in.header());
+  m.data = a;
+  return m;
+}
+
+}  // namespace sf
