@@ -3,7 +3,10 @@
  * topics. Prints one line per sample, numbers at full precision, for the test to
  * compare field by field with what was published.
  *
- *   cyclone_echo state|water_quality <domain> <topic> <count> <timeout_s>
+ *   cyclone_echo state|water_quality|odom|fix|imu <domain> <topic> <count> <timeout_s>
+ *
+ * odom, fix and imu read the ROS 2 mirror topics with types from
+ * idl/Ros2Messages.idl (the ROS 2 wire layout), as a ROS 2 node would.
  *
  * Loopback only: the participant's domain is configured with 127.0.0.1 as its
  * only interface, no multicast, and 127.0.0.1 as its discovery peer. */
@@ -13,6 +16,7 @@
 #include <string.h>
 
 #include "FusedState.h"
+#include "Ros2Messages.h"
 #include "WaterQualitySample.h"
 #include "dds/dds.h"
 
@@ -42,12 +46,65 @@ static void print_sample(const sf_msg_WaterQualitySample* s) {
   printf("\n");
 }
 
+static void print_header(const std_msgs_msg_dds__Header_* h) {
+  printf("%d %u %s", h->stamp.sec, h->stamp.nanosec, h->frame_id);
+}
+
+static void print_doubles(const double* v, int n) {
+  for (int i = 0; i < n; ++i) printf(" %.17g", v[i]);
+}
+
+static void print_odom(const nav_msgs_msg_dds__Odometry_* m) {
+  print_header(&m->header);
+  printf(" %s", m->child_frame_id);
+  const geometry_msgs_msg_dds__Pose_* p = &m->pose.pose;
+  printf(" %.17g %.17g %.17g %.17g %.17g %.17g %.17g", p->position.x, p->position.y, p->position.z,
+         p->orientation.x, p->orientation.y, p->orientation.z, p->orientation.w);
+  print_doubles(m->pose.covariance, 36);
+  const geometry_msgs_msg_dds__Twist_* t = &m->twist.twist;
+  printf(" %.17g %.17g %.17g %.17g %.17g %.17g", t->linear.x, t->linear.y, t->linear.z, t->angular.x,
+         t->angular.y, t->angular.z);
+  print_doubles(m->twist.covariance, 36);
+  printf("\n");
+}
+
+static void print_fix(const sensor_msgs_msg_dds__NavSatFix_* m) {
+  print_header(&m->header);
+  printf(" %d %u %.17g %.17g %.17g", m->status.status, m->status.service, m->latitude, m->longitude, m->altitude);
+  print_doubles(m->position_covariance, 9);
+  printf(" %u\n", m->position_covariance_type);
+}
+
+static void print_imu(const sensor_msgs_msg_dds__Imu_* m) {
+  print_header(&m->header);
+  printf(" %.17g %.17g %.17g %.17g", m->orientation.x, m->orientation.y, m->orientation.z, m->orientation.w);
+  print_doubles(m->orientation_covariance, 9);
+  printf(" %.17g %.17g %.17g", m->angular_velocity.x, m->angular_velocity.y, m->angular_velocity.z);
+  print_doubles(m->angular_velocity_covariance, 9);
+  printf(" %.17g %.17g %.17g", m->linear_acceleration.x, m->linear_acceleration.y, m->linear_acceleration.z);
+  print_doubles(m->linear_acceleration_covariance, 9);
+  printf("\n");
+}
+
+enum Kind { kState, kWaterQuality, kOdom, kFix, kImu };
+
 int main(int argc, char** argv) {
   if (argc != 6) {
-    fprintf(stderr, "usage: %s state|water_quality <domain> <topic> <count> <timeout_s>\n", argv[0]);
+    fprintf(stderr, "usage: %s state|water_quality|odom|fix|imu <domain> <topic> <count> <timeout_s>\n", argv[0]);
     return 2;
   }
-  const int state = strcmp(argv[1], "state") == 0;
+  static const char* kKinds[] = {"state", "water_quality", "odom", "fix", "imu"};
+  static const dds_topic_descriptor_t* kTypes[] = {&sf_msg_FusedState_desc, &sf_msg_WaterQualitySample_desc,
+                                                   &nav_msgs_msg_dds__Odometry__desc,
+                                                   &sensor_msgs_msg_dds__NavSatFix__desc,
+                                                   &sensor_msgs_msg_dds__Imu__desc};
+  int kind = -1;
+  for (int k = 0; k < 5; ++k)
+    if (strcmp(argv[1], kKinds[k]) == 0) kind = k;
+  if (kind < 0) {
+    fprintf(stderr, "cyclone_echo: unknown kind '%s'\n", argv[1]);
+    return 2;
+  }
   const dds_domainid_t domain = (dds_domainid_t)atoi(argv[2]);
   const int count = atoi(argv[4]);
   const double timeout_s = atof(argv[5]);
@@ -71,7 +128,7 @@ int main(int argc, char** argv) {
     fprintf(stderr, "cyclone_echo: cannot create participant: %s\n", dds_strretcode(participant));
     return 1;
   }
-  const dds_topic_descriptor_t* type = state ? &sf_msg_FusedState_desc : &sf_msg_WaterQualitySample_desc;
+  const dds_topic_descriptor_t* type = kTypes[kind];
   const dds_entity_t topic = dds_create_topic(participant, type, argv[3], NULL, NULL);
   if (topic < 0) {
     fprintf(stderr, "cyclone_echo: cannot create topic %s: %s\n", argv[3], dds_strretcode(topic));
@@ -80,7 +137,7 @@ int main(int argc, char** argv) {
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
-  if (!state) dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
+  if (kind == kWaterQuality) dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
   const dds_entity_t reader = dds_create_reader(participant, topic, qos, NULL);
   dds_delete_qos(qos);
   if (reader < 0) {
@@ -106,8 +163,13 @@ int main(int argc, char** argv) {
     const int n = dds_take(reader, samples, infos, 16, 16);
     for (int i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;
-      if (state) print_state((const sf_msg_FusedState*)samples[i]);
-      else print_sample((const sf_msg_WaterQualitySample*)samples[i]);
+      switch (kind) {
+        case kState: print_state((const sf_msg_FusedState*)samples[i]); break;
+        case kWaterQuality: print_sample((const sf_msg_WaterQualitySample*)samples[i]); break;
+        case kOdom: print_odom((const nav_msgs_msg_dds__Odometry_*)samples[i]); break;
+        case kFix: print_fix((const sensor_msgs_msg_dds__NavSatFix_*)samples[i]); break;
+        default: print_imu((const sensor_msgs_msg_dds__Imu_*)samples[i]); break;
+      }
       ++received;
     }
     if (n > 0) dds_return_loan(reader, samples, n);

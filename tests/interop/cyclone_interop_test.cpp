@@ -13,6 +13,7 @@
 #include "dds/fused_state_topic.hpp"
 #include "dds/participant.hpp"
 #include "dds/water_quality_topic.hpp"
+#include "child_process.hpp"
 #include "temp_dir.hpp"
 
 namespace sf {
@@ -20,24 +21,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-struct Child {
-  explicit Child(const std::string& command) : pipe(popen(command.c_str(), "r"), pclose) {}
-  /// One line (without the newline); empty at the end of the output.
-  std::string line() {
-    char buffer[1 << 16];
-    if (!pipe || !fgets(buffer, sizeof buffer, pipe.get())) return {};
-    std::string out(buffer);
-    if (!out.empty() && out.back() == '\n') out.pop_back();
-    return out;
-  }
-  std::vector<std::string> lines() {
-    std::vector<std::string> out;
-    char buffer[1 << 16];
-    while (pipe && fgets(buffer, sizeof buffer, pipe.get())) out.emplace_back(buffer);
-    return out;
-  }
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe;
-};
+using test::Child;
 
 FusedState state(int i) {
   FusedState s;
