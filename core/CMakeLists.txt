@@ -30,6 +30,7 @@ add_library(seafuse_runtime STATIC
   src/cli/evaluate.cpp
   src/cli/logging.cpp
   src/config/dds_config.cpp
+  src/config/dds_security_config.cpp
   src/config/vessel_config.cpp
   src/dataset/csv_table.cpp
   src/dataset/dataset_reader.cpp
@@ -37,6 +38,7 @@ add_library(seafuse_runtime STATIC
   src/dds/measurement_topics.cpp
   src/dds/participant.cpp
   src/dds/ros2_messages.cpp
+  src/dds/security.cpp
   src/dds/topic.cpp
   src/dds/water_quality_topic.cpp
   src/evaluation/accuracy_table.cpp
@@ -67,6 +69,9 @@ add_library(seafuse_runtime STATIC
   src/transport/udp_transport.cpp
 )
 target_include_directories(seafuse_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# OpenSSL checks the DDS-Security files before Fast DDS sees them (dds/security.cpp).
+find_package(OpenSSL REQUIRED)
+target_link_libraries(seafuse_runtime PRIVATE OpenSSL::Crypto)
 target_link_libraries(seafuse_runtime PUBLIC
   seafuse::sdk seafuse_idl spdlog::spdlog Boost::headers Boost::filesystem
   nlohmann_json::nlohmann_json GDAL::GDAL Threads::Threads ${CMAKE_DL_LIBS})

@@ -8,6 +8,8 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include "dds/security.hpp"
+
 namespace sf {
 
 namespace dds = eprosima::fastdds::dds;
@@ -64,6 +66,11 @@ ParticipantPtr make_participant(const DdsParticipantOptions& options) {
         throw std::runtime_error("DDS peer '" + address + "' is not an IPv4 address");
       builtin.initialPeersList.push_back(peer);
     }
+  }
+
+  if (options.security) {
+    check_security_files(*options.security);  // Fast DDS would say only "initialization error"
+    apply_security(qos, *options.security);
   }
 
   dds::DomainParticipant* participant = factory->create_participant(options.domain, qos);
