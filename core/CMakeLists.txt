@@ -37,6 +37,7 @@ add_library(seafuse_runtime STATIC
   src/dds/fused_state_topic.cpp
   src/dds/measurement_topics.cpp
   src/dds/participant.cpp
+  src/dds/participant_links.cpp
   src/dds/ros2_messages.cpp
   src/dds/security.cpp
   src/dds/topic.cpp

@@ -39,6 +39,7 @@ sf_test(test_runtime core/runtime_replay_test.cpp core/navigation_scenarios_test
 add_dependencies(test_runtime topcon_gps linear_kf microstrain_gx2 nmea_compass gps_ins_ekf ysi_sonde)
 
 add_subdirectory(interop)
+add_subdirectory(links)
 add_subdirectory(security)
 
 # End to end through the installed program and the README's commands.

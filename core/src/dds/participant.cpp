@@ -8,6 +8,7 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include "dds/participant_links.hpp"
 #include "dds/security.hpp"
 
 namespace sf {
@@ -67,6 +68,9 @@ ParticipantPtr make_participant(const DdsParticipantOptions& options) {
       builtin.initialPeersList.push_back(peer);
     }
   }
+
+  if (options.max_bytes_per_s > 0) apply_flow_control(qos, options.max_bytes_per_s);
+  if (!options.discovery_servers.empty()) apply_discovery_servers(qos, options.discovery_servers);
 
   if (options.security) {
     check_security_files(*options.security);  // Fast DDS would say only "initialization error"
