@@ -77,6 +77,7 @@ outputs:
         - {type: ros2_odom, filter: ekf, rate_hz: 50}   # ROS 2: rt/demo_boat/odom (ENU/FLU)
         - {type: ros2_fix, sensor: gps_main}            # ROS 2: rt/demo_boat/fix
         - {type: ros2_imu, sensor: imu, filter: ekf}    # ROS 2: rt/demo_boat/imu
+        - {type: diagnostics}             # health of every sensor and filter, each second
   files:
     - {type: csv, path: ../build/demo-out/state.csv}
   survey:

@@ -188,6 +188,9 @@ outputs:                      # optional
           origin: {lat_deg: 46.49, lon_deg: 6.62, height_m: 372}   # ENU origin; default: the first position
         - {type: ros2_fix, sensor: gps_main, frame_id: gps}   # sensor_msgs/NavSatFix (or filter: ekf for fused)
         - {type: ros2_imu, sensor: imu, filter: ekf, frame_id: imu}  # sensor_msgs/Imu; orientation from the filter
+        - type: diagnostics   # sf::msg::SensorDiagnostics on <name>/sensors, FilterDiagnostics on <name>/filters
+          period_s: 1         #   (idl/Diagnostics.idl); reliable, transient local, keep last 1 per sensor/filter
+          stale_after_s: 2    # a sensor silent this long is "stale"
     - name: shore             # a second participant for the radio link to the shore station
       profile: shore          # no shared memory, 16000 bytes/s, states at 1 Hz, diagnostics every 5 s
       domain: 1

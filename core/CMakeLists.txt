@@ -54,6 +54,7 @@ add_library(seafuse_runtime STATIC
   src/report/survey_data.cpp
   src/report/survey_report.cpp
   src/runtime/dds_input.cpp
+  src/runtime/diagnostics.cpp
   src/runtime/filter_channel.cpp
   src/runtime/filter_factory.cpp
   src/runtime/replay_driver.cpp

@@ -2,7 +2,7 @@
 # the build tree (never committed).
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(idl_files FusedState.idl WaterQualitySample.idl Measurements.idl Ros2Messages.idl)
+set(idl_files FusedState.idl WaterQualitySample.idl Measurements.idl Ros2Messages.idl Diagnostics.idl)
 set(gen_dir "${CMAKE_CURRENT_BINARY_DIR}/gen")
 set(gen_sources)
 foreach(idl IN LISTS idl_files)

@@ -35,7 +35,7 @@ sf_test(test_transports core/serial_transport_test.cpp core/udp_transport_test.c
 sf_test(test_dds core/dds_round_trip_test.cpp core/dds_water_quality_test.cpp LINK seafuse_runtime)
 
 sf_test(test_runtime core/runtime_replay_test.cpp core/navigation_scenarios_test.cpp
-        core/survey_test.cpp LINK seafuse_runtime seafuse_sim)
+        core/survey_test.cpp core/diagnostics_test.cpp LINK seafuse_runtime seafuse_sim)
 add_dependencies(test_runtime topcon_gps linear_kf microstrain_gx2 nmea_compass gps_ins_ekf ysi_sonde)
 
 add_subdirectory(interop)

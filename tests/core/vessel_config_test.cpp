@@ -54,7 +54,7 @@ TEST(ShippedVesselFiles, TheCommentedExampleIsValidAndSetsEveryKey) {
   const VesselConfig v = load_vessel_config(file);
   EXPECT_EQ(v.vessel, "example-boat");
   ASSERT_EQ(v.dds.size(), 2u);
-  EXPECT_EQ(v.dds[0].topics.size(), 9u);
+  EXPECT_EQ(v.dds[0].topics.size(), 10u);
   EXPECT_EQ(v.dds[1].profile, DdsLinkConfig::Profile::shore);
   EXPECT_EQ(v.files.size(), 3u);
   EXPECT_EQ(v.sensors.size(), 4u);

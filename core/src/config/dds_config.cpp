@@ -123,7 +123,11 @@ DdsTopicConfig read_topic(YamlNode node, const DdsLinkConfig& link, const std::s
   if (t.type == DdsTopicType::water_quality || t.type == DdsTopicType::diagnostics)
     refuse("rate_hz", "every " + std::string(to_string(t.type)) + " sample is published (use period_s for diagnostics)");
   t.period_s = p.get("period_s", shore ? 5.0 : 1.0, positive);
-  if (t.type != DdsTopicType::diagnostics) refuse("period_s", "only a diagnostics topic has 'period_s'");
+  t.stale_after_s = p.get("stale_after_s", 2.0, positive);
+  if (t.type != DdsTopicType::diagnostics) {
+    refuse("period_s", "only a diagnostics topic has 'period_s'");
+    refuse("stale_after_s", "only a diagnostics topic has 'stale_after_s'");
+  }
 
   t.qos = default_qos(t.type);
   t.qos.reliable = choose_key<bool>(p, "reliability", t.qos.reliable, {{"best_effort", false}, {"reliable", true}});

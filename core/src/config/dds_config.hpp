@@ -44,8 +44,10 @@ struct DdsTopicConfig {
   /// Decimation by data time: at most this many samples per second per key; 0: all.
   double rate_hz = 0;
   TopicQos qos;
-  /// Diagnostics: how often they are published (wall clock).
+  /// Diagnostics: how often they are published (wall clock), and how long a
+  /// sensor may stay silent before it is "stale".
   double period_s = 1;
+  double stale_after_s = 2;
   // ROS 2 mirrors
   std::string frame_id;
   std::string child_frame_id;

@@ -20,6 +20,7 @@
 #include "output/csv_state_output.hpp"
 #include "output/dds_outputs.hpp"
 #include "runtime/dds_input.hpp"
+#include "runtime/diagnostics.hpp"
 #include "survey/sample_georeferencer.hpp"
 #include "survey/survey_output.hpp"
 #include "runtime/filter_factory.hpp"
@@ -81,8 +82,16 @@ struct Runtime::Impl {
   std::uint64_t states_out = 0;
   double fusion_busy_s = 0;
 
+  std::mutex latest_mutex;  // the filters' latest states, for diagnostics
+  std::map<std::string, FusedState, std::less<>> latest_states;
+  std::vector<std::unique_ptr<DiagnosticsWriter>> diagnostics;
+
   void on_state(const FusedState& state) {
     ++states_out;
+    if (!diagnostics.empty()) {
+      std::lock_guard lock(latest_mutex);
+      latest_states.insert_or_assign(std::string(state.filter), state);
+    }
     if (evaluator) evaluator->on_state(state);
     if (georeferencer) georeferencer->on_state(state);
     for (auto& o : outputs) o->on_state(state);
@@ -185,6 +194,12 @@ RunSummary Runtime::run(bool handle_signals) {
                  link.participant.max_bytes_per_s > 0
                      ? fmt::format(", capped at {} bytes/s", link.participant.max_bytes_per_s)
                      : std::string());
+    for (const auto& topic : link.topics) {
+      if (topic.type != DdsTopicType::diagnostics) continue;
+      impl.diagnostics.push_back(std::make_unique<DiagnosticsWriter>(*participant, topic, config_.vessel));
+      spdlog::info("publishing diagnostics on '{}/sensors' and '{}/filters' every {} s", topic.name, topic.name,
+                   topic.period_s);
+    }
     for (auto& output : make_dds_outputs(link, *participant, config_.vessel)) {
       spdlog::info("publishing {}", output->describe());
       impl.outputs.push_back(std::make_unique<AsyncOutput>(std::move(output), kOutputQueueCapacity, replay_only));
@@ -273,9 +288,9 @@ RunSummary Runtime::run(bool handle_signals) {
       for (std::size_t i = 0; i < impl.sensors.size(); ++i) {
         const SensorCounters c = impl.sensors[i]->counters();
         const double rate = static_cast<double>(c.messages - previous[i].messages) / config_.stats_interval_s;
-        const std::string age = c.last_message_receive_ns == 0
+        const std::string age = c.last_message_host_ns == 0
                                     ? std::string("no message yet")
-                                    : fmt::format("last {:.1f} s ago", ns_to_seconds(now - c.last_message_receive_ns));
+                                    : fmt::format("last {:.1f} s ago", ns_to_seconds(now - c.last_message_host_ns));
         spdlog::info("{}: {:.1f} msg/s, {} bytes, {} parse errors, {} dropped, {}",
                      impl.sensors[i]->name(), rate, c.bytes, c.parse_errors,
                      c.dropped_late + c.dropped_overflow, age);
@@ -285,6 +300,52 @@ RunSummary Runtime::run(bool handle_signals) {
     });
   };
   report();
+
+  // Diagnostics topics, each on its own period.
+  std::vector<std::unique_ptr<asio::steady_timer>> diagnostics_timers;
+  std::vector<std::vector<SensorCounters>> diagnostics_before(impl.diagnostics.size(),
+                                                              std::vector<SensorCounters>(impl.sensors.size()));
+  std::function<void(std::size_t)> diagnose = [&](std::size_t d) {
+    DiagnosticsWriter& writer = *impl.diagnostics[d];
+    auto& timer = *diagnostics_timers[d];
+    timer.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(writer.topic().period_s * 1000)));
+    timer.async_wait([&, d](const boost::system::error_code& ec) {
+      if (ec) return;
+      const TimeNs now = host_now_ns();
+      std::vector<FilterHealth> filters;
+      std::uint64_t isolated_mask_by_sensor = 0;
+      {
+        std::lock_guard lock(impl.latest_mutex);
+        for (std::size_t f = 0; f < impl.filters.size(); ++f) {
+          FilterHealth h{impl.filters[f]->name(), impl.filters[f]->states_out(), impl.filters[f]->failures(), {}};
+          if (auto it = impl.latest_states.find(h.filter); it != impl.latest_states.end()) {
+            h.latest = it->second;
+            const auto& inputs = config_.filters[f].inputs;
+            for (std::size_t i = 0; i < inputs.size() && i < 32; ++i) {
+              if (!(it->second.faulty_inputs & (1u << i))) continue;
+              for (std::size_t s = 0; s < impl.sensors.size() && s < 64; ++s)
+                if (impl.sensors[s]->name() == inputs[i]) isolated_mask_by_sensor |= 1ull << s;
+            }
+          }
+          filters.push_back(std::move(h));
+        }
+      }
+      std::vector<SensorHealth> sensors;
+      for (std::size_t s = 0; s < impl.sensors.size(); ++s) {
+        const SensorCounters c = impl.sensors[s]->counters();
+        sensors.push_back(assess_sensor(impl.sensors[s]->name(), c, diagnostics_before[d][s], writer.topic().period_s,
+                                        now, writer.topic().stale_after_s,
+                                        s < 64 && (isolated_mask_by_sensor >> s) & 1u));
+        diagnostics_before[d][s] = c;
+      }
+      writer.write(sensors, filters, now);
+      diagnose(d);
+    });
+  };
+  for (std::size_t d = 0; d < impl.diagnostics.size(); ++d) {
+    diagnostics_timers.push_back(std::make_unique<asio::steady_timer>(io));
+    diagnose(d);
+  }
 
   {
     std::unique_lock lock(impl.mutex);
@@ -303,6 +364,7 @@ RunSummary Runtime::run(bool handle_signals) {
       }
     }
     stats_timer.cancel();
+    for (auto& t : diagnostics_timers) t->cancel();
     signals.cancel();
     live_stopped.set_value();
   });
@@ -326,6 +388,7 @@ RunSummary Runtime::run(bool handle_signals) {
     summary.sensor_errors = impl.evaluator->sensors();
   }
   impl.outputs.clear();
+  impl.diagnostics.clear();
   impl.participants.clear();
   return summary;
 }

@@ -90,11 +90,10 @@ void SensorChannel::finish() {
 void SensorChannel::emit(Measurement measurement) {
   measurement.header.sensor = name_;
   measurement.header.seq = next_seq_++;
-  const TimeNs t_receive = measurement.header.t_receive_ns;
   const auto result = queue_.push(source_, std::move(measurement));
   std::lock_guard lock(counters_mutex_);
   ++counters_.messages;
-  counters_.last_message_receive_ns = t_receive;
+  counters_.last_message_host_ns = host_now_ns();
   if (result == MeasurementQueue::PushResult::late) {
     if (counters_.dropped_late++ < kLoggedErrorsPerReason)
       spdlog::warn("{}: measurement older than the reorder window, dropped (raise "

@@ -23,7 +23,9 @@ struct SensorCounters {
   std::uint64_t dropped_late = 0;
   std::uint64_t dropped_overflow = 0;
   std::uint64_t reconnects = 0;
-  TimeNs last_message_receive_ns = 0;  ///< 0: none yet
+  /// Host clock when the last message was emitted (a replay's recorded receive
+  /// times are in the past: age is measured on this clock). 0: none yet.
+  TimeNs last_message_host_ns = 0;
   std::map<std::string, std::uint64_t, std::less<>> errors_by_reason;
 };
 
