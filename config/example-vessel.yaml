@@ -161,6 +161,13 @@ outputs:                      # optional
       max_bytes_per_s: 0      # cap on what all of this link's writers send; 0 = none
       # discovery_servers:    # fleet mode: discover through Fast DDS discovery servers instead
       #   - {address: 192.168.1.10, port: 11811, id: 0}   # `fastdds discovery -i 0 -l 192.168.1.10 -p 11811`
+      # security:             # DDS-Security: authentication, access control, encryption
+      #   identity_ca: pki/ca.pem            # CA that signed every participant's certificate
+      #   certificate: pki/boat.pem          # this participant's identity
+      #   private_key: pki/boat.key          # its key (PEM, unencrypted)
+      #   permissions_ca: pki/ca.pem         # CA that signed the two documents below
+      #   governance: pki/governance.p7s     # S/MIME signed (openssl smime -sign -text)
+      #   permissions: pki/permissions.p7s   # grants this certificate's subject its topics
       # profiles_file: dds/profiles.xml          # a Fast DDS XML file for anything else,
       # participant_profile: vessel              #   and the participant profile to take from it
       topics:                 # required. Each: type (below), name (default seafuse/<vessel>/<type>,

@@ -165,6 +165,18 @@ TEST_F(DdsConfigTest, ErrorsNameTheLineAndColumn) {
             "diagnostics)");
 }
 
+TEST_F(DdsConfigTest, ALinksSecurityBlockIsReadAndItsFilesChecked) {
+  // The block's own reader is tested in tests/security; here: that a link reads it.
+  const std::string error = error_of(R"(outputs:
+  dds:
+    - topics: [{type: state}]
+      security: {identity_ca: ca.pem, certificate: boat.pem, private_key: boat.key,
+                 permissions_ca: ca.pem, governance: g.p7s, permissions: p.p7s}
+)");
+  EXPECT_EQ(error.rfind("15:31: outputs.dds[0].security.identity_ca: file ", 0), 0u) << error;
+  EXPECT_NE(error.find("ca.pem"), std::string::npos) << error;
+}
+
 TEST_F(DdsConfigTest, ADdsSensorNeedsAnExistingLinkAndNoPlugin) {
   const std::string body = R"(vessel: b
 sensors:

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "config/config_reading.hpp"
+#include "config/dds_security_config.hpp"
 
 namespace sf {
 
@@ -198,6 +199,8 @@ DdsLinkConfig read_link(YamlNode node, const std::filesystem::path& base_dir, co
     s.finish();
     return d;
   });
+  if (const YamlNode security = p.at("security"); security.defined())
+    o.security = read_dds_security(security, base_dir);
   if (shore && o.peers.empty() && o.discovery_servers.empty())
     node.fail("a shore link discovers by unicast: give 'peers' (the shore station's address) or 'discovery_servers'");
   if (auto profiles = p.optional<std::string>("profiles_file")) {
