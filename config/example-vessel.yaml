@@ -157,6 +157,7 @@ outputs:                      # optional
       domain: 0               # 0..232
       interfaces: [127.0.0.1] # addresses of the interfaces to use; [] = every interface
       peers: [127.0.0.1]      # unicast discovery peers; [] = multicast discovery
+      peer_participants: 16   # participants per peer host that unicast discovery reaches (shore: 4)
       shared_memory: true     # also use shared memory between processes on this computer
       max_bytes_per_s: 0      # cap on what all of this link's writers send; 0 = none
       # discovery_servers:    # fleet mode: discover through Fast DDS discovery servers instead

@@ -25,10 +25,12 @@ set_target_properties(seafuse_sdk PROPERTIES
 
 # The runtime: config loading, plugin loading, transports, the queue, outputs.
 add_library(seafuse_runtime STATIC
+  src/cli/bus_tools.cpp
   src/cli/decode.cpp
   src/cli/echo.cpp
   src/cli/evaluate.cpp
   src/cli/logging.cpp
+  src/cli/topic_catalog.cpp
   src/config/dds_config.cpp
   src/config/dds_security_config.cpp
   src/config/vessel_config.cpp

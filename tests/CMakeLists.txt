@@ -48,7 +48,8 @@ add_test(NAME out_of_tree_plugin
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/out_of_tree_plugin_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 add_test(NAME demo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/demo_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME survey_sigkill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/survey_kill_test.sh $<TARGET_FILE:seafuse>)
-set_tests_properties(cli out_of_tree_plugin demo survey_sigkill PROPERTIES TIMEOUT 300)
+add_test(NAME bus_tools COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/bus_tools_test.sh $<TARGET_FILE:seafuse>)
+set_tests_properties(cli out_of_tree_plugin demo survey_sigkill bus_tools PROPERTIES TIMEOUT 300)
 # The demo replays at 20× real time on domain 42; run it alone so the
 # loopback-only DDS it uses is quiet.
 set_tests_properties(demo PROPERTIES RUN_SERIAL TRUE)

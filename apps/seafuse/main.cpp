@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "cli/bus_tools.hpp"
 #include "cli/decode.hpp"
 #include "cli/echo.hpp"
 #include "cli/evaluate.hpp"
@@ -68,7 +69,63 @@ int main(int argc, char** argv) {
   sim->add_flag("--second-imu", sc.second_imu, "Add a second, healthy IMU (imu_b.sfcap)");
   sim->add_option("--start", sim_start, "UTC start, YYYY-MM-DDThh:mm:ssZ")->capture_default_str();
 
-  auto* echo = app.add_subcommand("echo", "Print the fused states published on DDS");
+  // Where the bus tools listen: a vessel file's link, or domain + interfaces + peers.
+  struct BusArgs {
+    std::string vessel, link;
+    int domain = 0;
+    std::vector<std::string> interfaces{"127.0.0.1"}, peers{"127.0.0.1"};
+    bool all_interfaces = false;
+    void add(CLI::App* cmd) {
+      cmd->add_option("--vessel", vessel, "Take domain and network from this vessel file's link")
+          ->check(CLI::ExistingFile);
+      cmd->add_option("--link", link, "Which of the vessel's DDS links (default: the first)");
+      cmd->add_option("--domain", domain, "DDS domain id")->capture_default_str();
+      cmd->add_option("--interface", interfaces, "Interface address to use (repeatable)")->capture_default_str();
+      cmd->add_option("--peer", peers, "Unicast discovery peer (repeatable)")->capture_default_str();
+      cmd->add_flag("--all-interfaces", all_interfaces, "Use every interface and multicast discovery");
+    }
+    sf::DdsParticipantOptions options(const std::string& name) const {
+      sf::DdsParticipantOptions o;
+      if (!vessel.empty()) {
+        const sf::VesselConfig v = sf::load_vessel_config(vessel);
+        const sf::DdsLinkConfig* l = link.empty() ? (v.dds.empty() ? nullptr : &v.dds.front()) : v.find_link(link);
+        if (!l) throw std::runtime_error(vessel + ": no DDS link" + (link.empty() ? "" : " '" + link + "'"));
+        o = l->participant;
+        o.max_bytes_per_s = 0;  // a listener sends nothing worth capping
+      } else {
+        o.domain = domain;
+        o.interfaces = all_interfaces ? std::vector<std::string>{} : interfaces;
+        o.peers = all_interfaces ? std::vector<std::string>{} : peers;
+      }
+      o.name = name;
+      return o;
+    }
+  };
+
+  auto* topics = app.add_subcommand("topics", "List the topics on the DDS bus (name, type, writers, QoS)");
+  BusArgs topics_bus;
+  double topics_listen_s = 2;
+  topics_bus.add(topics);
+  topics->add_option("--listen", topics_listen_s, "Seconds to listen for announcements")->capture_default_str();
+
+  auto* record = app.add_subcommand("record", "Record DDS topics to JSON lines or CSV");
+  BusArgs record_bus;
+  sf::BusReadOptions record_options;
+  std::string record_file, record_format = "jsonl";
+  record_bus.add(record);
+  record->add_option("topics", record_options.topics, "Topics to record")->required();
+  record->add_option("-o,--output", record_file, "Output file")->required();
+  record->add_option("--format", record_format, "jsonl or csv (one topic)")
+      ->check(CLI::IsMember({"jsonl", "csv"}))->capture_default_str();
+  record->add_option("--count", record_options.count, "Exit after N samples");
+  record->add_option("--timeout", record_options.timeout_s, "Exit after this many seconds");
+  record->add_option("--idle-exit", record_options.idle_exit_s, "Exit once no data came for this many seconds");
+  record->add_option("--discover", record_options.discover_s, "Seconds to wait for each topic's writer")
+      ->capture_default_str();
+
+  auto* echo = app.add_subcommand("echo", "Print DDS samples: fused states as a table, or any seafuse topic as JSON lines");
+  std::vector<std::string> echo_topics;
+  echo->add_option("topics", echo_topics, "Topics to print as JSON lines (any seafuse type; see `seafuse topics`)");
   sf::EchoOptions echo_options;
   echo_options.topic = "";
   std::string echo_vessel;
@@ -77,7 +134,7 @@ int main(int argc, char** argv) {
   bool all_interfaces = false;
   echo->add_option("--vessel", echo_vessel, "Take domain, topic and network from this vessel file")
       ->check(CLI::ExistingFile);
-  echo->add_option("--topic", echo_options.topic, "Fused-state topic");
+  echo->add_option("--topic", echo_options.topic, "Fused-state topic (table)");
   echo->add_option("--domain", echo_domain, "DDS domain id")->capture_default_str();
   echo->add_option("--interface", interfaces, "Interface address to use (repeatable)")->capture_default_str();
   echo->add_option("--peer", peers, "Unicast discovery peer (repeatable)")->capture_default_str();
@@ -143,6 +200,30 @@ int main(int argc, char** argv) {
                    "{} compass lines, {} sonde lines, truth and dataset/",
                    sim_dir, files.gps_epochs, files.gps_no_fix_epochs, files.corrupted_sentences,
                    files.imu_frames, files.compass_lines, files.sonde_lines);
+      return 0;
+    }
+    if (*topics) {
+      const auto n = sf::list_topics(topics_bus.options("seafuse-topics"), topics_listen_s, stdout);
+      spdlog::info("{} topics", n);
+      return 0;
+    }
+    if (*record) {
+      record_options.dds = record_bus.options("seafuse-record");
+      const auto n = sf::record_topics(record_options, record_file,
+                                       record_format == "csv" ? sf::RecordFormat::csv : sf::RecordFormat::jsonl);
+      spdlog::info("recorded {} samples in {}", n, record_file);
+      return 0;
+    }
+    if (*echo && !echo_topics.empty()) {
+      sf::BusReadOptions o;
+      BusArgs bus{echo_vessel, "", echo_domain, interfaces, peers, all_interfaces};
+      o.dds = bus.options("seafuse-echo");
+      o.topics = echo_topics;
+      o.count = echo_options.count;
+      o.timeout_s = echo_options.timeout_s;
+      o.idle_exit_s = echo_options.idle_exit_s;
+      const auto n = sf::echo_topics(o, stdout);
+      spdlog::info("received {} samples", n);
       return 0;
     }
     if (*echo) {

@@ -184,6 +184,10 @@ DdsLinkConfig read_link(YamlNode node, const std::filesystem::path& base_dir, co
   });
   o.interfaces = p.get<std::vector<std::string>>("interfaces", {});
   o.peers = p.get<std::vector<std::string>>("peers", {});
+  // Each announcement goes to this many ports per peer: few on a radio link.
+  o.peer_participants = p.get<int>("peer_participants", shore ? 4 : 16, [](const int& v) {
+    return v >= 1 && v <= 120 ? std::string() : "must be in 1..120";
+  });
   // Shared memory never reaches the shore; a radio link has no use for it.
   o.shared_memory = p.get("shared_memory", !shore);
   // 16 000 B/s: a 128 kbit/s radio modem, the slow end of what survey boats carry.

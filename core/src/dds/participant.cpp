@@ -31,7 +31,7 @@ void ParticipantDeleter::operator()(dds::DomainParticipant* p) const {
   dds::DomainParticipantFactory::get_instance()->delete_participant(p);
 }
 
-ParticipantPtr make_participant(const DdsParticipantOptions& options) {
+ParticipantPtr make_participant(const DdsParticipantOptions& options, dds::DomainParticipantListener* listener) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   if (!options.profiles_file.empty()) {
@@ -50,6 +50,7 @@ ParticipantPtr make_participant(const DdsParticipantOptions& options) {
     qos.transport().use_builtin_transports = false;
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
     for (const auto& address : options.interfaces) udp->interfaceWhiteList.push_back(address);
+    udp->maxInitialPeersRange = static_cast<std::uint32_t>(options.peer_participants);
     qos.transport().user_transports.push_back(udp);
     if (options.shared_memory) {
       qos.transport().user_transports.push_back(
@@ -77,7 +78,11 @@ ParticipantPtr make_participant(const DdsParticipantOptions& options) {
     apply_security(qos, *options.security);
   }
 
-  dds::DomainParticipant* participant = factory->create_participant(options.domain, qos);
+  dds::DomainParticipant* participant = factory->create_participant(
+      options.domain, qos, listener,
+      // Discovery callbacks only: with data_on_readers enabled here, DDS would call
+      // the participant instead of each reader's on_data_available.
+      dds::StatusMask::none());
   if (participant == nullptr)
     throw std::runtime_error("cannot create DDS participant on domain " +
                              std::to_string(options.domain));

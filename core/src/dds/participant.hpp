@@ -4,6 +4,7 @@
 #include <memory>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
 #include "dds/participant_config.hpp"
 
@@ -16,6 +17,8 @@ struct ParticipantDeleter {
 using ParticipantPtr = std::unique_ptr<eprosima::fastdds::dds::DomainParticipant, ParticipantDeleter>;
 
 /// Throws std::runtime_error with the reason when the participant cannot be made.
-ParticipantPtr make_participant(const DdsParticipantOptions& options);
+/// `listener` (optional) hears discovery from the very first announcement.
+ParticipantPtr make_participant(const DdsParticipantOptions& options,
+                                eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
 
 }  // namespace sf

@@ -37,6 +37,10 @@ struct DdsParticipantOptions {
   std::vector<std::string> interfaces;
   /// Unicast discovery peers (e.g. "127.0.0.1"); empty: multicast discovery.
   std::vector<std::string> peers;
+  /// How many participants per peer host unicast discovery reaches: announcements
+  /// go to this many ports of each peer (participant ids 0..n-1), and Fast DDS
+  /// never reuses an id within a process. Fast DDS's own default is 4.
+  int peer_participants = 16;
   bool shared_memory = true;
   /// Optional Fast DDS XML profiles file and the participant profile to take from it.
   std::string profiles_file;
