@@ -111,6 +111,20 @@ outputs:
   EXPECT_GT(f.h95_m(), 0.0);
   EXPECT_LT(f.h95_m(), 10.0);
   EXPECT_FALSE(f.dead_reckoning());
+  // Its innovation tests: every fix of a clean survey passes the gate, the last
+  // test well inside it (NIS/gate of a consistent filter is ~3/21 on average).
+  const auto* position = [&]() -> const msg::AidingDiagnostics* {
+    for (const auto& a : f.aiding())
+      if (a.type() == "gps_position") return &a;
+    return nullptr;
+  }();
+  ASSERT_NE(position, nullptr) << "the linear KF reports its position tests";
+  EXPECT_GT(position->accepted(), 0u);
+  EXPECT_EQ(position->rejection_streak(), 0u);
+  EXPECT_GT(position->last_test_ratio(), 0.0);
+  EXPECT_LT(position->last_test_ratio(), 1.0);
+  EXPECT_GE(position->since_accepted_s(), 0.0);
+  EXPECT_LT(position->since_accepted_s(), 1.0) << "5 Hz fixes";
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "sf/filter_health.hpp"
 #include "sf/fused_state.hpp"
 #include "sf/measurement.hpp"
 #include "sf/mounting.hpp"
@@ -54,6 +55,9 @@ class FilterPlugin {
   /// processed time; nullopt before the filter has initialised.
   virtual std::optional<FusedState> predict(TimeNs t_ns) const = 0;
   virtual void finish(FilterContext& /*context*/) {}
+  /// How its aiding measurements fare against its gates (for diagnostics).
+  /// Called on the fusion thread, between process() calls.
+  virtual FilterHealthReport health() const { return {}; }
 };
 
 using FilterFactory = std::unique_ptr<FilterPlugin> (*)(const FilterSetup& setup);

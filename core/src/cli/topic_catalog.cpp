@@ -103,7 +103,16 @@ json to_json_message(const msg::SensorDiagnostics& m) {
 }
 
 json to_json_message(const msg::FilterDiagnostics& m) {
-  return {{"vessel", m.vessel()},
+  json aiding = json::array();
+  for (const auto& a : m.aiding())
+    aiding.push_back({{"type", a.type()},
+                      {"accepted", a.accepted()},
+                      {"rejected", a.rejected()},
+                      {"rejection_streak", a.rejection_streak()},
+                      {"last_test_ratio", a.last_test_ratio()},
+                      {"since_accepted_s", a.since_accepted_s()}});
+  return {{"aiding", aiding},
+          {"vessel", m.vessel()},
           {"filter", m.filter()},
           {"t", format_iso8601(m.t_ns())},
           {"last_state", m.last_state_t_ns() ? format_iso8601(m.last_state_t_ns()) : ""},

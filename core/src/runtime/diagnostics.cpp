@@ -39,7 +39,7 @@ DiagnosticsWriter::DiagnosticsWriter(eprosima::fastdds::dds::DomainParticipant& 
 
 DiagnosticsWriter::~DiagnosticsWriter() = default;
 
-void DiagnosticsWriter::write(const std::vector<SensorHealth>& sensors, const std::vector<FilterHealth>& filters,
+void DiagnosticsWriter::write(const std::vector<SensorHealth>& sensors, const std::vector<FilterStatus>& filters,
                               TimeNs now_ns) {
   for (const auto& s : sensors) {
     msg::SensorDiagnostics m;
@@ -70,6 +70,17 @@ void DiagnosticsWriter::write(const std::vector<SensorHealth>& sensors, const st
       m.faulty_inputs(f.latest->faulty_inputs);
       m.position_cov_trace_m2(f.latest->cov.topLeftCorner<3, 3>().trace());
       m.h95_m(horizontal_95_m(f.latest->cov.topLeftCorner<2, 2>()));
+    }
+    for (const auto& a : f.health.aiding) {
+      msg::AidingDiagnostics d;
+      d.type(a.type);
+      d.accepted(a.accepted);
+      d.rejected(a.rejected);
+      d.rejection_streak(a.rejection_streak);
+      d.last_test_ratio(a.last_test_ratio);
+      d.since_accepted_s(a.last_accepted_ns == 0 || !f.latest ? -1.0
+                                                              : ns_to_seconds(f.latest->t_ns - a.last_accepted_ns));
+      m.aiding().push_back(d);
     }
     writers_->filters.write(m);
   }

@@ -10,6 +10,7 @@
 
 #include "config/dds_config.hpp"
 #include "runtime/sensor_channel.hpp"
+#include "sf/filter_health.hpp"
 #include "sf/fused_state.hpp"
 
 namespace sf {
@@ -27,11 +28,12 @@ struct SensorHealth {
 SensorHealth assess_sensor(const std::string& sensor, const SensorCounters& now, const SensorCounters& before,
                            double interval_s, TimeNs now_ns, double stale_after_s, bool isolated);
 
-struct FilterHealth {
+struct FilterStatus {
   std::string filter;
   std::uint64_t states_out = 0;
   std::uint64_t failures = 0;
   std::optional<FusedState> latest;
+  FilterHealthReport health;
 };
 
 class DiagnosticsWriter {
@@ -39,7 +41,7 @@ class DiagnosticsWriter {
   DiagnosticsWriter(eprosima::fastdds::dds::DomainParticipant& participant, const DdsTopicConfig& topic,
                     std::string vessel);
   ~DiagnosticsWriter();
-  void write(const std::vector<SensorHealth>& sensors, const std::vector<FilterHealth>& filters, TimeNs now_ns);
+  void write(const std::vector<SensorHealth>& sensors, const std::vector<FilterStatus>& filters, TimeNs now_ns);
   const DdsTopicConfig& topic() const { return topic_; }
 
  private:

@@ -25,6 +25,8 @@ class FilterChannel : public FilterContext {
   void finish();
   /// The plugin's prediction to t (on the fusion thread).
   std::optional<FusedState> predict(TimeNs t_ns) const { return plugin_->predict(t_ns); }
+  /// Fusion thread only, between measurements.
+  FilterHealthReport health() const { return plugin_->health(); }
 
   const std::string& name() const { return name_; }
   std::uint64_t states_out() const { return states_out_; }

@@ -1,6 +1,7 @@
 #include "runtime/runtime.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <future>
@@ -84,6 +85,8 @@ struct Runtime::Impl {
 
   std::mutex latest_mutex;  // the filters' latest states, for diagnostics
   std::map<std::string, FusedState, std::less<>> latest_states;
+  std::vector<FilterHealthReport> filter_health;  // by filter, as of the last request
+  std::atomic<bool> health_wanted{false};         // set by the diagnostics timer
   std::vector<std::unique_ptr<DiagnosticsWriter>> diagnostics;
 
   void on_state(const FusedState& state) {
@@ -119,6 +122,12 @@ struct Runtime::Impl {
         georeferencer->on_time(m.header.t_valid_ns);
       }
       for (auto& o : outputs) o->on_measurement(m);
+      // Filters are single-threaded: their health is read here, between measurements.
+      if (health_wanted.exchange(false, std::memory_order_relaxed)) {
+        std::lock_guard lock(latest_mutex);
+        filter_health.resize(filters.size());
+        for (std::size_t f = 0; f < filters.size(); ++f) filter_health[f] = filters[f]->health();
+      }
       busy += Clock::now() - start;
     }
     fusion_busy_s = std::chrono::duration<double>(busy).count();
@@ -312,12 +321,13 @@ RunSummary Runtime::run(bool handle_signals) {
     timer.async_wait([&, d](const boost::system::error_code& ec) {
       if (ec) return;
       const TimeNs now = host_now_ns();
-      std::vector<FilterHealth> filters;
+      std::vector<FilterStatus> filters;
       std::uint64_t isolated_mask_by_sensor = 0;
       {
         std::lock_guard lock(impl.latest_mutex);
         for (std::size_t f = 0; f < impl.filters.size(); ++f) {
-          FilterHealth h{impl.filters[f]->name(), impl.filters[f]->states_out(), impl.filters[f]->failures(), {}};
+          FilterStatus h{impl.filters[f]->name(), impl.filters[f]->states_out(), impl.filters[f]->failures(), {}, {}};
+          if (f < impl.filter_health.size()) h.health = impl.filter_health[f];
           if (auto it = impl.latest_states.find(h.filter); it != impl.latest_states.end()) {
             h.latest = it->second;
             const auto& inputs = config_.filters[f].inputs;
@@ -339,6 +349,7 @@ RunSummary Runtime::run(bool handle_signals) {
         diagnostics_before[d][s] = c;
       }
       writer.write(sensors, filters, now);
+      impl.health_wanted = true;  // fresh filter health for the next period
       diagnose(d);
     });
   };

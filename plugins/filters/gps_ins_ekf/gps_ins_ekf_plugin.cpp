@@ -83,6 +83,7 @@ class GpsInsEkfPlugin : public FilterPlugin {
   }
 
   std::optional<FusedState> predict(TimeNs t_ns) const override { return filter_.predict(t_ns); }
+  FilterHealthReport health() const override { return filter_.health(); }
 
   void finish(FilterContext& context) override {
     const auto& c = filter_.counters();

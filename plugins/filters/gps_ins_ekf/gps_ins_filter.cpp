@@ -160,6 +160,7 @@ void GpsInsFilter::on_magnetometer(int index, TimeNs t, const Vector3& mag_b, Pl
   const double var = config_.sigma_magnetometer_gauss * config_.sigma_magnetometer_gauss;
   const auto r = kf_.update<3>(mag_b - h.predicted, h.H, Matrix3::Identity() * var, gate_mag_);
   if (r.ok && !r.accepted) ++counters_.rejected_magnetometer;
+  if (r.ok) health_.record("magnetometer", r.nis, gate_mag_, r.accepted, t);
 }
 
 void GpsInsFilter::on_fix(int index, const Measurement& m, const GnssFix& f, PluginLog& log) {
@@ -183,6 +184,7 @@ void GpsInsFilter::on_fix(int index, const Measurement& m, const GnssFix& f, Plu
   if (r.ok) in.position.add(r.nis);
   review_aiding_faults(log);
   if (in.faulty) return;
+  if (r.ok) health_.record("gps_position", r.nis, gate_pos_, r.accepted, t);
   if (r.accepted) {
     last_gps_accept_ns_ = t;
     gps_rejecting_since_.reset();
@@ -236,6 +238,7 @@ void GpsInsFilter::on_velocity(int index, const Measurement& m, const GnssVeloci
                       gate_vel_2d_);
   }
   if (r.ok && !r.accepted) ++counters_.rejected_velocity;
+  if (r.ok) health_.record("gps_velocity", r.nis, v.has_vertical ? gate_vel_3d_ : gate_vel_2d_, r.accepted, t);
   (void)log;
 }
 
@@ -259,6 +262,7 @@ void GpsInsFilter::on_attitude(int index, const Measurement& m, const Attitude& 
   const UpdateResult r = kf_.update<1>(nu, h.H, R, in.faulty ? 1e-300 : gate_heading_);
   if (r.ok) in.heading.add(r.nis);
   if (!in.faulty && r.ok && !r.accepted) ++counters_.rejected_heading;
+  if (!in.faulty && r.ok) health_.record("heading", r.nis, gate_heading_, r.accepted, t);
   review_aiding_faults(log);
 }
 

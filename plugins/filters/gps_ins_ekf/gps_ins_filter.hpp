@@ -69,6 +69,7 @@ class GpsInsFilter {
     std::uint64_t gps_resets = 0, covariance_repairs = 0, imu_switches = 0, imu_gaps = 0;
   };
   const Counters& counters() const { return counters_; }
+  const FilterHealthReport& health() const { return health_.report(); }
 
  private:
   struct Input {
@@ -121,6 +122,7 @@ class GpsInsFilter {
   std::optional<TimeNs> gps_rejecting_since_;
   TimeNs covariance_repaired_ns_ = -1;
   Counters counters_;
+  AidingHealthTracker health_;
 };
 
 }  // namespace sf::ins

@@ -74,7 +74,9 @@ bool HeadingFilter::compass(TimeNs t_ns, double heading, double sigma) {
   R(0) = sigma * sigma;
   const auto in = kf_.innovation<1>(z, H, R);
   if (!in.ok) return false;
-  if (gate_ > 0 && in.nis > gate_) {
+  const bool pass = !(gate_ > 0 && in.nis > gate_);
+  health_.record("heading", in.nis, gate_, pass, t_ns);
+  if (!pass) {
     ++rejected_;
     return false;
   }

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "kalman_filter.hpp"
+#include "sf/filter_health.hpp"
 #include "sf/time.hpp"
 
 namespace sf {
@@ -39,6 +40,7 @@ class HeadingFilter {
   double gyro_bias_rps() const { return kf_.x()(1); }
   double gyro_bias_sigma_rps() const { return std::sqrt(kf_.P()(1, 1)); }
   std::uint64_t rejected() const { return rejected_; }
+  const FilterHealthReport& health() const { return health_.report(); }
 
  private:
   void predict_to(TimeNs t_ns);
@@ -50,6 +52,7 @@ class HeadingFilter {
   TimeNs t_ns_ = 0;
   double last_rate_ = 0;
   std::uint64_t rejected_ = 0;
+  AidingHealthTracker health_;
 };
 
 }  // namespace sf

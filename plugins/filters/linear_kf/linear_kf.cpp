@@ -50,7 +50,9 @@ LinearKf::Outcome LinearKf::update_position(TimeNs t_ns, const Eigen::Vector3d& 
   const auto in = kf_.innovation<3>(z, H, cov_ned_m2);
   last_nis_ = in.nis;
   if (!in.ok) return Outcome::ignored;
-  if (gate_position_ > 0 && in.nis > gate_position_) {
+  const bool pass = !(gate_position_ > 0 && in.nis > gate_position_);
+  health_.record("gps_position", in.nis, gate_position_, pass, t_ns);
+  if (!pass) {
     ++rejected_;
     if (!rejecting_since_ns_) rejecting_since_ns_ = t_ns;
     if (ns_to_seconds(t_ns - *rejecting_since_ns_) < config_.reset_after_s) return Outcome::rejected;
@@ -84,7 +86,9 @@ LinearKf::Outcome LinearKf::update_velocity(TimeNs t_ns, const Eigen::Vector3d& 
     const auto in = kf_.innovation<3>(v_ned_mps, H, cov_ned_m2ps2);
     last_nis_ = in.nis;
     if (!in.ok) return Outcome::ignored;
-    if (gate_velocity_3d_ > 0 && in.nis > gate_velocity_3d_) return ++rejected_, Outcome::rejected;
+    const bool pass = !(gate_velocity_3d_ > 0 && in.nis > gate_velocity_3d_);
+    health_.record("gps_velocity", in.nis, gate_velocity_3d_, pass, t_ns);
+    if (!pass) return ++rejected_, Outcome::rejected;
     kf_.update<3>(in, H, cov_ned_m2ps2);
     return Outcome::accepted;
   }
@@ -94,7 +98,9 @@ LinearKf::Outcome LinearKf::update_velocity(TimeNs t_ns, const Eigen::Vector3d& 
   const auto in = kf_.innovation<2>(Eigen::Vector2d(v_ned_mps.head<2>()), H, R);
   last_nis_ = in.nis;
   if (!in.ok) return Outcome::ignored;
-  if (gate_velocity_ > 0 && in.nis > gate_velocity_) return ++rejected_, Outcome::rejected;
+  const bool pass = !(gate_velocity_ > 0 && in.nis > gate_velocity_);
+  health_.record("gps_velocity", in.nis, gate_velocity_, pass, t_ns);
+  if (!pass) return ++rejected_, Outcome::rejected;
   kf_.update<2>(in, H, R);
   return Outcome::accepted;
 }

@@ -9,6 +9,7 @@
 
 #include "constant_velocity_model.hpp"
 #include "kalman_filter.hpp"
+#include "sf/filter_health.hpp"
 #include "sf/fused_state.hpp"
 #include "sf/geodesy.hpp"
 
@@ -57,6 +58,7 @@ class LinearKf {
   std::uint64_t resets() const { return resets_; }
   /// The last normalised innovation squared, for diagnostics and tests.
   double last_nis() const { return last_nis_; }
+  const FilterHealthReport& health() const { return health_.report(); }
 
  private:
   void predict_to(TimeNs t_ns);
@@ -73,6 +75,7 @@ class LinearKf {
   TimeNs last_position_ns_ = 0;
   std::optional<TimeNs> rejecting_since_ns_;
   std::uint64_t rejected_ = 0, resets_ = 0;
+  AidingHealthTracker health_;
   double last_nis_ = 0;
 };
 

@@ -101,6 +101,13 @@ class LinearKfPlugin : public FilterPlugin {
     return s;
   }
 
+  FilterHealthReport health() const override {
+    FilterHealthReport r = kf_.health();
+    if (heading_)
+      for (const auto& h : heading_->health().aiding) r.aiding.push_back(h);
+    return r;
+  }
+
   void finish(FilterContext& context) override {
     if (kf_.rejected() > 0)
       context.log().info(std::to_string(kf_.rejected()) + " measurements rejected by the gate, " +
