@@ -41,6 +41,7 @@ add_dependencies(test_runtime topcon_gps linear_kf microstrain_gx2 nmea_compass 
 add_subdirectory(interop)
 add_subdirectory(links)
 add_subdirectory(security)
+add_subdirectory(fuzz)
 
 # End to end through the installed program and the README's commands.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_test.sh $<TARGET_FILE:seafuse>)

@@ -26,7 +26,8 @@ constexpr double ns_to_seconds(TimeNs t_ns) { return static_cast<double>(t_ns) *
 /// Returns nullopt when the month or day is out of range.
 std::optional<std::int64_t> days_from_civil(int year, int month, int day);
 
-/// UTC civil time to TimeNs; nullopt on an impossible date or time of day.
+/// UTC civil time to TimeNs; nullopt on an impossible date or time of day, or on a date
+/// TimeNs cannot hold with a day to spare (before 1677-09-23 or after 2262-04-09).
 std::optional<TimeNs> utc_to_ns(int year, int month, int day, int hour, int minute,
                                 double second);
 

@@ -209,7 +209,7 @@ DdsLinkConfig read_link(YamlNode node, const std::filesystem::path& base_dir, co
     node.fail("a shore link discovers by unicast: give 'peers' (the shore station's address) or 'discovery_servers'");
   if (auto profiles = p.optional<std::string>("profiles_file")) {
     const auto path = config::resolve(base_dir, *profiles);
-    if (!std::filesystem::is_regular_file(path))
+    if (!config::is_file(path))
       p.at("profiles_file").fail("profiles file '" + path.string() + "' does not exist");
     o.profiles_file = path.string();
     o.participant_profile = p.require<std::string>("participant_profile");

@@ -15,8 +15,7 @@ std::filesystem::path read_path(Params& p, const std::string& key,
   const YamlNode node = p.at(key);
   if (!node.defined()) p.missing(key);
   std::filesystem::path path = config::resolve(base_dir, Params::convert<std::string>(node));
-  if (!std::filesystem::is_regular_file(path))
-    node.fail("file '" + path.string() + "' does not exist");
+  if (!config::is_file(path)) node.fail("file '" + path.string() + "' does not exist");
   return path;
 }
 

@@ -62,7 +62,7 @@ TransportConfig read_transport(YamlNode node, const std::filesystem::path& base_
       const YamlNode file_node = p.at("file");
       if (!file_node.defined()) p.missing("file");
       t.file = resolve(base_dir, Params::convert<std::string>(file_node));
-      if (!std::filesystem::is_regular_file(t.file))
+      if (!config::is_file(t.file))
         file_node.fail("replay file '" + t.file.string() + "' does not exist");
       t.speed = p.get("speed", 0.0, non_negative);
       t.chunk_bytes = static_cast<std::size_t>(p.get<int>("chunk_bytes", 4096, [](const int& n) {
@@ -263,7 +263,7 @@ VesselConfig load_vessel_config(const std::filesystem::path& file) {
       const YamlNode truth_file = t.at("file");
       if (!truth_file.defined()) t.missing("file");
       v.truth = TruthConfig{resolve(base_dir, Params::convert<std::string>(truth_file))};
-      if (!std::filesystem::is_regular_file(v.truth->file))
+      if (!config::is_file(v.truth->file))
         truth_file.fail("truth file '" + v.truth->file.string() + "' does not exist");
       t.finish();
     }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace sf {
 
@@ -10,8 +11,9 @@ std::optional<std::int64_t> days_from_civil(int year, int month, int day) {
   if (month < 1 || month > 12 || day < 1 || day > kDaysInMonth[month - 1]) return std::nullopt;
   const bool leap = (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
   if (month == 2 && day == 29 && !leap) return std::nullopt;
-  // Shift the year to start in March so the leap day is the year's last day.
-  const std::int64_t y = year - (month <= 2 ? 1 : 0);
+  // Shift the year to start in March so the leap day is the year's last day. In 64
+  // bits: `year - 1` overflows int for INT_MIN (a parser's year field can be any int).
+  const std::int64_t y = static_cast<std::int64_t>(year) - (month <= 2 ? 1 : 0);
   const std::int64_t era = (y >= 0 ? y : y - 399) / 400;
   const std::int64_t year_of_era = y - era * 400;
   const std::int64_t day_of_year = (153 * (month + (month > 2 ? -3 : 9)) + 2) / 5 + day - 1;
@@ -26,6 +28,13 @@ std::optional<TimeNs> utc_to_ns(int year, int month, int day, int hour, int minu
   // 60.x is a leap second: POSIX time folds it onto the next second's start.
   if (!days || hour < 0 || hour > 23 || minute < 0 || minute > 59 || !(second >= 0.0) ||
       second >= 61.0) {
+    return std::nullopt;
+  }
+  // TimeNs spans 1677-09-21 to 2262-04-11: beyond, days × ns per day overflows
+  // (found by fuzzing: a sonde line dated 0120/06/24). A day's margin keeps the time of
+  // day, and a caller's offset of hours, in range too.
+  if (*days <= std::numeric_limits<TimeNs>::min() / kNsPerDay ||
+      *days >= std::numeric_limits<TimeNs>::max() / kNsPerDay - 1) {
     return std::nullopt;
   }
   const TimeNs whole = (*days * 86400 + hour * 3600 + minute * 60) * kNsPerSecond;

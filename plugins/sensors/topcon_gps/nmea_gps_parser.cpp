@@ -12,6 +12,8 @@ namespace {
 
 constexpr double kKnotsToMps = 1852.0 / 3600.0;
 constexpr TimeNs kHalfDayNs = kNsPerDay / 2;
+constexpr int kMinZdaYear = 1980;
+constexpr int kMaxZdaYear = 2200;
 
 std::string text(std::string_view body) { return "$" + std::string(body); }
 
@@ -85,6 +87,11 @@ void NmeaGpsParser::on_gga(const nmea::Sentence& s, TimeNs t_receive_ns, SensorC
   // A reported HDOP below 0.5 is not physical for a single receiver; floor it so a
   // glitch cannot make the filter overconfident.
   fix.cov_ned_m2 = covariance_from_dop(fix_type, std::max(hdop.value_or(config_.default_hdop), 0.5));
+  // parse_double() takes any finite number, and 1e308 + 1e308 or (1e200)² is not one
+  // (found with the fuzz target's checks): an infinite height or covariance would
+  // poison the filters.
+  if (!std::isfinite(fix.height_m) || !fix.cov_ned_m2.allFinite())
+    return context.parse_error("GGA with an out-of-range value", text(s.body));
 
   new_epoch(*tod, context);
   UndatedFix complete{*tod, t_receive_ns, fix};
@@ -141,6 +148,8 @@ void NmeaGpsParser::on_gst(const nmea::Sentence& s, SensorContext& context) {
     const double rho = ellipse(0, 1) / std::sqrt(ellipse(0, 0) * ellipse(1, 1));
     if (std::isfinite(rho)) cov(0, 1) = cov(1, 0) = std::clamp(rho, -0.99, 0.99) * *sigma_lat * *sigma_lon;
   }
+  // σ of 1e200 squares to infinity (found with the fuzz target's checks): no statistics.
+  if (!cov.allFinite()) return context.parse_error("GST with an out-of-range value", text(s.body));
   // A receiver claiming millimetres is never that good: floor at 1 cm.
   for (int i = 0; i < 3; ++i) cov(i, i) = std::max(cov(i, i), 1e-4);
   if (!gst_seen_) context.log().info("receiver sends GST: fix covariance from its error statistics");
@@ -228,6 +237,9 @@ void NmeaGpsParser::emit_velocity(std::string_view source, double speed_kn,
     v.v_ned_mps.setZero();
     var += v.speed_mps * v.speed_mps;
   }
+  // A speed of 1e200 kn squares to infinity (found with the fuzz target's checks).
+  if (!std::isfinite(var))
+    return context.parse_error(std::string(source) + " with an out-of-range speed");
   v.cov_ned_m2ps2 = Eigen::Vector3d(var, var, 0.0).asDiagonal();
 
   Measurement m;
@@ -245,7 +257,10 @@ void NmeaGpsParser::on_zda(const nmea::Sentence& s, TimeNs, SensorContext& conte
   const auto mm = nmea::parse_int(fields_[3]);
   const auto yyyy = nmea::parse_int(fields_[4]);
   std::optional<std::int64_t> day;
-  if (dd && mm && yyyy) day = days_from_civil(*yyyy, *mm, *dd);
+  // Years from the GPS epoch to 2200 only: a garbled year such as 0226 (found by
+  // fuzzing) made day × kNsPerDay overflow TimeNs, which ends in 2262.
+  if (dd && mm && yyyy && *yyyy >= kMinZdaYear && *yyyy <= kMaxZdaYear)
+    day = days_from_civil(*yyyy, *mm, *dd);
   if (!tod || !day) return context.parse_error("ZDA with a malformed time or date", text(s.body));
   new_epoch(*tod, context);
   learn_date(*day, *tod, context);

@@ -1,5 +1,7 @@
 #include "sdi12_session.hpp"
 
+#include <cmath>
+
 #include "ysi_text.hpp"
 
 namespace sf {
@@ -138,7 +140,12 @@ void Sdi12Session::on_complete(TimeNs t_receive_ns, SensorContext& context) {
   std::vector<WaterQualityParameter> parameters;
   for (std::size_t i = 0; i < values_.size(); ++i) {
     const ColumnMapping& c = columns_[i];
-    parameters.push_back({c.name, c.unit, values_[i] * c.scale + c.offset});
+    const double normalised = values_[i] * c.scale + c.offset;
+    // A 300-digit "value" times a unit scale is infinite (found with the fuzz target's
+    // checks): the set holds no reading.
+    if (!std::isfinite(normalised))
+      return abandon("SDI-12 value out of range", std::to_string(i) + ": " + c.name, context);
+    parameters.push_back({c.name, c.unit, normalised});
   }
   emitter_.emit(parameters, t_receive_ns - latency_ns_, t_receive_ns, context);
   request_measurement(context);

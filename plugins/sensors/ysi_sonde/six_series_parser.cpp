@@ -1,5 +1,6 @@
 #include "six_series_parser.hpp"
 
+#include <cmath>
 #include <utility>
 
 #include "ysi_text.hpp"
@@ -213,7 +214,11 @@ void SixSeriesParser::on_data_line(std::string_view line, const std::vector<Text
       case ColumnRole::parameter: {
         const auto value = ysi::parse_decimal(text);
         if (!value) return context.parse_error("non-numeric value", line);
-        parameters_.push_back({c.name, c.unit, *value * c.scale + c.offset});
+        const double normalised = *value * c.scale + c.offset;
+        // A 300-digit "value" times a unit scale (mS/cm → µS/cm) is infinite (found with
+        // the fuzz target's checks): not a reading; it must not reach the survey database.
+        if (!std::isfinite(normalised)) return context.parse_error("value out of range", line);
+        parameters_.push_back({c.name, c.unit, normalised});
         break;
       }
     }

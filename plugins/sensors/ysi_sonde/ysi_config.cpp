@@ -38,6 +38,18 @@ std::string utc_offset(const double& v) {
   return std::abs(v) <= kMaxUtcOffsetH ? "" : "must be within [-14, 14] hours";
 }
 
+// A latency or response lag of a day or more is no sensor delay but a mistake; refusing
+// it also keeps seconds_to_ns() in range (a lag of 1e300 s was undefined behaviour,
+// found with the vessel_config fuzz target) and the time arithmetic far from overflow.
+std::string latency_within_a_day(const double& v) {
+  if (v < 0) return non_negative(v);
+  return v < 86'400'000.0 ? "" : "must be less than a day (86400000 ms)";
+}
+std::string lag_within_a_day(const double& v) {
+  if (v < 0) return non_negative(v);
+  return v < 86'400.0 ? "" : "must be less than a day (86400 s)";
+}
+
 YamlNode element(const YamlNode& list, std::size_t i) {
   return {list.node[i], list.file, list.path + "[" + std::to_string(i) + "]"};
 }
@@ -82,7 +94,7 @@ std::map<std::string, TimeNs, std::less<>> lags_from_yaml(const YamlNode& node,
           (hint.empty() ? " (use the normalised names, e.g. do_concentration)"
                         : " (did you mean '" + hint + "'?)"));
     }
-    lags[key] = seconds_to_ns(p.require<double>(key, non_negative));
+    lags[key] = seconds_to_ns(p.require<double>(key, lag_within_a_day));
   }
   p.finish();
   return lags;
@@ -141,7 +153,7 @@ YsiConfig ysi_config_from_yaml(const YamlNode& params) {
   // The sonde's own time stamps the sample itself: no output delay to take off.
   const YamlNode latency = p.at("latency_ms");
   if (latency.defined() && sonde_time) latency.fail("applies to time_source: receive only");
-  c.latency_ns = seconds_to_ns(p.get("latency_ms", 0.0, non_negative) / 1000.0);
+  c.latency_ns = seconds_to_ns(p.get("latency_ms", 0.0, latency_within_a_day) / 1000.0);
   c.lag_ns = lags_from_yaml(p.at("lag_s"), c.columns);
   p.finish();
   return c;

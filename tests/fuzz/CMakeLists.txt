@@ -1,0 +1,76 @@
+# Fuzz targets: one fuzz_<name>.cpp per parser, each defining LLVMFuzzerTestOneInput.
+#
+#  - Normal build (any compiler): each target links replay_main.cpp and runs as the
+#    ctest fuzz_regression_<name> over corpus/<name>/ (seeds) and regressions/<name>/
+#    (every reproducer ever found, kept forever).
+#  - SEAFUSE_FUZZ=ON (clang only, what scripts/fuzz configures in build-fuzz/): each
+#    target links libFuzzer with AddressSanitizer and UndefinedBehaviorSanitizer.
+#    The parser libraries it links must carry the same instrumentation, so the whole
+#    build dir is compiled with
+#      CMAKE_CXX_FLAGS="-fsanitize=address,undefined -fsanitize=fuzzer-no-link ..."
+#    and only the fuzz targets are built (`ninja fuzz_targets`).
+option(SEAFUSE_FUZZ "Build the fuzz targets with libFuzzer, ASan and UBSan (clang)" OFF)
+
+if(SEAFUSE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SEAFUSE_FUZZ needs clang (libFuzzer); got ${CMAKE_CXX_COMPILER_ID}. "
+                        "Use scripts/fuzz, which configures build-fuzz/ with clang.")
+  endif()
+  if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*fuzzer-no-link" OR
+     NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+    message(FATAL_ERROR "SEAFUSE_FUZZ needs the whole build instrumented: configure with "
+                        "CMAKE_CXX_FLAGS=\"-fsanitize=address,undefined -fsanitize=fuzzer-no-link\" "
+                        "(scripts/fuzz does).")
+  endif()
+endif()
+
+# The vessel loader's own sources. seafuse_runtime holds them too, but it also holds
+# every transport, DDS and GDAL output, which the loader does not need and which a
+# sanitizer build would have to compile; these four are all load_vessel_config()
+# reaches (security.cpp for read_dds_security's OpenSSL checks).
+add_library(sf_fuzz_vessel_config STATIC
+  ${PROJECT_SOURCE_DIR}/core/src/config/dds_config.cpp
+  ${PROJECT_SOURCE_DIR}/core/src/config/dds_security_config.cpp
+  ${PROJECT_SOURCE_DIR}/core/src/config/vessel_config.cpp
+  ${PROJECT_SOURCE_DIR}/core/src/dds/security.cpp
+)
+target_include_directories(sf_fuzz_vessel_config PUBLIC ${PROJECT_SOURCE_DIR}/core/src)
+find_package(OpenSSL REQUIRED)
+target_link_libraries(sf_fuzz_vessel_config PUBLIC seafuse::sdk PRIVATE OpenSSL::Crypto fastrtps)
+
+add_custom_target(fuzz_targets)
+if(NOT SEAFUSE_FUZZ)
+  add_library(sf_fuzz_replay_main OBJECT replay_main.cpp)
+endif()
+
+# sf_fuzz_target(<name> LINK <target>...): fuzz_<name> from fuzz_<name>.cpp.
+function(sf_fuzz_target name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LINK")
+  set(target fuzz_${name})
+  add_executable(${target} fuzz_${name}.cpp)
+  target_link_libraries(${target} PRIVATE ${arg_LINK})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(fuzz_targets ${target})
+  set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+  if(SEAFUSE_FUZZ)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                               "${PROJECT_BINARY_DIR}/fuzz")
+    # libFuzzer's own main replays files with -runs=0.
+    add_test(NAME fuzz_regression_${name} COMMAND ${target} -runs=0 ${corpus} ${regressions})
+  else()
+    target_link_libraries(${target} PRIVATE sf_fuzz_replay_main)
+    add_test(NAME fuzz_regression_${name} COMMAND ${target} ${corpus} ${regressions})
+  endif()
+  set_tests_properties(fuzz_regression_${name} PROPERTIES TIMEOUT 120 LABELS fuzz)
+endfunction()
+
+sf_fuzz_target(nmea_framing LINK seafuse::sdk)
+sf_fuzz_target(nmea_gps LINK sf_nmea_gps_parser)
+sf_fuzz_target(nmea_compass LINK sf_compass_parser)
+sf_fuzz_target(gx2 LINK sf_gx2_parser)
+sf_fuzz_target(ysi_six_series LINK sf_ysi_parser)
+sf_fuzz_target(ysi_sdi12 LINK sf_ysi_parser)
+sf_fuzz_target(vessel_config LINK sf_fuzz_vessel_config sf_compass_parser sf_gx2_parser
+               sf_ysi_parser)

@@ -1,0 +1,160 @@
+#pragma once
+// What every parser fuzz target shares: a SensorContext that counts what a parser
+// hands over and checks each measurement's contract, and a driver that feeds one
+// input twice — whole, and cut into pseudo-random chunks — and requires both to
+// give the same counts (sensor_plugin.hpp: "chunks split sentences and frames
+// anywhere"). A broken check prints what it saw and aborts, which libFuzzer and
+// the replay runner both report as a failure.
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "sf/sensor_plugin.hpp"
+
+namespace sf::fuzz {
+
+[[noreturn]] inline void fail(const std::string& what) {
+  std::fprintf(stderr, "fuzz check failed: %s\n", what.c_str());
+  std::fflush(stderr);
+  std::abort();
+}
+
+inline void require(bool ok, const std::string& what) {
+  if (!ok) fail(what);
+}
+
+/// What one pass over an input produced.
+struct Tally {
+  std::array<int, 5> emits{};         ///< per MeasurementKind
+  std::map<std::string, int> errors;  ///< parse_error() per reason
+  std::size_t written_bytes = 0;
+  friend bool operator==(const Tally&, const Tally&) = default;
+};
+
+inline std::string describe(const Tally& t) {
+  std::string s = "emits";
+  for (int n : t.emits) s += " " + std::to_string(n);
+  s += "; errors";
+  for (const auto& [what, n] : t.errors) s += " [" + what + "]=" + std::to_string(n);
+  s += "; written " + std::to_string(t.written_bytes);
+  return s;
+}
+
+class CountingContext : public SensorContext, public PluginLog {
+ public:
+  void emit(Measurement m) override {
+    check(m);
+    ++tally.emits.at(static_cast<std::size_t>(m.kind()));
+  }
+  void write(std::span<const std::uint8_t> bytes) override { tally.written_bytes += bytes.size(); }
+  void parse_error(std::string_view what, std::string_view detail) override {
+    require(!what.empty(), "parse_error() without a reason");
+    touch(detail);  // a view into freed or unowned memory shows up under ASan here
+    ++tally.errors[std::string(what)];
+  }
+  PluginLog& log() override { return *this; }
+  void log(LogLevel, std::string_view message) override { touch(message); }
+
+  Tally tally;
+
+ private:
+  static void touch(std::string_view s) {
+    volatile unsigned sum = 0;
+    for (char c : s) sum = sum + static_cast<unsigned char>(c);
+  }
+
+  static bool finite(double v) { return std::isfinite(v); }
+  template <class Derived>
+  static bool finite(const Eigen::MatrixBase<Derived>& m) {
+    return m.allFinite();
+  }
+  // A covariance's diagonal holds variances: finite and not negative.
+  static bool variances(const Eigen::Matrix3d& cov) {
+    return cov.allFinite() && (cov.diagonal().array() >= 0.0).all();
+  }
+  static bool heading(double deg) { return deg >= 0.0 && deg < 360.0; }
+
+  // The contract of measurement.hpp: every number finite, headings and courses in
+  // [0, 360), positions on the globe, quaternions normalised.
+  static void check(const Measurement& m) {
+    if (const auto* f = m.get_if<GnssFix>()) {
+      require(f->lat_deg >= -90 && f->lat_deg <= 90 && f->lon_deg >= -180 && f->lon_deg <= 180,
+              "GnssFix position off the globe");
+      require(finite(f->height_m) && finite(f->height_msl_m) && finite(f->hdop),
+              "GnssFix with a non-finite height or HDOP");
+      require(variances(f->cov_ned_m2), "GnssFix with a bad covariance");
+    } else if (const auto* v = m.get_if<GnssVelocity>()) {
+      require(finite(v->v_ned_mps) && finite(v->speed_mps), "GnssVelocity not finite");
+      require(heading(v->course_deg), "GnssVelocity course outside [0, 360)");
+      require(variances(v->cov_ned_m2ps2), "GnssVelocity with a bad covariance");
+    } else if (const auto* s = m.get_if<ImuSample>()) {
+      require(finite(s->f_b_mps2) && finite(s->omega_b_rps), "ImuSample not finite");
+      require(!s->mag_b_gauss || finite(*s->mag_b_gauss), "ImuSample magnetometer not finite");
+      require(!s->q_nb || (finite(s->q_nb->coeffs()) && std::abs(s->q_nb->norm() - 1.0) < 1e-6),
+              "ImuSample orientation not a unit quaternion");
+    } else if (const auto* a = m.get_if<Attitude>()) {
+      require(heading(a->heading_true_deg), "Attitude heading outside [0, 360)");
+      require(!a->roll_deg || finite(*a->roll_deg), "Attitude roll not finite");
+      require(!a->pitch_deg || finite(*a->pitch_deg), "Attitude pitch not finite");
+      require(finite(a->sigma_heading_deg) && finite(a->sigma_roll_pitch_deg),
+              "Attitude sigma not finite");
+    } else if (const auto* w = m.get_if<WaterQualitySample>()) {
+      require(!w->parameters.empty(), "WaterQualitySample without parameters");
+      for (const auto& p : w->parameters) {
+        require(!p.name.empty(), "water-quality parameter without a name");
+        require(finite(p.value), "water-quality value not finite: " + p.name);
+      }
+    }
+  }
+};
+
+/// 2026-06-15T09:00:00Z: any realistic receive time.
+inline constexpr TimeNs kStartNs = 1'781'514'000'000'000'000;
+
+/// Feeds `data` whole, then again in chunks of 1–64 bytes (sizes drawn from a
+/// generator seeded by the input, so a crash replays exactly), each pass to a
+/// fresh parser from `make()`. Each chunk arrives `ns_per_byte` per byte after the
+/// start, like a serial line. `feed(parser, bytes, t_receive_ns, context)` hands a
+/// chunk over; `finish(parser, context)` ends the input (a plugin's stop()).
+template <class Make, class Feed, class Finish>
+void feed_both_ways(std::span<const std::uint8_t> data, TimeNs ns_per_byte, Make make, Feed feed,
+                    Finish finish) {
+  CountingContext whole;
+  {
+    auto parser = make(whole);
+    feed(parser, data, kStartNs + static_cast<TimeNs>(data.size()) * ns_per_byte, whole);
+    finish(parser, whole);
+  }
+
+  CountingContext chunked;
+  {
+    auto parser = make(chunked);
+    std::uint64_t state = 0xcbf29ce484222325ull;  // FNV-1a of the input
+    for (std::uint8_t b : data) state = (state ^ b) * 0x100000001b3ull;
+    std::size_t at = 0;
+    while (at < data.size()) {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      const std::size_t size = std::min<std::size_t>(1 + (state >> 58), data.size() - at);
+      at += size;
+      feed(parser, data.subspan(at - size, size), kStartNs + static_cast<TimeNs>(at) * ns_per_byte,
+           chunked);
+    }
+    finish(parser, chunked);
+  }
+  // SEAFUSE_FUZZ_VERBOSE=1: what each input gave, to check that a seed parses.
+  static const bool verbose = std::getenv("SEAFUSE_FUZZ_VERBOSE") != nullptr;
+  if (verbose) std::fprintf(stderr, "  %s\n", describe(whole.tally).c_str());
+  if (!(whole.tally == chunked.tally)) {
+    fail("chunking changed the result: whole: " + describe(whole.tally) +
+         " / chunked: " + describe(chunked.tally));
+  }
+}
+
+}  // namespace sf::fuzz

@@ -1,0 +1,38 @@
+// libFuzzer target: NMEA 0183 GPS sentences through NmeaGpsParser (topcon_gps),
+// with the default configuration and with a permissive one (no checksum needed,
+// VTG velocities, few fixes kept waiting for a date).
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "fuzz_harness.hpp"
+#include "nmea_gps_parser.hpp"
+
+namespace {
+
+// 4800 baud, 10 bits a byte.
+constexpr sf::TimeNs kNsPerByte = 2'083'333;
+
+void run(std::span<const std::uint8_t> data, const sf::NmeaGpsConfig& config) {
+  sf::fuzz::feed_both_ways(
+      data, kNsPerByte, [&](sf::SensorContext&) { return sf::NmeaGpsParser(config); },
+      [](sf::NmeaGpsParser& p, std::span<const std::uint8_t> bytes, sf::TimeNs t,
+         sf::SensorContext& context) { p.feed(bytes, t, context); },
+      [](sf::NmeaGpsParser& p, sf::SensorContext& context) { p.flush(context); });
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::span<const std::uint8_t> input(data, size);
+  run(input, sf::NmeaGpsConfig{});
+
+  sf::NmeaGpsConfig permissive;
+  permissive.require_checksum = false;
+  permissive.velocity_from = "VTG";
+  permissive.max_undated_fixes = 2;
+  permissive.geoid_separation_m = -21.3;
+  run(input, permissive);
+  return 0;
+}
