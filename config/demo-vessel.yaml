@@ -69,9 +69,10 @@ outputs:
       interfaces: [127.0.0.1] # loopback only: nothing leaves this machine
       peers: [127.0.0.1]
       topics:
-        # Reliable and deep, so that the demo's subscriber sees every 100 Hz state
+        # Reliable and 10 s deep, so that the demo's subscriber sees every 100 Hz state
+        # even when the machine is busy
         # (the default for states is best effort, keep last 1).
-        - {type: state, reliability: reliable, history_depth: 100}
+        - {type: state, reliability: reliable, history_depth: 1000}
         - {type: water_quality}           # reliable, transient local: late joiners get the survey so far
         - {type: gnss_fix, sensor: gps_main}   # the receiver's raw fixes
         - {type: ros2_odom, filter: ekf, rate_hz: 50}   # ROS 2: rt/demo_boat/odom (ENU/FLU)
