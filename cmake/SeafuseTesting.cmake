@@ -2,11 +2,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# sf_test(<name> <source>... [LINK <target>...]): one GoogleTest binary; each test
-# case is registered with CTest on its own (so `ctest -j` spreads them).
+# sf_test(<name> <source>... [LINK <target>...] [TIMEOUT <s>]): one GoogleTest
+# binary; each test case is registered with CTest on its own (so `ctest -j`
+# spreads them), each allowed TIMEOUT seconds (default 120).
 function(sf_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LINK")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "TIMEOUT" "LINK")
+  if(NOT arg_TIMEOUT)
+    set(arg_TIMEOUT 120)
+  endif()
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE sf_test_support ${arg_LINK})
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT ${arg_TIMEOUT})
 endfunction()

@@ -27,6 +27,11 @@ queue:
   # what was already fused is counted and dropped.
   reorder_window_ms: 100
   capacity: 65536             # most measurements held; beyond it live data is dropped and counted
+  # Timestamps are checked as measurements arrive: one dated more than this after
+  # it was received (a glitch, or a host clock not synchronised to UTC), or not
+  # after the sensor's previous one of the same kind (a repeat, a step back), is
+  # rejected and counted with its reason among the sensor's parse errors.
+  max_time_ahead_s: 1.0
 
 sensors:                      # required, at least one
   - name: gps_main            # required, unique; filters name their inputs by it

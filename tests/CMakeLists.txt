@@ -42,6 +42,7 @@ add_subdirectory(interop)
 add_subdirectory(links)
 add_subdirectory(security)
 add_subdirectory(fuzz)
+add_subdirectory(faults)
 
 # End to end through the installed program and the README's commands.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_test.sh $<TARGET_FILE:seafuse>)
@@ -49,8 +50,9 @@ add_test(NAME out_of_tree_plugin
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/out_of_tree_plugin_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 add_test(NAME demo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/demo_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME survey_sigkill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/survey_kill_test.sh $<TARGET_FILE:seafuse>)
+add_test(NAME survey_sigterm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/survey_sigterm_test.sh $<TARGET_FILE:seafuse>)
 add_test(NAME bus_tools COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/bus_tools_test.sh $<TARGET_FILE:seafuse>)
-set_tests_properties(cli out_of_tree_plugin demo survey_sigkill bus_tools PROPERTIES TIMEOUT 300)
+set_tests_properties(cli out_of_tree_plugin demo survey_sigkill survey_sigterm bus_tools PROPERTIES TIMEOUT 300)
 # The demo replays at 20× real time on domain 42; run it alone so the
 # loopback-only DDS it uses is quiet.
 set_tests_properties(demo PROPERTIES RUN_SERIAL TRUE)

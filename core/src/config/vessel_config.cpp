@@ -219,6 +219,9 @@ VesselConfig load_vessel_config(const std::filesystem::path& file) {
     v.queue.capacity = q.get<int>("capacity", 65536, [](const int& c) {
       return c >= 16 ? std::string() : "must be at least 16";
     });
+    v.queue.max_time_ahead_s = q.get("max_time_ahead_s", 1.0, [](const double& s) {
+      return s > 0 && s <= 86400 ? std::string() : "must be in (0, 86400] s";
+    });
     q.finish();
   }
 

@@ -56,6 +56,10 @@ struct FilterConfig {
 struct QueueConfig {
   double reorder_window_ms = 100;
   int capacity = 65536;
+  /// A measurement dated further than this after its own receive time is
+  /// rejected: no sensor reports the future, so it is a bad timestamp (or the
+  /// host clock is not synchronised to UTC).
+  double max_time_ahead_s = 1.0;
 };
 
 struct FileOutputConfig {

@@ -145,6 +145,7 @@ Runtime::Runtime(VesselConfig config) : config_(std::move(config)), impl_(std::m
     for (const auto& p : impl_->loader.search_path()) s += " " + p.string();
     return s;
   }());
+  const auto max_time_ahead_ns = static_cast<TimeNs>(config_.queue.max_time_ahead_s * 1e9);
   for (const SensorConfig& s : config_.sensors) {
     if (s.transport.type == TransportConfig::Type::dds) {
       // The participant exists once run() has made the links.
@@ -152,7 +153,8 @@ Runtime::Runtime(VesselConfig config) : config_(std::move(config)), impl_(std::m
         return *impl->participants.at(link);
       };
       impl_->sensors.push_back(
-          std::make_unique<SensorChannel>(s.name, nullptr, make_dds_input(s.transport, lookup), impl_->queue));
+          std::make_unique<SensorChannel>(s.name, nullptr, make_dds_input(s.transport, lookup), impl_->queue,
+                                          max_time_ahead_ns));
       continue;
     }
     std::shared_ptr<PluginLibrary> library;
@@ -165,7 +167,7 @@ Runtime::Runtime(VesselConfig config) : config_(std::move(config)), impl_(std::m
     auto plugin = create_plugin_instance(s.plugin_mark, s.plugin, s.name,
                                          [&] { return library->descriptor().make_sensor(setup); });
     impl_->sensors.push_back(
-        std::make_unique<SensorChannel>(s.name, library, std::move(plugin), impl_->queue));
+        std::make_unique<SensorChannel>(s.name, library, std::move(plugin), impl_->queue, max_time_ahead_ns));
   }
   for (const FilterConfig& f : config_.filters) {
     impl_->filters.push_back(make_filter_channel(impl_->loader, f, config_.sensors,
@@ -393,7 +395,9 @@ RunSummary Runtime::run(bool handle_signals) {
   summary.samples = impl.samples;
   summary.queue = impl.queue.stats();
   for (const auto& c : impl.sensors) summary.sensors.push_back({c->name(), c->counters()});
-  for (const auto& f : impl.filters) summary.filters.push_back({f->name(), f->states_out(), f->failures()});
+  // Fusion has ended: reading the filters from this thread is safe.
+  for (const auto& f : impl.filters)
+    summary.filters.push_back({f->name(), f->states_out(), f->failures(), f->health()});
   if (impl.evaluator) {
     summary.filter_errors = impl.evaluator->filters();
     summary.sensor_errors = impl.evaluator->sensors();
@@ -420,8 +424,13 @@ void log_summary(const RunSummary& s) {
                  sensor.name, c.bytes, c.messages, c.parse_errors, reasons,
                  c.dropped_late + c.dropped_overflow, c.reconnects);
   }
-  for (const auto& f : s.filters)
-    spdlog::info("  filter {}: {} states out, {} failures", f.name, f.states_out, f.failures);
+  for (const auto& f : s.filters) {
+    std::string gates;
+    for (const auto& a : f.health.aiding)
+      gates += fmt::format("{}{} {} accepted/{} rejected", gates.empty() ? " (" : "; ", a.type, a.accepted, a.rejected);
+    if (!gates.empty()) gates += ")";
+    spdlog::info("  filter {}: {} states out, {} failures{}", f.name, f.states_out, f.failures, gates);
+  }
   if (s.samples.placed > 0)
     spdlog::info("  survey: {} water-quality samples georeferenced ({} without a fix, {} extrapolated, "
                  "{} while dead reckoning)",

@@ -35,6 +35,7 @@ struct RunSummary {
     std::string name;
     std::uint64_t states_out = 0;
     std::uint64_t failures = 0;
+    FilterHealthReport health;  ///< gate statistics at the end of the run
   };
   std::vector<Filter> filters;
   struct Samples {

@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <limits>
+
 namespace sf {
 
 namespace {
@@ -30,13 +32,17 @@ std::string printable(std::string_view raw) {
 }  // namespace
 
 SensorChannel::SensorChannel(std::string name, std::shared_ptr<PluginLibrary> library,
-                             std::unique_ptr<SensorPlugin> plugin, MeasurementQueue& queue)
+                             std::unique_ptr<SensorPlugin> plugin, MeasurementQueue& queue,
+                             TimeNs max_time_ahead_ns)
     : name_(std::move(name)),
       library_(std::move(library)),
       plugin_(std::move(plugin)),
       queue_(queue),
       source_(0),
-      log_(name_) {}
+      log_(name_),
+      max_time_ahead_ns_(max_time_ahead_ns) {
+  last_valid_ns_.fill(std::numeric_limits<TimeNs>::min());
+}
 
 SensorChannel::~SensorChannel() {
   transport_.reset();
@@ -87,7 +93,39 @@ void SensorChannel::finish() {
   queue_.finish_source(source_);
 }
 
+bool SensorChannel::plausible_time(const Measurement& m) {
+  const TimeNs t = m.header.t_valid_ns;
+  // Live, the queue releases by the host clock: a fix dated an hour ahead would
+  // sit an hour in it, and every later one would look out of order to the
+  // filters. No sensor reports the future, so such a time is a glitch.
+  // (A raw-file replay is stamped on arrival with the host clock, after the
+  // recorded times: this only ever passes.)
+  if (m.header.t_receive_ns > 0 && t - m.header.t_receive_ns > max_time_ahead_ns_) {
+    parse_error("time of validity ahead of its receive time (a bad timestamp, or a host "
+                "clock not synchronised to UTC)",
+                fmt::format("{:.3f} s ahead", static_cast<double>(t - m.header.t_receive_ns) * 1e-9));
+    return false;
+  }
+  // A water-quality reading's lag groups go back in time on purpose; the queue
+  // takes them late.
+  if (m.kind() == MeasurementKind::water_quality) return true;
+  TimeNs& last = last_valid_ns_[static_cast<std::size_t>(m.kind())];
+  if (t <= last) {
+    // The same fix twice would be fused twice (its information counted double);
+    // one from the past would reach the filters out of order.
+    if (t == last)
+      parse_error("time of validity repeats the previous one", "");
+    else
+      parse_error("time of validity goes back",
+                  fmt::format("{:.3f} s before the previous one", static_cast<double>(last - t) * 1e-9));
+    return false;
+  }
+  last = t;
+  return true;
+}
+
 void SensorChannel::emit(Measurement measurement) {
+  if (!plausible_time(measurement)) return;
   measurement.header.sensor = name_;
   measurement.header.seq = next_seq_++;
   const auto result = queue_.push(source_, std::move(measurement));

@@ -2,6 +2,7 @@
 // One sensor instance at run time: its transport, its plugin, and the counters
 // the runtime reports. It is the plugin's SensorContext.
 
+#include <array>
 #include <atomic>
 #include <map>
 #include <memory>
@@ -31,8 +32,11 @@ struct SensorCounters {
 
 class SensorChannel : public SensorContext {
  public:
+  /// `max_time_ahead_ns`: how far after its receive time a measurement may be
+  /// dated (see QueueConfig::max_time_ahead_s).
   SensorChannel(std::string name, std::shared_ptr<PluginLibrary> library,
-                std::unique_ptr<SensorPlugin> plugin, MeasurementQueue& queue);
+                std::unique_ptr<SensorPlugin> plugin, MeasurementQueue& queue,
+                TimeNs max_time_ahead_ns = kNsPerSecond);
   ~SensorChannel() override;
 
   /// Takes the transport and registers the sensor as a queue source. Every
@@ -60,6 +64,8 @@ class SensorChannel : public SensorContext {
  private:
   void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns);
   void on_link(bool first);
+  /// Rejects (counting the reason) a time of validity that cannot be true.
+  bool plausible_time(const Measurement& m);
 
   std::string name_;
   std::shared_ptr<PluginLibrary> library_;  // declared before plugin_: outlives it
@@ -69,6 +75,9 @@ class SensorChannel : public SensorContext {
   std::unique_ptr<Transport> transport_;
   PluginLogSink log_;
   std::uint64_t next_seq_ = 0;
+  TimeNs max_time_ahead_ns_;
+  /// Per measurement kind, the last time of validity handed on (emit's thread only).
+  std::array<TimeNs, 8> last_valid_ns_;
   bool started_ = false;
   bool stopped_ = false;
   bool finished_ = false;
