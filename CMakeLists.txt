@@ -20,6 +20,14 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR
 set(SEAFUSE_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${SEAFUSE_PLUGIN_INSTALL_DIR}")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# scripts/test-sanitizers: the whole suite under AddressSanitizer and
+# UndefinedBehaviorSanitizer; any report fails the test that triggered it.
+option(SEAFUSE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(SEAFUSE_SANITIZE)
+  # -O1: the sanitizers' advice; stacks stay readable and the build is quicker.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # Installed binaries find the SDK library relative to themselves.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 

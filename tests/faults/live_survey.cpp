@@ -2,6 +2,7 @@
 
 #include <arpa/inet.h>
 #include <fcntl.h>
+#include <malloc.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <pty.h>
@@ -16,6 +17,10 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#if defined(__SANITIZE_ADDRESS__)
+// From AddressSanitizer's runtime (GCC's packages ship no header for it).
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
+#endif
 
 #include "sf/nmea.hpp"
 #include "transport/capture_file.hpp"
@@ -277,11 +282,13 @@ std::string retime_nmea(const std::string& line, TimeNs t_ns) {
   return nmea::with_checksum(out);  // ends in CR LF
 }
 
-std::uint64_t resident_bytes() {
-  std::ifstream in("/proc/self/statm");
-  std::uint64_t pages = 0, resident = 0;
-  in >> pages >> resident;
-  return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+std::uint64_t heap_in_use_bytes() {
+#if defined(__SANITIZE_ADDRESS__)
+  return __sanitizer_get_current_allocated_bytes();
+#else
+  const struct mallinfo2 m = mallinfo2();  // every arena, plus mmap'ed blocks
+  return m.uordblks + m.hblkhd;
+#endif
 }
 
 }  // namespace sf::test

@@ -132,7 +132,9 @@ void sleep_until_host(TimeNs t_ns);
 /// to `t_ns`, with a fresh checksum: a receiver reporting a wrong time.
 std::string retime_nmea(const std::string& line, TimeNs t_ns);
 
-/// The resident set of this process, bytes.
-std::uint64_t resident_bytes();
+/// Heap bytes this process has allocated and not freed: what a backlog or a
+/// leak grows. (Not the resident set, which allocator caches and
+/// AddressSanitizer's quarantine of freed blocks inflate.)
+std::uint64_t heap_in_use_bytes();
 
 }  // namespace sf::test

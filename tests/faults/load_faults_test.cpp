@@ -77,12 +77,12 @@ TEST(LoadFaults, AnImuAtTenTimesItsRateForAMinuteIsAbsorbedAndTheLatencyRecovers
   // when it sends 100 frames/s, then 1000 frames/s (ten times) from 15 s to 75 s,
   // then 100 again,
   std::uint64_t frame = 0, frames_sent = 0;
-  std::vector<std::pair<double, std::uint64_t>> rss;  // (s, bytes), once a second
+  std::vector<std::pair<double, std::uint64_t>> heap;  // (s, bytes in use), once a second
   double next_sample_s = 0;
   const RunSummary s = v.run([&](WireEvent& e) {
     const double t = v.since_start(e.t_ns);
     if (t >= next_sample_s) {
-      rss.emplace_back(t, resident_bytes());
+      heap.emplace_back(t, heap_in_use_bytes());
       next_sample_s += 1;
     }
     if (e.stream != "imu" || e.bytes.size() != 43) return true;  // 0xCB replies only
@@ -104,18 +104,19 @@ TEST(LoadFaults, AnImuAtTenTimesItsRateForAMinuteIsAbsorbedAndTheLatencyRecovers
                                                  v.sensor(s, "gps").counters.dropped_late +
                                                  v.sensor(s, "compass").counters.dropped_late);
   // memory stops growing once the overload is established (no backlog, no leak),
-  auto rss_at = [&](double t) {
-    for (const auto& [when, bytes] : rss)
+  auto heap_at = [&](double t) {
+    for (const auto& [when, bytes] : heap)
       if (when >= t) return static_cast<double>(bytes);
-    return static_cast<double>(rss.back().second);
+    return static_cast<double>(heap.back().second);
   };
-  const double growth_first_half_mb = (rss_at(45) - rss_at(15)) / 1e6;
-  const double growth_second_half_mb = (rss_at(74) - rss_at(45)) / 1e6;
-  RecordProperty("rss_growth_first_half_mb", std::to_string(growth_first_half_mb));
-  RecordProperty("rss_growth_second_half_mb", std::to_string(growth_second_half_mb));
+  const double growth_first_half_mb = (heap_at(45) - heap_at(15)) / 1e6;
+  const double growth_second_half_mb = (heap_at(74) - heap_at(45)) / 1e6;
+  RecordProperty("heap_before_mb", std::to_string(heap_at(14) / 1e6));
+  RecordProperty("heap_growth_first_half_mb", std::to_string(growth_first_half_mb));
+  RecordProperty("heap_growth_second_half_mb", std::to_string(growth_second_half_mb));
   // A backlog or a leak of even 100 bytes per measurement would add 3 MB over
-  // these 30 s at 1 kHz; allocator noise is well under 1 MB.
-  EXPECT_LT(growth_second_half_mb, 2.0) << "first half grew " << growth_first_half_mb << " MB";
+  // these 30 s at 1 kHz (30 000 IMU frames and as many states).
+  EXPECT_LT(growth_second_half_mb, 1.0) << "first half grew " << growth_first_half_mb << " MB";
   EXPECT_LT(s.queue.max_size, 2000u) << "the queue never held a backlog";
   // and the latency from time of validity to a subscriber is back to what it
   // was before, within the reorder window's scale.

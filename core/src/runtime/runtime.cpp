@@ -192,6 +192,14 @@ RunSummary Runtime::run(bool handle_signals) {
   Impl& impl = *impl_;
   const auto wall_start = std::chrono::steady_clock::now();
   asio::io_context io;
+  // Live transports hold sockets and timers of `io`: they must be destroyed
+  // before it, however run() ends (AddressSanitizer caught them outliving it).
+  struct TransportsBeforeIo {
+    Impl& impl;
+    ~TransportsBeforeIo() {
+      for (auto& c : impl.sensors) c->release_transport();
+    }
+  } transports_before_io{impl};
   auto work = asio::make_work_guard(io);
 
   // Replaying only: outputs make fusion wait rather than drop (nothing is live).

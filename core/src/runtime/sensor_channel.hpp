@@ -49,6 +49,9 @@ class SensorChannel : public SensorContext {
   void stop();
   /// The source is finished: no more measurements will come.
   void finish();
+  /// Destroys the transport (after stop()): its Asio objects must not outlive
+  /// the io_context they were made with.
+  void release_transport() { transport_.reset(); }
 
   const std::string& name() const { return name_; }
   SourceId source() const { return source_; }

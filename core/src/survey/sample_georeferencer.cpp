@@ -97,7 +97,7 @@ void SampleGeoreferencer::release_ready() {
         }
       }
       place(m, before, after, false);
-    } else if (latest_ns_ - t > max_wait_ns_) {
+    } else if (latest_ns_ > t && latest_ns_ - t > max_wait_ns_) {  // (no time seen yet: min())
       place(m, states_.empty() ? nullptr : &states_.back(), nullptr, true);
     } else {
       return;  // still waiting for a state after it
