@@ -31,7 +31,7 @@ add_executable(dds_latency dds_latency.cpp)
 target_link_libraries(dds_latency PRIVATE seafuse_runtime fmt::fmt)
 # A sensor's bytes (UDP) to the fused state on a DDS subscriber, through `seafuse run`.
 add_executable(e2e_latency e2e_latency.cpp)
-target_link_libraries(e2e_latency PRIVATE seafuse_runtime fmt::fmt)
+target_link_libraries(e2e_latency PRIVATE seafuse_runtime fmt::fmt util)
 
 find_package(CycloneDDS QUIET)
 if(CycloneDDS_FOUND)

@@ -1,17 +1,19 @@
 // Latency from a sensor's bytes arriving to the fused state reaching a DDS
-// subscriber, through a real `seafuse run`: a GPS (topcon_gps) on a UDP port
-// (loopback), the linear KF, and the fused-state topic at its default QoS (best
-// effort, depth 1) on a loopback DDS link. `scripts/bench` runs it.
+// subscriber, through a real `seafuse run`: a GPS (topcon_gps) on a serial port
+// (a pseudo-terminal; or a UDP port on loopback), the linear KF, and the
+// fused-state topic at its default QoS (best effort, depth 1) on a loopback DDS
+// link. `scripts/bench` runs it.
 //
-//   e2e_latency --seafuse PATH [--seconds S] [--domain D] [--port P] [--work DIR]
+//   e2e_latency --seafuse PATH [--transport pty|udp] [--seconds S] [--domain D]
+//               [--port P] [--work DIR]
 //
 // Method. This program is the GPS and the subscriber: every 200 ms, on the UTC
-// 200 ms boundary, it sends an RMC and then a GGA datagram for that epoch, stamping
-// CLOCK_MONOTONIC just before the GGA's sendto() (the GGA completes the fix:
+// 200 ms boundary, it writes an RMC and then a GGA for that epoch, stamping
+// CLOCK_MONOTONIC just before the GGA's write (the GGA completes the fix:
 // without GST in the stream the parser emits it at once). Its reader stamps each
 // state on arrival; the state's time of validity is the fix's, which names the
 // epoch. Both stamps are on one clock in one process, so arrival − send is the
-// one-way latency through the runtime's UDP transport, parser, queue, filter,
+// one-way latency through the runtime's transport, parser, queue, filter,
 // output thread and DDS. The linear KF publishes one state per fix; the GPS/INS
 // EKF would add the queue's wait for its slowest live source (up to the reorder
 // window) and is not measured here.
@@ -22,10 +24,12 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <netinet/in.h>
+#include <pty.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
+#include <termios.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -99,6 +103,7 @@ int run(int argc, char** argv) {
   std::string seafuse;
   double seconds = 20;
   int domain = 198, port = 39517;
+  std::string transport = "pty";
   std::filesystem::path work = std::filesystem::temp_directory_path() / "seafuse-e2e-latency";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
@@ -112,6 +117,27 @@ int run(int argc, char** argv) {
       port = std::stoi(value);
     else if (flag == "--work")
       work = value;
+    else if (flag == "--transport")
+      transport = value;
+  }
+  if (transport != "pty" && transport != "udp") {
+    std::fprintf(stderr, "e2e_latency: --transport is pty or udp\n");
+    return 2;
+  }
+  // The GPS's end of its serial line: a pseudo-terminal in raw mode, as a
+  // USB-serial adapter would be.
+  int master = -1;
+  std::string device;
+  if (transport == "pty") {
+    termios raw{};
+    cfmakeraw(&raw);
+    int slave = -1;
+    char name[128];
+    if (openpty(&master, &slave, name, &raw, nullptr) != 0) {
+      std::fprintf(stderr, "e2e_latency: openpty failed\n");
+      return 1;
+    }
+    device = name;  // the slave stays open here, so bytes written early are kept
   }
   if (seafuse.empty()) {
     std::fprintf(stderr,
@@ -123,13 +149,13 @@ int run(int argc, char** argv) {
   const std::string topic = "seafuse/e2e_bench/state";
   const auto vessel = work / "e2e-latency.yaml";
   std::ofstream(vessel) << fmt::format(
-      "# Written by bench/e2e_latency: a GPS on UDP through the linear KF onto DDS.\n"
+      "# Written by bench/e2e_latency: a GPS through the linear KF onto DDS.\n"
       "vessel: e2e_bench\n"
       "log: {{level: info, stats_interval_s: 3600}}\n"
       "sensors:\n"
       "  - name: gps_main\n"
       "    plugin: topcon_gps\n"
-      "    transport: {{type: udp, bind: 127.0.0.1, port: {}}}\n"
+      "    transport: {}\n"
       "filters:\n"
       "  - {{name: kf, plugin: linear_kf, inputs: [gps_main]}}\n"
       "outputs:\n"
@@ -140,7 +166,9 @@ int run(int argc, char** argv) {
       "      peers: [127.0.0.1]\n"
       "      topics:\n"
       "        - {{type: state, name: {}}}   # best effort, keep last 1: the default\n",
-      port, domain, topic);
+      transport == "pty" ? fmt::format("{{type: serial, device: {}, baud: 115200}}", device)
+                         : fmt::format("{{type: udp, bind: 127.0.0.1, port: {}}}", port),
+      domain, topic);
 
   std::mutex mutex;
   std::vector<std::pair<long long, long long>> arrivals;  // state time of validity, arrival
@@ -174,7 +202,10 @@ int run(int argc, char** argv) {
   to.sin_port = htons(static_cast<std::uint16_t>(port));
   to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   auto send = [&](const std::string& s) {
-    ::sendto(sock, s.data(), s.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
+    if (master >= 0)
+      (void)!::write(master, s.data(), s.size());
+    else
+      ::sendto(sock, s.data(), s.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
   };
 
   // Epochs from now on: the first seconds (start-up, discovery, the filter's first
@@ -200,6 +231,7 @@ int run(int argc, char** argv) {
   std::this_thread::sleep_for(500ms);
   ::close(sock);
   ::kill(child, SIGINT);
+  if (master >= 0) ::close(master);
   ::waitpid(child, nullptr, 0);
 
   std::vector<double> latency_us;

@@ -150,8 +150,9 @@ void SurveyDatabase::commit() {
     f->SetField("time_start_utc", format_iso8601(segment_.front().t_ns).c_str());
     f->SetField("time_end_utc", format_iso8601(segment_.back().t_ns).c_str());
     f->SetGeometry(&line);
-    track_layer_->CreateFeature(f);
+    const OGRErr err = track_layer_->CreateFeature(f);
     OGRFeature::DestroyFeature(f);
+    if (err != OGRERR_NONE) fail(file_, "cannot write the track");
     // The next segment starts where this one ended, so the track is continuous.
     segment_.erase(segment_.begin(), segment_.end() - 1);
   }

@@ -28,10 +28,16 @@ void ErrorStateKf::propagate(const ImuInput& u, double dt, const ImuNoise& noise
   // Φ − I = F dt + ½ (F dt)²: only the attitude, position and velocity rows are
   // non-zero (bias and scale rows of F are zero), so Φ P Φᵀ = P + E P + (E P)ᵀ + E P Eᵀ
   // with E the top 9 rows of Φ − I.
+  // Coefficient-based (lazy) products: at these fixed sizes a little quicker than
+  // Eigen's blocked GEMM and its packing (bench/ekf_bench: 2.09 vs 2.17 µs per
+  // step). These three products are ~70 % of a step.
   const Eigen::Matrix<double, 9, kErrorStates> Fdt = F.topRows<9>() * dt;
-  const Eigen::Matrix<double, 9, kErrorStates> E = Fdt + 0.5 * Fdt.leftCols<9>() * Fdt;
-  const Eigen::Matrix<double, 9, kErrorStates> EP = E * P_;
-  const Eigen::Matrix<double, 9, 9> EPEt = EP * E.transpose();
+  Eigen::Matrix<double, 9, kErrorStates> E = Fdt;
+  E.noalias() += (0.5 * Fdt.leftCols<9>()).lazyProduct(Fdt);
+  Eigen::Matrix<double, 9, kErrorStates> EP;
+  EP.noalias() = E.lazyProduct(P_);
+  Eigen::Matrix<double, 9, 9> EPEt;
+  EPEt.noalias() = EP.lazyProduct(E.transpose());
   P_.topRows<9>() += EP;
   P_.leftCols<9>() += EP.transpose();
   P_.topLeftCorner<9, 9>() += EPEt;
