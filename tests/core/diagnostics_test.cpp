@@ -39,6 +39,11 @@ TEST(SensorHealth, IsJudgedFromItsCountersAndTheFilters) {
   EXPECT_EQ(assess_sensor("gps", counters(30, -1), counters(0, -1), 1.0, kNow, 2.0, false).age_s, -1);
   EXPECT_EQ(assess_sensor("gps", counters(30, 2.5), counters(30, 1.5), 1.0, kNow, 2.0, false).state, "stale");
   EXPECT_EQ(assess_sensor("gps", counters(30, 0.1), counters(20, 0.2), 1.0, kNow, 2.0, true).state, "faulty");
+  // A device being reopened says so, before it turns stale.
+  EXPECT_EQ(assess_sensor("gps", counters(30, 0.1), counters(20, 0.2), 1.0, kNow, 2.0, false, true).state,
+            "disconnected");
+  EXPECT_EQ(assess_sensor("gps", counters(30, 0.1), counters(20, 0.2), 1.0, kNow, 2.0, true, true).state,
+            "faulty");
 }
 
 TEST(DiagnosticsTopic, ARunningVesselPublishesItsSensorsAndFiltersHealth) {

@@ -3,7 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <mutex>
 #include <random>
+
+#include "Diagnostics.h"
+#include "DiagnosticsPubSubTypes.h"
+#include "dds/participant.hpp"
+#include "dds/topic.hpp"
 
 #include "live_vessel.hpp"
 
@@ -22,8 +28,23 @@ constexpr double kLongestPauseOfTheOthersS = 0.3;
 constexpr double kReconnectLimitS = 2.0;
 
 TEST(DeviceFaults, ASerialDeviceThatVanishesAndComesBackIsReconnectedAndNothingElsePauses) {
-  // Given a live vessel with GPS, IMU and compass on serial ports,
-  LiveVessel v(live_options(14));
+  // Given a live vessel with GPS, IMU and compass on serial ports, publishing
+  // its diagnostics every 0.5 s,
+  const int domain = test_domain(5);
+  auto options = live_options(14);
+  options.outputs = "  dds:\n    - {domain: " + std::to_string(domain) +
+                    ", interfaces: [127.0.0.1], peers: [127.0.0.1], topics: [{type: diagnostics, period_s: 0.5}]}\n";
+  LiveVessel v(options);
+  auto participant = make_participant(DdsParticipantOptions::loopback(domain));
+  std::mutex mutex;
+  std::vector<std::pair<TimeNs, std::string>> gps_states;  // (host time, state)
+  TopicReader<msg::SensorDiagnostics, msg::SensorDiagnosticsPubSubType> diagnostics(
+      *participant, "seafuse/fault_boat/diagnostics/sensors",
+      TopicQos{.reliable = true, .history_depth = 1, .transient_local = true}, [&](const msg::SensorDiagnostics& m) {
+        if (m.sensor() != "gps") return;
+        std::lock_guard lock(mutex);
+        gps_states.emplace_back(host_now_ns(), m.state());
+      });
   const TimeNs unplug = v.at(5), plug = v.at(8);
   bool unplugged = false, plugged = false;
   // when the GPS's adapter is pulled out for 3 s and plugged back in,
@@ -58,6 +79,20 @@ TEST(DeviceFaults, ASerialDeviceThatVanishesAndComesBackIsReconnectedAndNothingE
   EXPECT_LT(largest_receive_gap_s(v.measurements("imu"), v.at(2), v.at(13)), kLongestPauseOfTheOthersS);
   EXPECT_LT(largest_receive_gap_s(v.measurements("compass"), v.at(2), v.at(13)), kLongestPauseOfTheOthersS);
   EXPECT_EQ(v.sensor(s, "imu").counters.reconnects, 0u);
+  // the diagnostics said "disconnected" while it was away, and "ok" once back,
+  {
+    std::lock_guard lock(mutex);
+    int disconnected = 0;
+    for (const auto& [t, state] : gps_states) {
+      if (t > unplug + 600'000'000 && t < plug) {
+        EXPECT_EQ(state, "disconnected") << v.since_start(t) << " s";
+      }
+      disconnected += state == "disconnected";
+    }
+    EXPECT_GE(disconnected, 4) << "3 s away, reported every 0.5 s";
+    ASSERT_FALSE(gps_states.empty());
+    EXPECT_EQ(gps_states.back().second, "ok");
+  }
   // and the fused states kept coming at the IMU's rate through the gap.
   int states_in_gap = 0;
   for (const auto& st : v.states()) {

@@ -107,9 +107,13 @@ std::optional<MeasurementQueue::Released> MeasurementQueue::pop() {
 
 bool MeasurementQueue::wait_for_space() {
   std::unique_lock lock(mutex_);
-  // Leave headroom for the measurements that one chunk of bytes may hold.
-  const std::size_t headroom = std::max<std::size_t>(1, options_.capacity / 8);
-  space_.wait(lock, [&] { return closed_ || heap_.size() + headroom <= options_.capacity; });
+  // A replay needs to run only a little ahead of fusion: the driver interleaves
+  // the files by time, so what it holds back is about a chunk's worth per source.
+  // Filling a 65536-item queue instead cost ~14 MB of RSS for nothing
+  // (scripts/bench-replay). Leave headroom for what one chunk may hold.
+  const std::size_t limit = std::min(options_.capacity, kReplayAhead);
+  const std::size_t headroom = std::max<std::size_t>(1, limit / 8);
+  space_.wait(lock, [&] { return closed_ || heap_.size() + headroom <= limit; });
   return !closed_;
 }
 

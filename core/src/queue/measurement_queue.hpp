@@ -40,6 +40,9 @@ class MeasurementQueue {
 
   enum class PushResult { accepted, late, overflow };
 
+  /// Most items a replay keeps queued ahead of fusion.
+  static constexpr std::size_t kReplayAhead = 8192;
+
   struct Released {
     SourceId source;
     Measurement measurement;
@@ -70,7 +73,9 @@ class MeasurementQueue {
   /// returns nullopt.
   void close();
 
-  /// Blocks while the queue is full (replay back-pressure); false after close().
+  /// Blocks while the queue holds more than a replay needs ahead of fusion
+  /// (kReplayAhead, or the capacity if smaller, less headroom for one chunk's
+  /// measurements): replay back-pressure. False after close().
   bool wait_for_space();
 
   TimeNs watermark(SourceId source) const;

@@ -7,7 +7,8 @@
 namespace sf {
 
 SensorHealth assess_sensor(const std::string& sensor, const SensorCounters& now, const SensorCounters& before,
-                           double interval_s, TimeNs now_ns, double stale_after_s, bool isolated) {
+                           double interval_s, TimeNs now_ns, double stale_after_s, bool isolated,
+                           bool disconnected) {
   SensorHealth h;
   h.sensor = sensor;
   h.counters = now;
@@ -15,6 +16,8 @@ SensorHealth assess_sensor(const std::string& sensor, const SensorCounters& now,
   if (now.last_message_host_ns != 0) h.age_s = ns_to_seconds(now_ns - now.last_message_host_ns);
   if (isolated) {
     h.state = "faulty";
+  } else if (disconnected) {
+    h.state = "disconnected";
   } else if (now.last_message_host_ns == 0) {
     h.state = "waiting";
   } else if (h.age_s > stale_after_s) {

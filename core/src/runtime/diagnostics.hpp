@@ -17,16 +17,18 @@ namespace sf {
 
 struct SensorHealth {
   std::string sensor;
-  std::string state;  ///< ok | waiting | stale | faulty
+  std::string state;  ///< ok | waiting | stale | disconnected | faulty
   double rate_hz = 0;
   double age_s = -1;  ///< -1: no message yet
   SensorCounters counters;
 };
 
 /// `before` is the snapshot one `interval_s` earlier; `isolated`: a filter
-/// reports this sensor as faulty.
+/// reports this sensor as faulty; `disconnected`: its device or connection is
+/// down (being reopened).
 SensorHealth assess_sensor(const std::string& sensor, const SensorCounters& now, const SensorCounters& before,
-                           double interval_s, TimeNs now_ns, double stale_after_s, bool isolated);
+                           double interval_s, TimeNs now_ns, double stale_after_s, bool isolated,
+                           bool disconnected = false);
 
 struct FilterStatus {
   std::string filter;

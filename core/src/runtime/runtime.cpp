@@ -310,9 +310,10 @@ RunSummary Runtime::run(bool handle_signals) {
         const std::string age = c.last_message_host_ns == 0
                                     ? std::string("no message yet")
                                     : fmt::format("last {:.1f} s ago", ns_to_seconds(now - c.last_message_host_ns));
-        spdlog::info("{}: {:.1f} msg/s, {} bytes, {} parse errors, {} dropped, {}",
+        spdlog::info("{}: {:.1f} msg/s, {} bytes, {} parse errors, {} dropped, {}{}",
                      impl.sensors[i]->name(), rate, c.bytes, c.parse_errors,
-                     c.dropped_late + c.dropped_overflow, age);
+                     c.dropped_late + c.dropped_overflow, age,
+                     impl.sensors[i]->transport().connected() ? "" : "; disconnected, reopening");
         previous[i] = c;
       }
       report();
@@ -355,7 +356,8 @@ RunSummary Runtime::run(bool handle_signals) {
         const SensorCounters c = impl.sensors[s]->counters();
         sensors.push_back(assess_sensor(impl.sensors[s]->name(), c, diagnostics_before[d][s], writer.topic().period_s,
                                         now, writer.topic().stale_after_s,
-                                        s < 64 && (isolated_mask_by_sensor >> s) & 1u));
+                                        s < 64 && (isolated_mask_by_sensor >> s) & 1u,
+                                        !impl.sensors[s]->transport().connected()));
         diagnostics_before[d][s] = c;
       }
       writer.write(sensors, filters, now);

@@ -18,6 +18,7 @@ class SerialTransport : public Transport {
   void write(std::span<const std::uint8_t> bytes) override;
   void stop() override;
   std::string describe() const override { return "serial " + device_; }
+  bool connected() const override { return port_.is_open(); }
 
  private:
   void try_open();

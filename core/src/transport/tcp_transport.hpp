@@ -23,6 +23,7 @@ class TcpTransport : public Transport {
   void write(std::span<const std::uint8_t> bytes) override;
   void stop() override;
   std::string describe() const override;
+  bool connected() const override { return connected_; }
 
  private:
   void connect();

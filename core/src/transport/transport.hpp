@@ -27,6 +27,9 @@ class Transport {
   virtual std::string describe() const = 0;
   /// A live transport's data keeps coming in real time; a replay's does not.
   virtual bool live() const { return true; }
+  /// The device or connection is open now (false while it is being reopened).
+  /// Call it on the transport's thread.
+  virtual bool connected() const { return true; }
 };
 
 /// Host clock, UTC nanoseconds.
