@@ -100,7 +100,8 @@ bool SensorChannel::plausible_time(const Measurement& m) {
   // filters. No sensor reports the future, so such a time is a glitch.
   // (A raw-file replay is stamped on arrival with the host clock, after the
   // recorded times: this only ever passes.)
-  if (m.header.t_receive_ns > 0 && t - m.header.t_receive_ns > max_time_ahead_ns_) {
+  // (Compared without subtracting t: an out-of-tree plugin may send any value.)
+  if (m.header.t_receive_ns > 0 && t > m.header.t_receive_ns + max_time_ahead_ns_) {
     parse_error("time of validity ahead of its receive time (a bad timestamp, or a host "
                 "clock not synchronised to UTC)",
                 fmt::format("{:.3f} s ahead", static_cast<double>(t - m.header.t_receive_ns) * 1e-9));
@@ -117,7 +118,8 @@ bool SensorChannel::plausible_time(const Measurement& m) {
       parse_error("time of validity repeats the previous one", "");
     else
       parse_error("time of validity goes back",
-                  fmt::format("{:.3f} s before the previous one", static_cast<double>(last - t) * 1e-9));
+                  fmt::format("{:.3f} s before the previous one",
+                              (static_cast<double>(last) - static_cast<double>(t)) * 1e-9));
     return false;
   }
   last = t;
