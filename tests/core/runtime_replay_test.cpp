@@ -169,3 +169,34 @@ outputs:
 
 }  // namespace
 }  // namespace sf
+
+namespace sf {
+namespace {
+
+TEST(FilterParameters, ATimeParameterOutOfRangeStopsStartUpAtItsLine) {
+  // Given a GPS/INS EKF whose alignment window would overflow a nanosecond count,
+  test::TempDir dir;
+  dir.write("gps.nmea", "");
+  const auto file = dir.write("boat.yaml", R"(vessel: x
+sensors:
+  - {name: gps, plugin: topcon_gps, transport: {type: replay, file: gps.nmea}}
+  - {name: imu, plugin: microstrain_gx2, transport: {type: replay, file: gps.nmea}}
+filters:
+  - name: ekf
+    plugin: gps_ins_ekf
+    inputs: [imu, gps]
+    params:
+      alignment_s: 1e300
+)");
+  // when the runtime is built, then start-up stops with the file, line and column.
+  try {
+    Runtime runtime(load_vessel_config(file));
+    FAIL() << "accepted alignment_s: 1e300";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("boat.yaml:10:20:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("must be in (0, 3600] s"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sf

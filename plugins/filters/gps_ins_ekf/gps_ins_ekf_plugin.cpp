@@ -24,7 +24,11 @@ ins::GpsInsConfig config_from_yaml(const YamlNode& node) {
     c.noise.accel_bias_walk_mps3_rthz = n.get("accel_bias_walk_mps3_rthz", c.noise.accel_bias_walk_mps3_rthz, positive);
     n.finish();
   }
-  c.alignment_s = p.get("alignment_s", c.alignment_s, positive);
+  // Both become nanosecond counts: bounded so the conversion stays defined
+  // (1e300 was undefined behaviour, as the sensors' latency_ms was before).
+  c.alignment_s = p.get("alignment_s", c.alignment_s, [](const double& v) {
+    return v > 0 && v <= 3600 ? std::string() : "must be in (0, 3600] s";
+  });
   {
     Params i(p.at("initial"));
     c.init_sigma_roll_pitch_deg = i.get("sigma_roll_pitch_deg", c.init_sigma_roll_pitch_deg, positive);
@@ -61,7 +65,9 @@ ins::GpsInsConfig config_from_yaml(const YamlNode& node) {
     c.declination_rad = deg_to_rad(declination);
     c.earth_field_ned_gauss = ins::earth_field_ned(c.declination_rad, deg_to_rad(inclination), strength);
     c.sigma_magnetometer_gauss = m.get("sigma_gauss", c.sigma_magnetometer_gauss, positive);
-    c.magnetometer_rate_hz = m.get("rate_hz", c.magnetometer_rate_hz, positive);
+    c.magnetometer_rate_hz = m.get("rate_hz", c.magnetometer_rate_hz, [](const double& v) {
+      return v >= 0.001 && v <= 1000 ? std::string() : "must be in [0.001, 1000] Hz";
+    });
     m.finish();
   }
   c.innovation_window = p.get<int>("innovation_window", c.innovation_window,
