@@ -1,7 +1,5 @@
 #include "live_vessel.hpp"
 
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <fstream>
 #include <thread>

@@ -180,13 +180,11 @@ TEST(NavigationFaults, GpsTimestampsThatRepeatGoBackOrJumpAnHourAreRejectedAndCo
   // Given a live vessel,
   LiveVessel v(live_options(30));
   const TimeNs kHour = 3600 * kNsPerSecond;
-  int epoch = 0;
   int repeated = 0, backwards = 0, ahead = 0;
   // when the GPS sends one epoch twice (at 10 s), one dated 30 s in the past
   // (at 14 s) and one an hour ahead (at 18 s), each once, as a glitching receiver does,
   const RunSummary s = v.run([&](WireEvent& e) {
     if (e.stream != "gps") return true;
-    ++epoch;
     const double t = v.since_start(e.t_ns);
     const TimeNs t_epoch = e.t_ns - 50'000'000;  // the player sends 50 ms after the epoch
     if (t > 10 && repeated == 0) {
