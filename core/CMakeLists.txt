@@ -45,6 +45,7 @@ add_library(seafuse_runtime STATIC
   src/dds/topic.cpp
   src/dds/water_quality_topic.cpp
   src/evaluation/accuracy_table.cpp
+  src/evaluation/scoring_windows.cpp
   src/evaluation/truth_evaluator.cpp
   src/evaluation/truth_trajectory.cpp
   src/json/json_conversion.cpp

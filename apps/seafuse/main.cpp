@@ -163,6 +163,14 @@ int main(int argc, char** argv) {
   evaluate->add_option("--filter", evaluate_options.filter, "Only this filter");
   evaluate->add_flag("--json", evaluate_options.json, "One JSON object per filter");
   evaluate->add_option("--map", evaluate_options.maps, "Attribute a stream to a sensor: imu|gps|mag|heading=<sensor>");
+  evaluate->add_option("--gps-velocity-sigma", evaluate_options.gps_velocity_sigma_mps,
+                       "1σ per axis (m/s) of gps.csv velocities where it has no sigma_vel_mps column")
+      ->default_val(0.1)->check(CLI::PositiveNumber);
+  evaluate->add_option("--trajectory", evaluate_options.trajectory_dir,
+                       "Write each filter's scored states to DIR/<filter>.csv");
+  evaluate->add_option("--window", evaluate_options.window, "Score only t0:t1, seconds from the dataset's start");
+  evaluate->add_option("--outages", evaluate_options.outages,
+                       "N:S — remove the GPS in N windows of S seconds spread over the scored span, score inside them");
 
   auto* report = app.add_subcommand("report", "Draw a survey: track coloured by a parameter, time series, summary");
   sf::ReportOptions report_options;

@@ -24,19 +24,35 @@ struct AidingHealth {
   double last_test_ratio = 0;
   /// Time of validity of the last accepted one; 0: none yet.
   TimeNs last_accepted_ns = 0;
+  /// Recent NIS per degree of freedom, accepted or not: an average over about
+  /// the last 20 tests. About 1 for a consistent filter; well above 1, the
+  /// filter or the sensor is wrong. 0 until a test with known dof.
+  double mean_nis_per_dof = 0;
 };
 
 struct FilterHealthReport {
   std::vector<AidingHealth> aiding;
+  /// How often the filter restarted part of its state from a measurement because
+  /// its gates or its innovations said it had lost track.
+  std::uint32_t resets = 0;
+  TimeNs last_reset_ns = 0;  ///< time of validity of the last reset; 0: none
+  /// Why the last reset happened, with the innovation statistics that said so.
+  std::string last_reset_reason;
 };
 
 /// Keeps a FilterHealthReport as a filter tests its measurements.
 class AidingHealthTracker {
  public:
-  /// `gate` ≤ 0: no gate (the ratio is then 0).
-  void record(std::string_view type, double nis, double gate, bool accepted, TimeNs t_ns) {
+  /// `gate` ≤ 0: no gate (the ratio is then 0). `dof`: the measurement's
+  /// dimension (0: unknown, the NIS average is not kept).
+  void record(std::string_view type, double nis, double gate, bool accepted, TimeNs t_ns, int dof = 0) {
     AidingHealth& h = entry(type);
     h.last_test_ratio = gate > 0 ? nis / gate : 0;
+    if (dof > 0) {
+      const double per_dof = nis / dof;
+      const bool first = h.accepted + h.rejected == 0;
+      h.mean_nis_per_dof = first ? per_dof : h.mean_nis_per_dof + (per_dof - h.mean_nis_per_dof) / 20.0;
+    }
     if (accepted) {
       ++h.accepted;
       h.rejection_streak = 0;
@@ -45,6 +61,12 @@ class AidingHealthTracker {
       ++h.rejected;
       ++h.rejection_streak;
     }
+  }
+  /// A reset of the filter's state, with the reason the filter gives.
+  void record_reset(TimeNs t_ns, std::string reason) {
+    ++report_.resets;
+    report_.last_reset_ns = t_ns;
+    report_.last_reset_reason = std::move(reason);
   }
   const FilterHealthReport& report() const { return report_; }
 

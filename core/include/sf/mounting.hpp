@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>
 
+#include "sf/measurement.hpp"
+
 namespace sf {
 
 struct Mounting {
@@ -26,5 +28,13 @@ Eigen::Matrix3d dcm_from_rpy(double roll_rad, double pitch_rad, double yaw_rad);
 
 /// Inverse of dcm_from_rpy: roll, pitch, yaw in radians, yaw in (−π, π].
 Eigen::Vector3d rpy_from_dcm(const Eigen::Matrix3d& C);
+
+/// Takes an IMU sample's vectors (specific force, angular rate, magnetic field)
+/// from the sensor frame into the body frame, v_b = C_bs v_s. An IMU plugin
+/// applies its sensor's mounting this way before it emits a sample, and
+/// `seafuse evaluate` applies it to a dataset's imu.csv and mag.csv, so that a
+/// vessel file means the same in both. The device's own orientation (q_nb) is
+/// left alone: it needs the device's reference frame too.
+void rotate_into_body(ImuSample& sample, const Eigen::Matrix3d& C_bs);
 
 }  // namespace sf

@@ -5,6 +5,8 @@
 
 #include "dataset/dataset_reader.hpp"
 #include "evaluation/accuracy_table.hpp"
+#include "evaluation/scoring_windows.hpp"
+#include "output/csv_state_output.hpp"
 #include "runtime/filter_factory.hpp"
 
 namespace sf {
@@ -37,46 +39,138 @@ DatasetMapping mapping_for(const VesselConfig& v, const std::vector<std::string>
   return m;
 }
 
+// The GPS stream's measurements inside the outages are taken out.
+std::size_t remove_gps(std::vector<Measurement>& data, const std::string& gps, const std::vector<TimeSpan>& outages) {
+  const auto before = data.size();
+  std::erase_if(data, [&](const Measurement& m) {
+    if (m.header.sensor != gps) return false;
+    return std::any_of(outages.begin(), outages.end(), [&](const TimeSpan& o) { return o.contains(m.header.t_valid_ns); });
+  });
+  return before - data.size();
+}
+
+// One filter under evaluation: its channel, the sensors it reads, and what it scored.
+struct Candidate {
+  std::unique_ptr<FilterChannel> channel;
+  std::vector<std::string> inputs;
+  std::unique_ptr<CsvStateOutput> trajectory;
+  bool scored = false;
+
+  bool reads(std::string_view sensor) const {
+    return std::find(inputs.begin(), inputs.end(), sensor) != inputs.end();
+  }
+};
+
+std::string health_line(const std::string& name, const FilterHealthReport& h) {
+  std::string text = name + ":";
+  for (const auto& a : h.aiding)
+    text += fmt::format(" {} {} accepted/{} rejected (NIS/dof {:.2f});", a.type, a.accepted, a.rejected,
+                        a.mean_nis_per_dof);
+  text += fmt::format(" {} resets", h.resets);
+  if (h.resets > 0) text += " (last: " + h.last_reset_reason + ")";
+  return text;
+}
+
+nlohmann::json health_json(const FilterHealthReport& h) {
+  nlohmann::json aiding = nlohmann::json::array();
+  for (const auto& a : h.aiding)
+    aiding.push_back({{"type", a.type}, {"accepted", a.accepted}, {"rejected", a.rejected},
+                      {"mean_nis_per_dof", a.mean_nis_per_dof}});
+  return {{"aiding", aiding}, {"resets", h.resets}, {"last_reset_reason", h.last_reset_reason}};
+}
+
 }  // namespace
 
 int evaluate_dataset(const EvaluateOptions& options, std::FILE* out) {
-  const VesselConfig vessel = load_vessel_config(options.vessel);
+  const VesselConfig vessel = load_vessel_config(options.vessel, VesselUse::evaluate);
   const DatasetMapping mapping = mapping_for(vessel, options.maps);
-  const Dataset data = load_dataset(options.dataset, mapping);
+  DatasetOptions reading;
+  for (const auto& s : vessel.sensors) reading.mountings.emplace(s.name, s.mounting);
+  reading.gps_velocity_sigma_mps = options.gps_velocity_sigma_mps;
+  Dataset data = load_dataset(options.dataset, mapping, reading);
   if (!data.truth) throw std::runtime_error(options.dataset.string() + ": no truth.csv to evaluate against");
+  if (data.measurements.empty()) throw std::runtime_error(options.dataset.string() + ": no measurements");
   spdlog::info("{}: {} IMU, {} GPS, {} magnetometer, {} heading rows (as sensors '{}', '{}', '{}', '{}')",
                options.dataset.string(), data.imu_rows, data.gps_rows, data.mag_rows, data.heading_rows,
                mapping.imu, mapping.gps, mapping.mag, mapping.heading);
 
-  std::map<std::string, Mounting, std::less<>> mountings;
-  for (const auto& s : vessel.sensors) mountings.emplace(s.name, s.mounting);
-  TruthEvaluator evaluator(TruthTrajectory::load(*data.truth), mountings);
+  // Every state handed in is scored: evaluate hands in one per truth row.
+  TruthEvaluator evaluator(TruthTrajectory::load(*data.truth), reading.mountings, /*max_rate_hz=*/0);
+  const std::vector<TruthSample>& truth = evaluator.truth().samples();
+  TimeSpan scored{truth.front().t_ns, truth.back().t_ns + 1};
+  if (!options.window.empty()) {
+    const TimeSpan w = parse_window(options.window, data.measurements.front().header.t_valid_ns);
+    scored = {std::max(scored.begin_ns, w.begin_ns), std::min(scored.end_ns, w.end_ns)};
+    if (scored.end_ns <= scored.begin_ns) throw std::invalid_argument("--window: no truth inside it");
+    evaluator.set_window(scored);
+  }
+  if (!options.outages.empty()) {
+    const auto outages = spread_outages(parse_outages(options.outages), scored);
+    const std::size_t removed = remove_gps(data.measurements, mapping.gps, outages);
+    for (const auto& o : outages)
+      spdlog::info("GPS outage {:.1f}–{:.1f} s", ns_to_seconds(o.begin_ns - data.measurements.front().header.t_valid_ns),
+                   ns_to_seconds(o.end_ns - data.measurements.front().header.t_valid_ns));
+    spdlog::info("{} GPS measurements removed in {} outages", removed, outages.size());
+    evaluator.set_outages(outages);
+  }
 
   PluginLoader loader(plugin_search_path(vessel));
-  std::vector<std::unique_ptr<FilterChannel>> filters;
-  std::vector<std::vector<std::string>> inputs;
+  std::vector<Candidate> candidates;
   for (const auto& f : vessel.filters) {
     if (!options.filter.empty() && f.name != options.filter) continue;
-    filters.push_back(make_filter_channel(loader, f, vessel.sensors, [&](const FusedState& s) { evaluator.on_state(s); }));
-    inputs.push_back(f.inputs);
+    Candidate c;
+    // The states a filter publishes are not scored: its prediction at each
+    // truth time is, the same instants for every filter.
+    c.channel = make_filter_channel(loader, f, vessel.sensors, [](const FusedState&) {});
+    c.inputs = f.inputs;
+    if (!options.trajectory_dir.empty())
+      c.trajectory = std::make_unique<CsvStateOutput>(options.trajectory_dir / (f.name + ".csv"));
+    candidates.push_back(std::move(c));
   }
-  if (filters.empty())
+  if (candidates.empty())
     throw std::runtime_error(options.vessel.string() + ": no filter " +
                              (options.filter.empty() ? std::string("at all") : "named '" + options.filter + "'"));
 
+  const auto score_at = [&](TimeNs t) {
+    if (!scored.contains(t)) return;
+    for (Candidate& c : candidates) {
+      std::optional<FusedState> s = c.channel->predict(t);
+      if (!s) continue;
+      s->filter = c.channel->name();
+      c.scored = true;
+      evaluator.on_state(*s);
+      if (c.trajectory) c.trajectory->on_state(*s);
+    }
+  };
+  // Each truth time is scored once every measurement up to it has been fused.
+  std::size_t next_truth = 0;
   for (const Measurement& m : data.measurements) {
+    while (next_truth < truth.size() && truth[next_truth].t_ns < m.header.t_valid_ns) score_at(truth[next_truth++].t_ns);
     evaluator.on_measurement(m);
-    for (std::size_t i = 0; i < filters.size(); ++i)
-      if (std::find(inputs[i].begin(), inputs[i].end(), m.header.sensor) != inputs[i].end()) filters[i]->process(m);
+    for (Candidate& c : candidates)
+      if (c.reads(m.header.sensor)) c.channel->process(m);
   }
-  for (auto& f : filters) f->finish();
+  // Truth beyond the last measurement would score an extrapolation: stop there.
+  while (next_truth < truth.size() && truth[next_truth].t_ns <= data.measurements.back().header.t_valid_ns)
+    score_at(truth[next_truth++].t_ns);
+  for (Candidate& c : candidates) c.channel->finish();
 
+  std::vector<std::string> never_aligned;
+  for (const Candidate& c : candidates)
+    if (!c.scored) never_aligned.push_back(c.channel->name());
   if (options.json) {
-    fmt::print(out, "{}\n", accuracy_json(evaluator.filters(), evaluator.sensors()).dump(2));
+    nlohmann::json rows = accuracy_json(evaluator.filters(), evaluator.sensors(), never_aligned);
+    for (auto& row : rows)
+      for (const Candidate& c : candidates)
+        if (row["filter"] == c.channel->name()) row["health"] = health_json(c.channel->health());
+    fmt::print(out, "{}\n", rows.dump(2));
   } else {
-    for (const auto& line : accuracy_table(evaluator.filters(), evaluator.sensors())) fmt::print(out, "{}\n", line);
+    for (const auto& line : accuracy_table(evaluator.filters(), evaluator.sensors(), never_aligned))
+      fmt::print(out, "{}\n", line);
+    for (const Candidate& c : candidates) fmt::print(out, "{}\n", health_line(c.channel->name(), c.channel->health()));
   }
-  return 0;
+  for (const auto& name : never_aligned) spdlog::error("filter {} never aligned: nothing of it was scored", name);
+  return never_aligned.empty() ? 0 : kExitNeverAligned;
 }
 
 }  // namespace sf

@@ -16,10 +16,19 @@ struct EvaluateOptions {
   std::string filter;              ///< only this filter; empty: all
   bool json = false;
   std::vector<std::string> maps;   ///< "stream=sensor" overrides (imu, gps, mag, heading)
+  /// gps.csv velocities' 1σ per axis where it has no sigma_vel_mps column.
+  double gps_velocity_sigma_mps = 0.1;
+  std::filesystem::path trajectory_dir;  ///< empty: no trajectories written
+  std::string window;                    ///< "t0:t1" seconds from the start; empty: all
+  std::string outages;                   ///< "N:S"; empty: none
 };
 
-/// Returns the process exit status; throws ConfigError for a bad vessel file or
-/// mapping, std::runtime_error for a malformed dataset.
+/// Exit status when a filter never produced a state to score.
+inline constexpr int kExitNeverAligned = 3;
+
+/// Returns the process exit status (0, or kExitNeverAligned); throws ConfigError
+/// for a bad vessel file or mapping, std::runtime_error for a malformed dataset,
+/// std::invalid_argument for a bad option value.
 int evaluate_dataset(const EvaluateOptions& options, std::FILE* out);
 
 }  // namespace sf

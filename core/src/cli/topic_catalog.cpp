@@ -110,7 +110,8 @@ json to_json_message(const msg::FilterDiagnostics& m) {
                       {"rejected", a.rejected()},
                       {"rejection_streak", a.rejection_streak()},
                       {"last_test_ratio", a.last_test_ratio()},
-                      {"since_accepted_s", a.since_accepted_s()}});
+                      {"since_accepted_s", a.since_accepted_s()},
+                      {"mean_nis_per_dof", a.mean_nis_per_dof()}});
   return {{"aiding", aiding},
           {"vessel", m.vessel()},
           {"filter", m.filter()},
@@ -122,7 +123,10 @@ json to_json_message(const msg::FilterDiagnostics& m) {
           {"dead_reckoning", m.dead_reckoning()},
           {"faulty_inputs", m.faulty_inputs()},
           {"position_cov_trace_m2", m.position_cov_trace_m2()},
-          {"h95_m", m.h95_m()}};
+          {"h95_m", m.h95_m()},
+          {"resets", m.resets()},
+          {"since_reset_s", m.since_reset_s()},
+          {"last_reset_reason", m.last_reset_reason()}};
 }
 
 json to_json_message(const ros2::OdometryMsg& m) {

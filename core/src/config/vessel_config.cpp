@@ -19,7 +19,7 @@ using config::choose;
 using config::read_list;
 using config::resolve;
 
-TransportConfig read_transport(YamlNode node, const std::filesystem::path& base_dir) {
+TransportConfig read_transport(YamlNode node, const std::filesystem::path& base_dir, VesselUse use) {
   Params p(node);
   TransportConfig t;
   t.mark = node.mark();
@@ -58,11 +58,13 @@ TransportConfig read_transport(YamlNode node, const std::filesystem::path& base_
                                             {"attitude", MeasurementKind::attitude}});
       t.dds_sensor = p.get<std::string>("sensor", "");
       break;
+    case TransportConfig::Type::none:
+      break;  // not a value `type` takes
     case TransportConfig::Type::replay: {
       const YamlNode file_node = p.at("file");
       if (!file_node.defined()) p.missing("file");
       t.file = resolve(base_dir, Params::convert<std::string>(file_node));
-      if (!config::is_file(t.file))
+      if (use == VesselUse::run && !config::is_file(t.file))
         file_node.fail("replay file '" + t.file.string() + "' does not exist");
       t.speed = p.get("speed", 0.0, non_negative);
       t.chunk_bytes = static_cast<std::size_t>(p.get<int>("chunk_bytes", 4096, [](const int& n) {
@@ -84,13 +86,19 @@ Mounting read_mounting(YamlNode node) {
   return m;
 }
 
-SensorConfig read_sensor(YamlNode node, const std::filesystem::path& base_dir) {
+SensorConfig read_sensor(YamlNode node, const std::filesystem::path& base_dir, VesselUse use) {
   Params p(node);
   SensorConfig s;
   s.name = p.require<std::string>("name", check_name);
   const YamlNode transport = p.at("transport");
-  if (!transport.defined()) p.missing("transport");
-  s.transport = read_transport(transport, base_dir);
+  if (transport.defined()) {
+    s.transport = read_transport(transport, base_dir, use);
+  } else if (use == VesselUse::run) {
+    p.missing("transport");
+  } else {
+    s.transport.type = TransportConfig::Type::none;
+    s.transport.mark = node.mark();
+  }
   const YamlNode plugin = p.at("plugin");
   if (s.transport.type == TransportConfig::Type::dds) {
     // Typed samples need no decoding: the runtime's own DDS input takes them.
@@ -181,7 +189,7 @@ void check_filter_inputs(const std::vector<SensorConfig>& sensors,
 
 }  // namespace
 
-VesselConfig load_vessel_config(const std::filesystem::path& file) {
+VesselConfig load_vessel_config(const std::filesystem::path& file, VesselUse use) {
   const std::string file_name = file.string();
   std::ifstream in(file);
   if (!in) throw ConfigError({file_name, 0, 0}, "cannot open the vessel file");
@@ -227,7 +235,7 @@ VesselConfig load_vessel_config(const std::filesystem::path& file) {
 
   const YamlNode sensors = p.at("sensors");
   if (!sensors.defined()) p.missing("sensors");
-  v.sensors = read_list<SensorConfig>(sensors, [&](YamlNode n) { return read_sensor(n, base_dir); });
+  v.sensors = read_list<SensorConfig>(sensors, [&](YamlNode n) { return read_sensor(n, base_dir, use); });
   if (v.sensors.empty()) sensors.fail("at least one sensor is needed");
   v.filters = read_list<FilterConfig>(p.at("filters"), read_filter);
   check_unique_names(v.sensors, v.filters, root);
@@ -266,7 +274,7 @@ VesselConfig load_vessel_config(const std::filesystem::path& file) {
       const YamlNode truth_file = t.at("file");
       if (!truth_file.defined()) t.missing("file");
       v.truth = TruthConfig{resolve(base_dir, Params::convert<std::string>(truth_file))};
-      if (!config::is_file(v.truth->file))
+      if (use == VesselUse::run && !config::is_file(v.truth->file))
         truth_file.fail("truth file '" + v.truth->file.string() + "' does not exist");
       t.finish();
     }

@@ -15,7 +15,8 @@
 namespace sf {
 
 struct TransportConfig {
-  enum class Type { serial, udp, tcp, replay, dds };
+  /// none: no transport given, which only `seafuse evaluate` accepts.
+  enum class Type { serial, udp, tcp, replay, dds, none };
   Type type = Type::replay;
   SourceMark mark;
   // serial
@@ -95,10 +96,15 @@ struct VesselConfig {
   std::optional<SurveyOutputConfig> survey;
 };
 
+/// What the vessel file is read for. `evaluate` feeds the filters from a dataset
+/// and opens no transport: a sensor may have none, and a replay file need not
+/// exist.
+enum class VesselUse { run, evaluate };
+
 /// Reads and validates a vessel file. Throws ConfigError ("file:line:col: …") for
 /// a syntax error, an unknown key, a wrong type, a missing field, a duplicate
 /// name, a filter input that names no sensor, or a replay file that does not
 /// exist. Plugin names are checked later, when the plugins are loaded.
-VesselConfig load_vessel_config(const std::filesystem::path& file);
+VesselConfig load_vessel_config(const std::filesystem::path& file, VesselUse use = VesselUse::run);
 
 }  // namespace sf

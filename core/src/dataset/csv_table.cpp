@@ -37,6 +37,7 @@ CsvTable CsvTable::load(const std::filesystem::path& file, const std::vector<std
   };
   while (std::getline(in, line)) {
     ++line_no;
+    if (line_no == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);  // a UTF-8 byte-order mark
     if (line.empty() || line[0] == '#') continue;
     if (t.names_.empty()) {
       t.names_ = split(line);
@@ -58,9 +59,22 @@ CsvTable CsvTable::load(const std::filesystem::path& file, const std::vector<std
         fail("column '" + t.names_[i] + "': '" + fields[i] + "' is not a number");
     }
     t.values_.push_back(std::move(row));
+    t.line_of_row_.push_back(line_no);
   }
   if (t.names_.empty()) throw std::runtime_error(file.string() + ": empty (no header row)");
   return t;
+}
+
+std::string CsvTable::where(std::size_t row, int column) const {
+  std::string out = file_.string() + ":" + std::to_string(line_of_row_[row]);
+  if (column >= 0)
+    out += ": column '" + names_[static_cast<std::size_t>(column)] + "' (" + std::to_string(column + 1) + ")";
+  return out;
+}
+
+void CsvTable::require(std::size_t row, const std::vector<int>& columns, const std::string& why) const {
+  for (int c : columns)
+    if (c >= 0 && empty(at(row, c))) throw std::runtime_error(where(row, c) + " is empty: " + why);
 }
 
 int CsvTable::column(const std::string& name) const {

@@ -4,11 +4,13 @@
 // filters without the parsers.
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "sf/measurement.hpp"
+#include "sf/mounting.hpp"
 
 namespace sf {
 
@@ -18,6 +20,15 @@ struct DatasetMapping {
   std::string imu, gps, mag, heading;
 };
 
+struct DatasetOptions {
+  /// Where each sensor sits: imu.csv and mag.csv are in their sensor's frame and
+  /// are rotated into the body frame as an IMU plugin does (rotate_into_body).
+  std::map<std::string, Mounting, std::less<>> mountings;
+  /// The 1σ per axis of gps.csv's velocities when it has no sigma_vel_mps column
+  /// (or the field is empty).
+  double gps_velocity_sigma_mps = 0.1;
+};
+
 struct Dataset {
   std::vector<Measurement> measurements;  ///< sorted by time of validity
   std::optional<std::filesystem::path> truth;
@@ -25,9 +36,8 @@ struct Dataset {
 };
 
 /// Loads imu.csv, gps.csv and, when present, mag.csv, heading.csv and truth.csv.
-/// Throws std::runtime_error "file:line: message" for a malformed file.
-/// `gps_velocity_sigma_mps`: the 1σ given to gps.csv velocities (the layout has no column for it).
+/// Throws std::runtime_error "file:line: column 'name' (n) …" for a malformed file.
 Dataset load_dataset(const std::filesystem::path& folder, const DatasetMapping& mapping,
-                     double gps_velocity_sigma_mps = 0.1);
+                     const DatasetOptions& options = {});
 
 }  // namespace sf

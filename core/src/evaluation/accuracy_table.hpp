@@ -14,11 +14,15 @@ namespace sf {
 
 using ErrorTable = std::map<std::string, ErrorStats, std::less<>>;
 
-/// Fixed-width lines: a header, one row per filter, one per raw GNSS receiver.
-std::vector<std::string> accuracy_table(const ErrorTable& filters, const ErrorTable& sensors);
+/// Fixed-width lines: a header, one row per filter, one per filter that never
+/// produced a state (`never_aligned`), one per raw GNSS receiver.
+std::vector<std::string> accuracy_table(const ErrorTable& filters, const ErrorTable& sensors,
+                                        const std::vector<std::string>& never_aligned = {});
 
 /// One object per filter with the figures by name (units in the names), plus the
-/// raw receivers' horizontal RMS (`raw_gps_horizontal_rms_m`: the first receiver's).
-nlohmann::json accuracy_json(const ErrorTable& filters, const ErrorTable& sensors);
+/// first raw receiver's horizontal and vertical RMS and inside-95 % share; a
+/// filter in `never_aligned` is an object with "aligned": false.
+nlohmann::json accuracy_json(const ErrorTable& filters, const ErrorTable& sensors,
+                             const std::vector<std::string>& never_aligned = {});
 
 }  // namespace sf

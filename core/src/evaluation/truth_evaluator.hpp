@@ -9,9 +9,11 @@
 // squared, over the blocks the filter declares valid) lies inside its two-sided
 // 95 % chi-square interval (about 95 % for a consistent filter).
 
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "evaluation/truth_trajectory.hpp"
 #include "sf/fused_state.hpp"
@@ -27,11 +29,13 @@ struct ErrorStats {
   double max_horizontal_m = 0;
   std::uint64_t inside_95 = 0;
   // Filters only:
+  std::uint64_t velocity_count = 0;
   double sum_sq_velocity_m2ps2 = 0;
   std::uint64_t attitude_count = 0, heading_count = 0;
   double sum_sq_roll = 0, sum_sq_pitch = 0, sum_sq_heading = 0;  ///< rad²
   double max_outage_drift_m = 0;
-  std::uint64_t outage_states = 0;
+  std::uint64_t outage_states = 0, outage_inside_95 = 0;
+  double outage_sum_sq_horizontal_m2 = 0;
   std::uint64_t nees_count = 0, nees_in_band = 0;
 
   double horizontal_rms_m() const;
@@ -42,15 +46,30 @@ struct ErrorStats {
   double heading_rms_deg() const;
   double inside_95_fraction() const;
   double nees_in_band_fraction() const;
+  double outage_rms_m() const;
+  double outage_inside_95_fraction() const;
+};
+
+/// A span of data time [begin, end).
+struct TimeSpan {
+  TimeNs begin_ns = 0, end_ns = 0;
+  bool contains(TimeNs t) const { return t >= begin_ns && t < end_ns; }
 };
 
 class TruthEvaluator {
  public:
   /// `mountings`: where each sensor sits, so that a raw fix is compared with the
   /// true position of its antenna, not of the reference point. States are scored
-  /// at most `max_rate_hz` per filter.
+  /// at most `max_rate_hz` per filter (0: every state handed in).
   TruthEvaluator(TruthTrajectory truth, std::map<std::string, Mounting, std::less<>> mountings,
                  double max_rate_hz = 10.0);
+
+  /// Only states and fixes inside `window` are scored.
+  void set_window(TimeSpan window) { window_ = window; }
+  /// GPS outages the caller made (evaluate --outages): states inside them count
+  /// as outage states from their first instant, besides those the gaps in the
+  /// fixes show.
+  void set_outages(std::vector<TimeSpan> outages) { outages_ = std::move(outages); }
 
   void on_state(const FusedState& state);
   void on_measurement(const Measurement& measurement);
@@ -58,18 +77,23 @@ class TruthEvaluator {
   /// Keyed by filter name and by sensor name.
   const std::map<std::string, ErrorStats, std::less<>>& filters() const { return filters_; }
   const std::map<std::string, ErrorStats, std::less<>>& sensors() const { return sensors_; }
+  const TruthTrajectory& truth() const { return truth_; }
 
  private:
   void add_position(ErrorStats& stats, const Eigen::Vector3d& error_ned_m, const Eigen::Matrix2d& cov_ne);
+  bool in_outage(TimeNs t) const;
 
   TruthTrajectory truth_;
   std::map<std::string, Mounting, std::less<>> mountings_;
   TimeNs min_spacing_ns_;
+  TimeSpan window_{std::numeric_limits<TimeNs>::min(), std::numeric_limits<TimeNs>::max()};
+  std::vector<TimeSpan> outages_;
   std::map<std::string, ErrorStats, std::less<>> filters_;
   std::map<std::string, ErrorStats, std::less<>> sensors_;
   std::map<std::string, TimeNs, std::less<>> last_scored_ns_;
   std::optional<TimeNs> last_fix_ns_;
   TimeNs fix_interval_ns_ = kNsPerSecond;  ///< learnt from the fixes seen
+  bool warned_lever_arm_ = false;
 };
 
 }  // namespace sf

@@ -83,8 +83,12 @@ void DiagnosticsWriter::write(const std::vector<SensorHealth>& sensors, const st
       d.last_test_ratio(a.last_test_ratio);
       d.since_accepted_s(a.last_accepted_ns == 0 || !f.latest ? -1.0
                                                               : ns_to_seconds(f.latest->t_ns - a.last_accepted_ns));
+      d.mean_nis_per_dof(a.mean_nis_per_dof);
       m.aiding().push_back(d);
     }
+    m.resets(f.health.resets);
+    m.since_reset_s(f.health.resets == 0 || !f.latest ? -1.0 : ns_to_seconds(f.latest->t_ns - f.health.last_reset_ns));
+    m.last_reset_reason(f.health.last_reset_reason);
     writers_->filters.write(m);
   }
 }

@@ -51,6 +51,8 @@ std::unique_ptr<Transport> make_transport(const TransportConfig& t, asio::io_con
       return std::make_unique<ReplayTransport>(t.file, t.speed, t.chunk_bytes);
     case TransportConfig::Type::dds:
       return std::make_unique<DdsInputTransport>("dds " + t.dds_topic + " (link " + t.dds_link + ")");
+    case TransportConfig::Type::none:
+      break;  // load_vessel_config(…, VesselUse::run) requires a transport
   }
   throw std::logic_error("unknown transport type");
 }

@@ -26,4 +26,10 @@ Eigen::Matrix3d Mounting::C_bs() const {
   return dcm_from_rpy(deg_to_rad(rpy_deg.x()), deg_to_rad(rpy_deg.y()), deg_to_rad(rpy_deg.z()));
 }
 
+void rotate_into_body(ImuSample& s, const Eigen::Matrix3d& C_bs) {
+  s.f_b_mps2 = C_bs * s.f_b_mps2;
+  s.omega_b_rps = C_bs * s.omega_b_rps;
+  if (s.mag_b_gauss) s.mag_b_gauss = C_bs * *s.mag_b_gauss;
+}
+
 }  // namespace sf

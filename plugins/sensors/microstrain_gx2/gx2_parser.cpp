@@ -324,14 +324,15 @@ void Gx2Parser::on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t
 void Gx2Parser::emit_imu(TimeNs t_valid_ns, TimeNs t_receive_ns, const Eigen::Vector3d* accel_g,
                          const Eigen::Vector3d& rate_rps, const Eigen::Vector3d* mag_gauss,
                          const Eigen::Matrix3d* M, SensorContext& context) const {
-  ImuSample s;
+  ImuSample s;  // in the sensor's frame until rotate_into_body
   if (accel_g) {
-    s.f_b_mps2 = C_bs_ * (*accel_g * config_.gravity_mps2);
+    s.f_b_mps2 = *accel_g * config_.gravity_mps2;
   } else {
     s.has_specific_force = false;  // 0xCF: Euler angles and rates only
   }
-  s.omega_b_rps = C_bs_ * rate_rps;
-  if (mag_gauss) s.mag_b_gauss = C_bs_ * *mag_gauss;
+  s.omega_b_rps = rate_rps;
+  if (mag_gauss) s.mag_b_gauss = *mag_gauss;
+  if (mounted_) rotate_into_body(s, C_bs_);
   if (M) {
     // C_nb = C_tn_mn · C_mn_s · C_sb with C_mn_s = Mᵀ (protocols.md §B: ROS imu_node
     // builds its quaternion from Mᵀ), composed as quaternions: cheaper than two
