@@ -64,6 +64,10 @@ sensors:                      # required, at least one
       geoid_separation_m: 0.0 # used only when GGA leaves the geoid separation empty
       require_checksum: true  # false accepts sentences without *hh
       velocity_from: auto     # auto (the first of RMC/VTG seen) | RMC | VTG | none
+      # A dual-antenna receiver's HDT (or THS) heading is the heading of its antenna
+      # baseline: set mounting.rpy_deg's yaw to the baseline's angle from the bow. The
+      # GPS/INS EKF fuses it as a heading (set heading_source to compass or auto).
+      sigma_heading_deg: 0.2  # 1σ of HDT/THS: about 0.2° divided by the baseline in metres
 
   - name: imu
     plugin: microstrain_gx2   # MicroStrain 3DM-GX2 binary protocol (protocols.md §B)

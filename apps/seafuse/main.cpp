@@ -161,6 +161,8 @@ int main(int argc, char** argv) {
   evaluate->add_option("--dataset", evaluate_options.dataset, "Folder in the dataset layout (docs/dataset-format.md)")
       ->required()->check(CLI::ExistingDirectory);
   evaluate->add_option("--filter", evaluate_options.filter, "Only this filter");
+  evaluate->add_option("--log-level", log_level, "debug (every rejected measurement), info, warn or error")
+      ->check(CLI::IsMember({"debug", "info", "warn", "error"}));
   evaluate->add_flag("--json", evaluate_options.json, "One JSON object per filter");
   evaluate->add_option("--map", evaluate_options.maps, "Attribute a stream to a sensor: imu|gps|mag|heading=<sensor>");
   evaluate->add_option("--gps-velocity-sigma", evaluate_options.gps_velocity_sigma_mps,

@@ -2,7 +2,7 @@
 # INS simulator (Aceinna gnss-ins-sim) in ../shared/data/: dev_survey_mems (1.5 m
 # fixes), dev_survey_rtk (2 cm fixes) and dev_outage_90s (no GPS for 90 s):
 #
-#   seafuse evaluate config/datasets/dev_survey_mems.yaml --dataset DIR --gps-velocity-sigma 0.05
+#   seafuse evaluate config/datasets/gnss_ins_sim_boat.yaml --dataset DIR --gps-velocity-sigma 0.05
 #
 # Every noise figure below is the simulator's error model as its README states
 # it (gnss-ins-sim units converted), never fitted to the truth:
@@ -16,6 +16,12 @@
 #   --gps-velocity-sigma 0.05); positions carry their own σ in gps.csv.
 # The magnetometer (mag.csv, attributed to the IMU sensor) is the only heading
 # source: there is no compass.
+#
+# The linear KF's white acceleration is the boat's (sim_motion_def.csv): its
+# turns at 1.6 m/s and 12.3 °/s are 0.34 m/s² of centripetal acceleration;
+# between two fixes 0.2 s apart that needs q = a²·Δt = 0.023 m²/s³ (0.15
+# m/s²/√Hz); vertically the 0.12 m / 4.7 s and 0.05 m / 2.9 s heave peaks at
+# 0.45 m/s²: q = 0.04 (0.2 m/s²/√Hz).
 vessel: gnss-ins-sim-boat
 sensors:
   - name: imu                 # imu.csv and mag.csv
@@ -48,3 +54,4 @@ filters:
   - name: kf
     plugin: linear_kf
     inputs: [gps]
+    params: {accel_noise_mps2: 0.15, vertical_accel_noise_mps2: 0.2}

@@ -4,8 +4,10 @@ add_library(sf_gps_ins_math STATIC
   error_state_kf.cpp
   fault_monitor.cpp
   gps_ins_filter.cpp
+  gps_restart.cpp
   measurement_models.cpp
   navigation_equations.cpp
+  track_monitor.cpp
 )
 target_include_directories(sf_gps_ins_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_gps_ins_math PUBLIC seafuse::sdk)

@@ -55,6 +55,20 @@ ins::GpsInsConfig config_from_yaml(const YamlNode& node) {
     g.finish();
   }
   c.gps_reset_after_s = p.get("gps_reset_after_s", c.gps_reset_after_s, positive);
+  c.gps_inflate_after_s = p.get("gps_inflate_after_s", c.gps_inflate_after_s, non_negative);
+  c.gps_glitch_radius_m = p.get("gps_glitch_radius_m", c.gps_glitch_radius_m, non_negative);
+  c.gps_velocity_glitch_mps = p.get("gps_velocity_glitch_mps", c.gps_velocity_glitch_mps, non_negative);
+  c.gps_lost_nis_ratio = p.get("gps_lost_nis_ratio", c.gps_lost_nis_ratio, [](const double& v) {
+    return v == 0 || v >= 1.5 ? std::string() : "must be 0 (off) or at least 1.5 (a consistent filter averages 1)";
+  });
+  {
+    Params f(p.at("noise_floor"));
+    c.floor_gps_position_m = f.get("gps_position_m", c.floor_gps_position_m, non_negative);
+    c.floor_gps_velocity_mps = f.get("gps_velocity_mps", c.floor_gps_velocity_mps, non_negative);
+    c.floor_heading_deg = f.get("heading_deg", c.floor_heading_deg, non_negative);
+    c.floor_magnetometer_gauss = f.get("magnetometer_gauss", c.floor_magnetometer_gauss, non_negative);
+    f.finish();
+  }
   c.dead_reckoning_after_s = p.get("dead_reckoning_after_s", c.dead_reckoning_after_s, positive);
   if (YamlNode mag = p.at("magnetometer"); mag.defined()) {
     Params m(mag);
@@ -93,11 +107,15 @@ class GpsInsEkfPlugin : public FilterPlugin {
 
   void finish(FilterContext& context) override {
     const auto& c = filter_.counters();
+    context.log().info("fused: " + std::to_string(c.fused_position) + " positions, " +
+                       std::to_string(c.fused_velocity) + " velocities, " + std::to_string(c.fused_heading) +
+                       " headings, " + std::to_string(c.fused_magnetometer) + " magnetometer");
     context.log().info("rejected: " + std::to_string(c.rejected_position) + " positions, " +
                        std::to_string(c.rejected_velocity) + " velocities, " +
                        std::to_string(c.rejected_heading) + " headings, " +
                        std::to_string(c.rejected_magnetometer) + " magnetometer; " +
                        std::to_string(c.gps_resets) + " resets to GPS, " +
+                       std::to_string(c.gps_inflations) + " covariance inflations, " +
                        std::to_string(c.covariance_repairs) + " covariance repairs, " +
                        std::to_string(c.imu_switches) + " IMU switches");
     if (!filter_.aligned()) context.log().warn("never aligned (needs IMU, a fix, and a heading source)");

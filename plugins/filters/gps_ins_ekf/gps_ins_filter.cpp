@@ -25,10 +25,30 @@ Matrix3 covariance_to_llh(const Matrix3& cov_ned, const Vector3& p_llh) {
 
 Vector3 llh_of(const GnssFix& f) { return {deg_to_rad(f.lat_deg), deg_to_rad(f.lon_deg), f.height_m}; }
 
+// A stated covariance whose σ on some axis is below `floor` gets that axis
+// raised to it (off-diagonal terms kept: raising a diagonal keeps R positive).
+template <int M>
+Eigen::Matrix<double, M, M> floored(Eigen::Matrix<double, M, M> R, double floor) {
+  const double var = floor * floor;
+  for (int i = 0; i < M; ++i) R(i, i) = std::max(R(i, i), var);
+  return R;
+}
+
+TrackPolicy track_policy(const GpsInsConfig& c) {
+  return {c.gps_inflate_after_s, c.gps_reset_after_s, c.innovation_window, c.gps_lost_nis_ratio};
+}
+
+// Course over ground (rad) from a velocity: the receiver's own course field is
+// not always filled in (a dataset, a DDS input), the velocity always is.
+double course_of(const GnssVelocity& v) { return std::atan2(v.v_ned_mps.y(), v.v_ned_mps.x()); }
+
 }  // namespace
 
 GpsInsFilter::GpsInsFilter(GpsInsConfig config, std::vector<FilterInput> inputs)
-    : config_(std::move(config)), alignment_(config_.alignment_s) {
+    : config_(std::move(config)),
+      alignment_(config_.alignment_s),
+      position_track_("gps_position", track_policy(config_)),
+      velocity_track_("gps_velocity", track_policy(config_)) {
   for (const auto& in : inputs) inputs_.emplace_back(in, config_.innovation_window);
   gate_pos_ = gate(config_.gate_gps_position, 3);
   gate_vel_2d_ = gate(config_.gate_gps_velocity, 2);
@@ -77,13 +97,22 @@ void GpsInsFilter::propagate_to(TimeNs t_ns) {
 }
 
 void GpsInsFilter::on_imu(int index, const Measurement& m, const ImuSample& s, PluginLog& log) {
-  Input& in = inputs_[index];
-  in.is_imu = true;
   const TimeNs t = m.header.t_valid_ns;
   if (s.mag_b_gauss) latest_mag_b_ = *s.mag_b_gauss;
-  if (!s.has_specific_force || !s.has_angular_rate) return;
-  const ImuInput u{s.omega_b_rps, s.f_b_mps2};
+  if (s.has_specific_force && s.has_angular_rate) {
+    inputs_[index].is_imu = true;
+    on_inertial(index, t, ImuInput{s.omega_b_rps, s.f_b_mps2}, log);
+  }
+  // A magnetometer is an aiding sensor, whichever sensor carries it and whether
+  // or not its sample also has inertial data (a dataset's mag.csv has none).
+  if (aligned_ && config_.use_magnetometer && s.mag_b_gauss && !inputs_[index].faulty) {
+    propagate_to(t);
+    on_magnetometer(index, t, *s.mag_b_gauss, log);
+  }
+}
 
+void GpsInsFilter::on_inertial(int index, TimeNs t, const ImuInput& u, PluginLog& log) {
+  Input& in = inputs_[index];
   if (!aligned_) {
     if (primary_ < 0 || index < primary_) {
       if (primary_ >= 0) alignment_.reset();
@@ -101,7 +130,6 @@ void GpsInsFilter::on_imu(int index, const Measurement& m, const ImuSample& s, P
     // The sample closes the interval that ends at its time (zero-order hold).
     last_imu_ = u;
     propagate_to(t);
-    if (config_.use_magnetometer && s.mag_b_gauss) on_magnetometer(index, t, *s.mag_b_gauss, log);
     if (!kf_.P().diagonal().allFinite() || (kf_.P().diagonal().array() <= 0).any()) {
       kf_.check_covariance();
       ++counters_.covariance_repairs;
@@ -157,10 +185,11 @@ void GpsInsFilter::on_magnetometer(int index, TimeNs t, const Vector3& mag_b, Pl
   if (t - in.last_magnetometer_ns < period) return;
   in.last_magnetometer_ns = t;
   const Linearised<3> h = magnetic_field(kf_.x(), config_.earth_field_ned_gauss);
-  const double var = config_.sigma_magnetometer_gauss * config_.sigma_magnetometer_gauss;
-  const auto r = kf_.update<3>(mag_b - h.predicted, h.H, Matrix3::Identity() * var, gate_mag_);
+  const double sigma = std::max(config_.sigma_magnetometer_gauss, config_.floor_magnetometer_gauss);
+  const auto r = kf_.update<3>(mag_b - h.predicted, h.H, Matrix3::Identity() * sigma * sigma, gate_mag_);
   if (r.ok && !r.accepted) ++counters_.rejected_magnetometer;
-  if (r.ok) health_.record("magnetometer", r.nis, gate_mag_, r.accepted, t);
+  if (r.accepted) ++counters_.fused_magnetometer;
+  if (r.ok) health_.record("magnetometer", r.nis, gate_mag_, r.accepted, t, 3);
 }
 
 void GpsInsFilter::on_fix(int index, const Measurement& m, const GnssFix& f, PluginLog& log) {
@@ -168,78 +197,140 @@ void GpsInsFilter::on_fix(int index, const Measurement& m, const GnssFix& f, Plu
   Input& in = inputs_[index];
   in.is_gps = true;
   const TimeNs t = m.header.t_valid_ns;
-  if (!aligned_) {
-    latest_fix_ = Latest{t, f, index};
-    return;
-  }
+  remember_fix(index, t, f);
+  if (!aligned_) return;
   propagate_to(t);
   const Linearised<3> h = gps_position(kf_.x(), in.mounting.lever_arm_b_m);
   Vector3 nu = llh_of(f) - h.predicted;
   nu.y() = wrap_pi(nu.y());
-  const Matrix3 R = covariance_to_llh(f.cov_ned_m2, kf_.x().p_llh);
+  const Matrix3 R = covariance_to_llh(floored<3>(f.cov_ned_m2, config_.floor_gps_position_m), kf_.x().p_llh);
   // An isolated receiver is still scored (gate 0 would apply it: use an
   // impossible gate instead) so that it can be declared healthy again.
   const double g = in.faulty ? 1e-300 : gate_pos_;
   const UpdateResult r = kf_.update<3>(nu, h.H, R, g);
   if (r.ok) in.position.add(r.nis);
   review_aiding_faults(log);
-  if (in.faulty) return;
-  if (r.ok) health_.record("gps_position", r.nis, gate_pos_, r.accepted, t);
+  if (in.faulty || !r.ok) return;
   if (r.accepted) {
+    ++counters_.fused_position;
     last_gps_accept_ns_ = t;
-    gps_rejecting_since_.reset();
     if (!kf_.check_covariance()) {
       ++counters_.covariance_repairs;
       covariance_repaired_ns_ = t;
       log.error("covariance lost positive definiteness after a GPS update: repaired");
     }
-    return;
+  } else {
+    ++counters_.rejected_position;
+    log.debug("GPS position rejected at " + format_iso8601(t) + ": NIS " + std::to_string(r.nis) + " > gate " +
+              std::to_string(gate_pos_));
   }
-  ++counters_.rejected_position;
-  if (!gps_rejecting_since_) gps_rejecting_since_ = t;
-  if (ns_to_seconds(t - *gps_rejecting_since_) >= config_.gps_reset_after_s) {
-    reset_position_to_fix(f, in.mounting.lever_arm_b_m, log);
-    gps_rejecting_since_.reset();
-    last_gps_accept_ns_ = t;
-  }
+  const Vector3 nu_m = metres_to_llh(kf_.x().p_llh).inverse() * nu;
+  review_gps_test(position_track_, "gps_position", t, r, gate_pos_, nu_m, kPos, log);
 }
 
-void GpsInsFilter::reset_position_to_fix(const GnssFix& f, const Vector3& lever_b, PluginLog& log) {
-  NavState& x = kf_.x();
-  const Vector3 antenna = llh_of(f);
-  x.p_llh = antenna - metres_to_llh(antenna) * (x.C_nb() * lever_b);
-  ErrorMatrix& P = kf_.P();
-  P.middleRows<3>(kPos).setZero();
-  P.middleCols<3>(kPos).setZero();
-  P.block<3, 3>(kPos, kPos) = covariance_to_llh(f.cov_ned_m2, x.p_llh);
-  ++counters_.gps_resets;
-  log.warn("every fix rejected for " + std::to_string(config_.gps_reset_after_s) +
-           " s: position restarted from GPS");
+void GpsInsFilter::remember_fix(int index, TimeNs t, const GnssFix& f) {
+  latest_fix_ = Latest{t, f, index};
+  if (aligned_) return;
+  recent_fixes_.push_back(*latest_fix_);
+  while (t - recent_fixes_.front().t_ns > 5 * kNsPerSecond || recent_fixes_.front().input != index)
+    recent_fixes_.pop_front();
+  // A receiver that gives no velocity (GGA only, a dataset without one): the
+  // displacement over the last seconds, for the initial velocity and course.
+  const Latest& first = recent_fixes_.front();
+  const double dt = ns_to_seconds(t - first.t_ns);
+  if (dt < 1.0) return;
+  const Vector3 d_llh = llh_of(f) - llh_of(first.fix);
+  const Vector3 d_ned = metres_to_llh(llh_of(f)).inverse() * Vector3(d_llh.x(), wrap_pi(d_llh.y()), d_llh.z());
+  // Horizontal only: a height difference of noisy fixes over seconds is no
+  // velocity worth starting from.
+  GnssVelocity v;
+  v.v_ned_mps = Vector3(d_ned.x(), d_ned.y(), 0.0) / dt;
+  v.has_vertical = false;
+  v.speed_mps = v.v_ned_mps.head<2>().norm();
+  v.course_deg = rad_to_deg(course_of(v));
+  v.cov_ned_m2ps2 = (f.cov_ned_m2 + first.fix.cov_ned_m2) / (dt * dt);
+  derived_velocity_ = {t, v};
 }
+
+void GpsInsFilter::review_gps_test(TrackMonitor& monitor, const char* kind, TimeNs t, const UpdateResult& r,
+                                   double gate, const Vector3& innovation, int block, PluginLog& log) {
+  health_.record(kind, r.nis, gate, r.accepted, t, r.dof);
+  const double radius = block == kPos ? config_.gps_glitch_radius_m : config_.gps_velocity_glitch_mps;
+  const auto verdict = monitor.record(t, r.nis, r.dof, gate, r.accepted, innovation.head<2>().norm() <= radius);
+  if (verdict.action == TrackMonitor::Action::restart) restart_from_gps_now(t, verdict.reason, log);
+  if (verdict.action != TrackMonitor::Action::inflate) return;
+  // Each axis's variance grows by its innovation squared, so that the next
+  // test of the same error passes (S_ii ≥ ν_i², NIS ≤ dof).
+  Vector3 add = innovation.cwiseAbs2();
+  if (r.dof == 2) add.z() = 0;
+  if (block == kPos) {
+    const Matrix3 T = metres_to_llh(kf_.x().p_llh);
+    add = (T * add.asDiagonal() * T.transpose()).diagonal();
+  }
+  kf_.P().block<3, 3>(block, block).diagonal() += add;
+  ++counters_.gps_inflations;
+  log.debug(std::string(kind) + " covariance inflated at " + format_iso8601(t) + ": " +
+            std::to_string(innovation.head<2>().norm()) + " horizontal, within the glitch radius");
+}
+
+void GpsInsFilter::restart_from_gps_now(TimeNs t, const std::string& reason, PluginLog& log) {
+  if (!latest_fix_ || t - latest_fix_->t_ns > kNsPerSecond) return;  // nothing recent to restart from
+  const Latest& fix = *latest_fix_;
+  GpsRestart gps;
+  gps.antenna_llh = llh_of(fix.fix);
+  gps.fix_cov_ned_m2 = floored<3>(fix.fix.cov_ned_m2, config_.floor_gps_position_m);
+  gps.lever_b_m = inputs_[fix.input].mounting.lever_arm_b_m;
+  gps.fix_age_s = ns_to_seconds(t - fix.t_ns);
+  gps.fallback_velocity_var = config_.init_sigma_velocity_mps * config_.init_sigma_velocity_mps;
+  if (latest_velocity_ && t - latest_velocity_->first <= kNsPerSecond) {
+    const GnssVelocity& v = latest_velocity_->second;
+    gps.v_ned_mps = v.v_ned_mps;
+    gps.velocity_cov = floored<3>(v.cov_ned_m2ps2, config_.floor_gps_velocity_mps);
+    if (!v.has_vertical) {  // speed and course only: the vertical velocity stays the filter's
+      gps.v_ned_mps->z() = kf_.x().v_ned_mps.z();
+      gps.velocity_cov(2, 2) = gps.fallback_velocity_var;
+    }
+  }
+  RestartInflation add;
+  const double srp = deg_to_rad(config_.init_sigma_roll_pitch_deg);
+  add.attitude_ned_rad2 = Vector3(srp * srp, srp * srp, sigma_yaw_at_alignment_rad_ * sigma_yaw_at_alignment_rad_)
+                              .asDiagonal();
+  const double sg = deg_to_rad(config_.init_sigma_gyro_bias_dps);
+  add.gyro_bias_var = sg * sg;
+  add.accel_bias_var = config_.init_sigma_accel_bias_mps2 * config_.init_sigma_accel_bias_mps2;
+  restart_from_gps(kf_, gps, add);
+  position_track_.clear();
+  velocity_track_.clear();
+  last_gps_accept_ns_ = t;
+  ++counters_.gps_resets;
+  health_.record_reset(t, reason);
+  log.warn("lost track of the GPS at " + format_iso8601(t) + ", position and velocity restarted from it: " + reason);
+}
+
 
 void GpsInsFilter::on_velocity(int index, const Measurement& m, const GnssVelocity& v, PluginLog& log) {
   Input& in = inputs_[index];
   in.is_gps = true;
   const TimeNs t = m.header.t_valid_ns;
-  if (!aligned_) {
-    latest_velocity_ = {t, v};
-    return;
-  }
-  if (in.faulty) return;
+  latest_velocity_ = {t, v};
+  if (!aligned_ || in.faulty) return;
   propagate_to(t);
   const Linearised<3> h = gps_velocity(kf_.x(), last_imu_.omega_b_rps, in.mounting.lever_arm_b_m);
   const Vector3 nu = v.v_ned_mps - h.predicted;
+  const Matrix3 R = floored<3>(v.cov_ned_m2ps2, config_.floor_gps_velocity_mps);
   UpdateResult r;
+  double gate = gate_vel_3d_;
   if (v.has_vertical) {
-    r = kf_.update<3>(nu, h.H, v.cov_ned_m2ps2, gate_vel_3d_);
+    r = kf_.update<3>(nu, h.H, R, gate);
   } else {
+    gate = gate_vel_2d_;
     const Eigen::Matrix<double, 2, kErrorStates> H2 = h.H.topRows<2>();
-    r = kf_.update<2>(Eigen::Vector2d(nu.head<2>()), H2, Eigen::Matrix2d(v.cov_ned_m2ps2.topLeftCorner<2, 2>()),
-                      gate_vel_2d_);
+    r = kf_.update<2>(Eigen::Vector2d(nu.head<2>()), H2, Eigen::Matrix2d(R.topLeftCorner<2, 2>()), gate);
   }
-  if (r.ok && !r.accepted) ++counters_.rejected_velocity;
-  if (r.ok) health_.record("gps_velocity", r.nis, v.has_vertical ? gate_vel_3d_ : gate_vel_2d_, r.accepted, t);
-  (void)log;
+  if (!r.ok) return;
+  if (r.accepted) ++counters_.fused_velocity;
+  else ++counters_.rejected_velocity;
+  review_gps_test(velocity_track_, "gps_velocity", t, r, gate, nu, kVel, log);
 }
 
 void GpsInsFilter::on_attitude(int index, const Measurement& m, const Attitude& a, PluginLog& log) {
@@ -257,12 +348,13 @@ void GpsInsFilter::on_attitude(int index, const Measurement& m, const Attitude& 
   const Linearised<1> h = heading(kf_.x(), in.C_bs);
   Eigen::Matrix<double, 1, 1> nu, R;
   nu(0) = wrap_pi(measured - h.predicted(0));
-  const double sigma = deg_to_rad(a.sigma_heading_deg);
+  const double sigma = deg_to_rad(std::max(a.sigma_heading_deg, config_.floor_heading_deg));
   R(0) = sigma * sigma;
   const UpdateResult r = kf_.update<1>(nu, h.H, R, in.faulty ? 1e-300 : gate_heading_);
   if (r.ok) in.heading.add(r.nis);
   if (!in.faulty && r.ok && !r.accepted) ++counters_.rejected_heading;
-  if (!in.faulty && r.ok) health_.record("heading", r.nis, gate_heading_, r.accepted, t);
+  if (!in.faulty && r.accepted) ++counters_.fused_heading;
+  if (!in.faulty && r.ok) health_.record("heading", r.nis, gate_heading_, r.accepted, t, 1);
   review_aiding_faults(log);
 }
 
@@ -301,6 +393,10 @@ void GpsInsFilter::try_initialise(TimeNs t, PluginLog& log) {
   std::optional<double> yaw;
   double sigma_yaw = 0;
   std::string source;
+  // The receiver's velocity if it is recent, else one from the fixes' displacement.
+  const std::pair<TimeNs, GnssVelocity>* velocity = nullptr;
+  if (latest_velocity_ && t - latest_velocity_->first < kNsPerSecond) velocity = &*latest_velocity_;
+  else if (derived_velocity_ && t - derived_velocity_->first < kNsPerSecond) velocity = &*derived_velocity_;
   const bool want_any = config_.heading_source == "auto";
   if ((want_any || config_.heading_source == "compass") && latest_compass_rad_ &&
       t - latest_compass_rad_->first < 2 * kNsPerSecond) {
@@ -312,14 +408,18 @@ void GpsInsFilter::try_initialise(TimeNs t, PluginLog& log) {
     yaw = alignment_.magnetic_heading_rad(*latest_mag_b_) + config_.declination_rad;
     sigma_yaw = deg_to_rad(10.0);
     source = "magnetometer";
-  } else if ((want_any || config_.heading_source == "gps_course") && latest_velocity_ &&
-             latest_velocity_->second.speed_mps >= config_.gps_course_min_speed_mps &&
-             t - latest_velocity_->first < kNsPerSecond) {
-    yaw = deg_to_rad(latest_velocity_->second.course_deg);
-    sigma_yaw = deg_to_rad(config_.sigma_gps_course_deg);
-    source = "GPS course";
+  } else if ((want_any || config_.heading_source == "gps_course") && velocity &&
+             velocity->second.speed_mps >= config_.gps_course_min_speed_mps) {
+    yaw = course_of(velocity->second);
+    // The course's own uncertainty (large for one from noisy positions) on top
+    // of how far the heading may be from the course.
+    const double sigma_course = std::sqrt(velocity->second.cov_ned_m2ps2.topLeftCorner<2, 2>().trace() / 2) /
+                                velocity->second.speed_mps;
+    sigma_yaw = std::hypot(deg_to_rad(config_.sigma_gps_course_deg), std::min(sigma_course, 1.0));
+    source = velocity == &*derived_velocity_ ? "GPS course from successive fixes" : "GPS course";
   }
   if (!yaw) return;
+  sigma_yaw_at_alignment_rad_ = sigma_yaw;
 
   NavState x;
   x.q_nb = Eigen::Quaterniond(dcm_from_rpy(alignment_.roll_rad(), alignment_.pitch_rad(), wrap_pi(*yaw)));
@@ -327,7 +427,7 @@ void GpsInsFilter::try_initialise(TimeNs t, PluginLog& log) {
   const Vector3 antenna = llh_of(fix.fix);
   const Vector3 lever = inputs_[fix.input].mounting.lever_arm_b_m;
   Vector3 v = Vector3::Zero();
-  if (latest_velocity_ && t - latest_velocity_->first < kNsPerSecond) v = latest_velocity_->second.v_ned_mps;
+  if (velocity) v = velocity->second.v_ned_mps;
   // The fix may be up to one GPS period older than now: carry it forward.
   const double age = ns_to_seconds(t - fix.t_ns);
   x.p_llh = antenna + metres_to_llh(antenna) * (v * age - x.C_nb() * lever);
@@ -353,7 +453,8 @@ void GpsInsFilter::try_initialise(TimeNs t, PluginLog& log) {
   t_ns_ = t;
   aligned_ = true;
   last_gps_accept_ns_ = fix.t_ns;
-  char text[160];
+  recent_fixes_.clear();
+  char text[200];
   std::snprintf(text, sizeof text, "aligned: roll %.2f°, pitch %.2f°, heading %.1f° from %s; IMU %s",
                 rad_to_deg(alignment_.roll_rad()), rad_to_deg(alignment_.pitch_rad()),
                 std::fmod(rad_to_deg(*yaw) + 360.0, 360.0), source.c_str(), inputs_[primary_].sensor.c_str());

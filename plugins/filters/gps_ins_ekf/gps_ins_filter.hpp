@@ -5,6 +5,7 @@
 // states out.
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,7 +13,9 @@
 #include "coarse_alignment.hpp"
 #include "error_state_kf.hpp"
 #include "fault_monitor.hpp"
+#include "gps_restart.hpp"
 #include "sf/filter_plugin.hpp"
+#include "track_monitor.hpp"
 
 namespace sf::ins {
 
@@ -34,8 +37,22 @@ struct GpsInsConfig {
   double gate_gps_velocity = 0.9999;
   double gate_heading = 0.9999;
   double gate_magnetometer = 0.9999;
-  /// After this long with every fix rejected, the position restarts from GPS.
+  /// Gating and recovery (track_monitor.hpp): after gps_inflate_after_s of
+  /// rejected GPS tests whose innovation lies within the glitch radius the
+  /// covariance grows by it; after gps_reset_after_s of rejections, or when the
+  /// last innovation_window accepted tests average more than gps_lost_nis_ratio
+  /// NIS per dof (0: never), position and velocity restart from the GPS.
+  double gps_inflate_after_s = 1.0;
+  double gps_glitch_radius_m = 5.0;
+  double gps_velocity_glitch_mps = 1.0;
   double gps_reset_after_s = 10.0;
+  double gps_lost_nis_ratio = 4.0;
+  /// Noise floors, 1σ: a measurement's stated σ below one is raised to it
+  /// (docs/gps_ins_ekf.md says why each is what it is).
+  double floor_gps_position_m = 0.03;
+  double floor_gps_velocity_mps = 0.02;
+  double floor_heading_deg = 0.1;
+  double floor_magnetometer_gauss = 0.001;
   /// With no accepted fix for this long, states say kDeadReckoning.
   double dead_reckoning_after_s = 2.0;
   bool use_magnetometer = false;
@@ -66,7 +83,9 @@ class GpsInsFilter {
   struct Counters {
     std::uint64_t rejected_position = 0, rejected_velocity = 0, rejected_heading = 0,
                   rejected_magnetometer = 0;
-    std::uint64_t gps_resets = 0, covariance_repairs = 0, imu_switches = 0, imu_gaps = 0;
+    /// Updates applied, per kind: what proves an aiding path runs at all.
+    std::uint64_t fused_position = 0, fused_velocity = 0, fused_heading = 0, fused_magnetometer = 0;
+    std::uint64_t gps_resets = 0, gps_inflations = 0, covariance_repairs = 0, imu_switches = 0, imu_gaps = 0;
   };
   const Counters& counters() const { return counters_; }
   const FilterHealthReport& health() const { return health_.report(); }
@@ -90,10 +109,20 @@ class GpsInsFilter {
   void on_fix(int index, const Measurement& m, const GnssFix& f, PluginLog& log);
   void on_velocity(int index, const Measurement& m, const GnssVelocity& v, PluginLog& log);
   void on_attitude(int index, const Measurement& m, const Attitude& a, PluginLog& log);
+  void on_inertial(int index, TimeNs t, const ImuInput& u, PluginLog& log);
   void on_magnetometer(int index, TimeNs t, const Vector3& mag_b, PluginLog& log);
   void try_initialise(TimeNs t_ns, PluginLog& log);
   void propagate_to(TimeNs t_ns);
-  void reset_position_to_fix(const GnssFix& f, const Vector3& lever_b, PluginLog& log);
+  /// A GPS test's outcome, for the health report and the track monitors;
+  /// restarts from GPS when a monitor says the filter has lost track.
+  /// `innovation`: in metres (position, NED) or m/s (velocity); `block` the
+  /// error-state block a covariance inflation applies to.
+  void review_gps_test(TrackMonitor& monitor, const char* kind, TimeNs t, const UpdateResult& r, double gate,
+                       const Vector3& innovation, int block, PluginLog& log);
+  void restart_from_gps_now(TimeNs t, const std::string& reason, PluginLog& log);
+  /// Remembers GPS data for the alignment and a restart; during the alignment,
+  /// derives a velocity from successive fixes for a receiver that gives none.
+  void remember_fix(int index, TimeNs t, const GnssFix& f);
   /// Aiding-sensor fault bookkeeping after a window changed.
   void review_aiding_faults(PluginLog& log);
   bool aiding_abnormal() const;
@@ -116,10 +145,14 @@ class GpsInsFilter {
   };
   std::optional<Latest> latest_fix_;
   std::optional<std::pair<TimeNs, GnssVelocity>> latest_velocity_;
+  /// Fixes of the last few seconds before alignment (a velocity from positions).
+  std::deque<Latest> recent_fixes_;
+  std::optional<std::pair<TimeNs, GnssVelocity>> derived_velocity_;
+  double sigma_yaw_at_alignment_rad_ = 0;
+  TrackMonitor position_track_, velocity_track_;
   std::optional<std::pair<TimeNs, double>> latest_compass_rad_;  ///< true heading of the body
   std::optional<Vector3> latest_mag_b_;
   TimeNs last_gps_accept_ns_ = 0;
-  std::optional<TimeNs> gps_rejecting_since_;
   TimeNs covariance_repaired_ns_ = -1;
   Counters counters_;
   AidingHealthTracker health_;

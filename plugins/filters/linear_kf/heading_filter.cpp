@@ -75,7 +75,7 @@ bool HeadingFilter::compass(TimeNs t_ns, double heading, double sigma) {
   const auto in = kf_.innovation<1>(z, H, R);
   if (!in.ok) return false;
   const bool pass = !(gate_ > 0 && in.nis > gate_);
-  health_.record("heading", in.nis, gate_, pass, t_ns);
+  health_.record("heading", in.nis, gate_, pass, t_ns, 1);
   if (!pass) {
     ++rejected_;
     return false;

@@ -51,7 +51,7 @@ LinearKf::Outcome LinearKf::update_position(TimeNs t_ns, const Eigen::Vector3d& 
   last_nis_ = in.nis;
   if (!in.ok) return Outcome::ignored;
   const bool pass = !(gate_position_ > 0 && in.nis > gate_position_);
-  health_.record("gps_position", in.nis, gate_position_, pass, t_ns);
+  health_.record("gps_position", in.nis, gate_position_, pass, t_ns, 3);
   if (!pass) {
     ++rejected_;
     if (!rejecting_since_ns_) rejecting_since_ns_ = t_ns;
@@ -87,7 +87,7 @@ LinearKf::Outcome LinearKf::update_velocity(TimeNs t_ns, const Eigen::Vector3d& 
     last_nis_ = in.nis;
     if (!in.ok) return Outcome::ignored;
     const bool pass = !(gate_velocity_3d_ > 0 && in.nis > gate_velocity_3d_);
-    health_.record("gps_velocity", in.nis, gate_velocity_3d_, pass, t_ns);
+    health_.record("gps_velocity", in.nis, gate_velocity_3d_, pass, t_ns, 3);
     if (!pass) return ++rejected_, Outcome::rejected;
     kf_.update<3>(in, H, cov_ned_m2ps2);
     return Outcome::accepted;
@@ -99,7 +99,7 @@ LinearKf::Outcome LinearKf::update_velocity(TimeNs t_ns, const Eigen::Vector3d& 
   last_nis_ = in.nis;
   if (!in.ok) return Outcome::ignored;
   const bool pass = !(gate_velocity_ > 0 && in.nis > gate_velocity_);
-  health_.record("gps_velocity", in.nis, gate_velocity_, pass, t_ns);
+  health_.record("gps_velocity", in.nis, gate_velocity_, pass, t_ns, 2);
   if (!pass) return ++rejected_, Outcome::rejected;
   kf_.update<2>(in, H, R);
   return Outcome::accepted;

@@ -47,6 +47,7 @@ void NmeaGpsParser::on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns,
   if (type == "VTG") return on_vtg(s, t_receive_ns, context);
   if (type == "GSA") return on_gsa(s);
   if (type == "ZDA") return on_zda(s, t_receive_ns, context);
+  if (type == "HDT" || type == "THS") return on_true_heading(s, t_receive_ns, context);
   // Other sentences (GSV, GLL, GRS…) carry nothing this plugin uses.
 }
 
@@ -209,6 +210,31 @@ void NmeaGpsParser::on_vtg(const nmea::Sentence& s, TimeNs t_receive_ns, SensorC
   std::optional<TimeNs> t;
   if (last_epoch_ns_ && day_) t = *day_ * kNsPerDay + *last_epoch_ns_;
   emit_velocity("VTG", *speed_kn, course, t, t_receive_ns, context);
+}
+
+void NmeaGpsParser::on_true_heading(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
+  // HDT: heading,T. THS (NMEA 4.1): heading,mode with mode A (autonomous) or D
+  // (differential) valid; E (estimated), M (manual), S (simulator), V (not valid) not.
+  const std::string_view type = s.type();
+  if (heading_source_.empty()) heading_source_ = type;
+  if (type != heading_source_) return;
+  nmea::split_fields(s.body, fields_);
+  if (fields_.size() < 3) return context.parse_error(std::string(type) + " with too few fields", text(s.body));
+  if (fields_[1].empty()) return;  // no heading solution (yet)
+  if (type == "THS" && fields_[2] != "A" && fields_[2] != "D") return;
+  const auto heading = nmea::parse_double(fields_[1]);
+  if (!heading || *heading < 0 || *heading > 360)
+    return context.parse_error(std::string(type) + " with a malformed heading", text(s.body));
+  // Untimed, like VTG: it belongs to the epoch of the sentences around it.
+  if (!last_epoch_ns_ || !day_) return;
+  Attitude a;
+  a.heading_true_deg = std::fmod(*heading, 360.0);
+  a.sigma_heading_deg = config_.sigma_heading_deg;
+  Measurement m;
+  m.header.t_valid_ns = *day_ * kNsPerDay + *last_epoch_ns_;
+  m.header.t_receive_ns = t_receive_ns;
+  m.data = a;
+  context.emit(std::move(m));
 }
 
 void NmeaGpsParser::emit_velocity(std::string_view source, double speed_kn,

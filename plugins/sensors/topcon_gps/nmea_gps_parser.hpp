@@ -9,7 +9,8 @@
 // the GST of its epoch (released by it, or by the first sentence of a later
 // epoch). RMC or VTG give the velocity: whichever of the two arrives first is
 // used from then on, so one velocity is never fused twice. RMC and ZDA give
-// the date.
+// the date. A dual-antenna receiver's HDT (or THS) gives the heading of its
+// antenna baseline, as an Attitude measurement dated like VTG.
 
 #include <array>
 #include <cstdint>
@@ -43,6 +44,8 @@ struct NmeaGpsConfig {
   /// Where velocity comes from: "auto" (the first of RMC or VTG seen), "RMC", "VTG",
   /// or "none".
   std::string velocity_from = "auto";
+  /// 1σ of a dual-antenna heading (HDT/THS): about 0.2° / baseline in metres.
+  double sigma_heading_deg = 0.2;
 };
 
 class NmeaGpsParser {
@@ -75,6 +78,7 @@ class NmeaGpsParser {
   void on_gst(const nmea::Sentence& s, SensorContext& context);
   void on_gsa(const nmea::Sentence& s);
   void on_vtg(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
+  void on_true_heading(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
   /// A velocity from RMC or VTG; `source` decides whether it is the one in use.
   void emit_velocity(std::string_view source, double speed_kn, std::optional<double> course_deg,
                      std::optional<TimeNs> t_valid_ns, TimeNs t_receive_ns, SensorContext& context);
@@ -102,6 +106,7 @@ class NmeaGpsParser {
   std::optional<ErrorStatistics> last_gst_;
   std::optional<double> vdop_;  ///< from the latest GSA
   std::string velocity_source_;  ///< "RMC" or "VTG" once chosen
+  std::string heading_source_;   ///< "HDT" or "THS" once seen: one heading per epoch
   std::optional<TimeNs> last_epoch_ns_;  ///< time of day of the latest timed sentence
 };
 

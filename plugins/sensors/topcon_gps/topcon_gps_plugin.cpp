@@ -33,6 +33,7 @@ NmeaGpsConfig config_from_yaml(const YamlNode& node) {
     return v == "auto" || v == "RMC" || v == "VTG" || v == "none" ? ""
                                                                   : "must be auto, RMC, VTG or none";
   });
+  c.sigma_heading_deg = p.get("sigma_heading_deg", c.sigma_heading_deg, positive);
   p.finish();
   return c;
 }
