@@ -156,6 +156,7 @@ int main(int argc, char** argv) {
 
   auto* evaluate = app.add_subcommand("evaluate", "Run a vessel's filters over a dataset folder (CSV) and score them");
   sf::EvaluateOptions evaluate_options;
+  std::string imu_stamp = "end";
   evaluate->add_option("vessel", evaluate_options.vessel, "Vessel YAML file (filters and their params)")
       ->required()->check(CLI::ExistingFile);
   evaluate->add_option("--dataset", evaluate_options.dataset, "Folder in the dataset layout (docs/dataset-format.md)")
@@ -168,6 +169,10 @@ int main(int argc, char** argv) {
   evaluate->add_option("--gps-velocity-sigma", evaluate_options.gps_velocity_sigma_mps,
                        "1σ per axis (m/s) of gps.csv velocities where it has no sigma_vel_mps column")
       ->default_val(0.1)->check(CLI::PositiveNumber);
+  evaluate->add_option("--imu-stamp", imu_stamp,
+                       "What an imu.csv row's time marks in the interval its values cover: end (seafuse's "
+                       "convention) or start (a simulator integrating forward)")
+      ->check(CLI::IsMember({"end", "start"}))->default_val("end");
   evaluate->add_option("--trajectory", evaluate_options.trajectory_dir,
                        "Write each filter's scored states to DIR/<filter>.csv");
   evaluate->add_option("--window", evaluate_options.window, "Score only t0:t1, seconds from the dataset's start");
@@ -259,7 +264,10 @@ int main(int argc, char** argv) {
       spdlog::info("received {} fused states", n);
       return 0;
     }
-    if (*evaluate) return sf::evaluate_dataset(evaluate_options, stdout);
+    if (*evaluate) {
+      evaluate_options.imu_stamp_at_start = imu_stamp == "start";
+      return sf::evaluate_dataset(evaluate_options, stdout);
+    }
     if (*report) {
       const auto files = sf::write_report(report_options);
       spdlog::info("wrote {} and {}", files.svg.string(), files.summary.string());

@@ -2,7 +2,7 @@
 # INS simulator (Aceinna gnss-ins-sim) in ../shared/data/: dev_survey_mems (1.5 m
 # fixes), dev_survey_rtk (2 cm fixes) and dev_outage_90s (no GPS for 90 s):
 #
-#   seafuse evaluate config/datasets/gnss_ins_sim_boat.yaml --dataset DIR --gps-velocity-sigma 0.05
+#   seafuse evaluate config/datasets/gnss_ins_sim_boat.yaml --dataset DIR --gps-velocity-sigma 0.05 --imu-stamp start
 #
 # Every noise figure below is the simulator's error model as its README states
 # it (gnss-ins-sim units converted), never fitted to the truth:
@@ -14,6 +14,10 @@
 #   no scale-factor errors; magnetometer white 0.15 µT per axis, no iron
 #   GPS velocity 0.05 m/s per axis (gps.csv has no velocity σ column: hence
 #   --gps-velocity-sigma 0.05); positions carry their own σ in gps.csv.
+# gnss-ins-sim integrates forward: an imu.csv row at t holds over [t, t + 0.01 s)
+# (README), where seafuse holds a sample over the interval ending at its time:
+# hence --imu-stamp start. Read the other way, the IMU is 10 ms late and the
+# filter turns overconfident (NEES in band 85 % instead of 96 %).
 # The magnetometer (mag.csv, attributed to the IMU sensor) is the only heading
 # source: there is no compass.
 #

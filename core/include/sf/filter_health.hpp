@@ -24,10 +24,26 @@ struct AidingHealth {
   double last_test_ratio = 0;
   /// Time of validity of the last accepted one; 0: none yet.
   TimeNs last_accepted_ns = 0;
-  /// Recent NIS per degree of freedom, accepted or not: an average over about
-  /// the last 20 tests. About 1 for a consistent filter; well above 1, the
-  /// filter or the sensor is wrong. 0 until a test with known dof.
+  /// Recent NIS per degree of freedom with the noise the sensor states,
+  /// accepted or not: an average over about the last 20 tests. About 1 for a
+  /// consistent filter; well above 1, the filter or the sensor is wrong. 0
+  /// until a test with known dof.
   double mean_nis_per_dof = 0;
+  /// The factor the filter applies to the stated noise variance, learnt from
+  /// the innovations (1: the sensor is as good as it says).
+  double noise_scale = 1;
+};
+
+/// One innovation test, as AidingHealthTracker records it.
+struct AidingTest {
+  std::string_view type;
+  double nis = 0;         ///< as tested against the gate
+  double nis_stated = 0;  ///< with the noise the sensor states
+  double gate = 0;        ///< ≤ 0: no gate
+  int dof = 0;
+  bool accepted = false;
+  TimeNs t_ns = 0;
+  double noise_scale = 1;
 };
 
 struct FilterHealthReport {
@@ -46,10 +62,17 @@ class AidingHealthTracker {
   /// `gate` ≤ 0: no gate (the ratio is then 0). `dof`: the measurement's
   /// dimension (0: unknown, the NIS average is not kept).
   void record(std::string_view type, double nis, double gate, bool accepted, TimeNs t_ns, int dof = 0) {
-    AidingHealth& h = entry(type);
-    h.last_test_ratio = gate > 0 ? nis / gate : 0;
-    if (dof > 0) {
-      const double per_dof = nis / dof;
+    record(AidingTest{type, nis, nis, gate, dof, accepted, t_ns, 1.0});
+  }
+  void record(const AidingTest& test) {
+    AidingHealth& h = entry(test.type);
+    const double gate = test.gate;
+    const bool accepted = test.accepted;
+    const TimeNs t_ns = test.t_ns;
+    h.last_test_ratio = gate > 0 ? test.nis / gate : 0;
+    h.noise_scale = test.noise_scale;
+    if (test.dof > 0) {
+      const double per_dof = test.nis_stated / test.dof;
       const bool first = h.accepted + h.rejected == 0;
       h.mean_nis_per_dof = first ? per_dof : h.mean_nis_per_dof + (per_dof - h.mean_nis_per_dof) / 20.0;
     }

@@ -64,8 +64,8 @@ struct Candidate {
 std::string health_line(const std::string& name, const FilterHealthReport& h) {
   std::string text = name + ":";
   for (const auto& a : h.aiding)
-    text += fmt::format(" {} {} accepted/{} rejected (NIS/dof {:.2f});", a.type, a.accepted, a.rejected,
-                        a.mean_nis_per_dof);
+    text += fmt::format(" {} {} accepted/{} rejected (NIS/dof {:.2f}, noise ×{:.2f});", a.type, a.accepted,
+                        a.rejected, a.mean_nis_per_dof, a.noise_scale);
   text += fmt::format(" {} resets", h.resets);
   if (h.resets > 0) text += " (last: " + h.last_reset_reason + ")";
   return text;
@@ -75,7 +75,7 @@ nlohmann::json health_json(const FilterHealthReport& h) {
   nlohmann::json aiding = nlohmann::json::array();
   for (const auto& a : h.aiding)
     aiding.push_back({{"type", a.type}, {"accepted", a.accepted}, {"rejected", a.rejected},
-                      {"mean_nis_per_dof", a.mean_nis_per_dof}});
+                      {"mean_nis_per_dof", a.mean_nis_per_dof}, {"noise_scale", a.noise_scale}});
   return {{"aiding", aiding}, {"resets", h.resets}, {"last_reset_reason", h.last_reset_reason}};
 }
 
@@ -87,6 +87,7 @@ int evaluate_dataset(const EvaluateOptions& options, std::FILE* out) {
   DatasetOptions reading;
   for (const auto& s : vessel.sensors) reading.mountings.emplace(s.name, s.mounting);
   reading.gps_velocity_sigma_mps = options.gps_velocity_sigma_mps;
+  if (options.imu_stamp_at_start) reading.imu_stamp = DatasetOptions::ImuStamp::start;
   Dataset data = load_dataset(options.dataset, mapping, reading);
   if (!data.truth) throw std::runtime_error(options.dataset.string() + ": no truth.csv to evaluate against");
   if (data.measurements.empty()) throw std::runtime_error(options.dataset.string() + ": no measurements");

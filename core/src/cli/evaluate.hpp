@@ -18,6 +18,7 @@ struct EvaluateOptions {
   std::vector<std::string> maps;   ///< "stream=sensor" overrides (imu, gps, mag, heading)
   /// gps.csv velocities' 1σ per axis where it has no sigma_vel_mps column.
   double gps_velocity_sigma_mps = 0.1;
+  bool imu_stamp_at_start = false;       ///< imu.csv rows stamped at the start of their interval
   std::filesystem::path trajectory_dir;  ///< empty: no trajectories written
   std::string window;                    ///< "t0:t1" seconds from the start; empty: all
   std::string outages;                   ///< "N:S"; empty: none

@@ -111,7 +111,8 @@ json to_json_message(const msg::FilterDiagnostics& m) {
                       {"rejection_streak", a.rejection_streak()},
                       {"last_test_ratio", a.last_test_ratio()},
                       {"since_accepted_s", a.since_accepted_s()},
-                      {"mean_nis_per_dof", a.mean_nis_per_dof()}});
+                      {"mean_nis_per_dof", a.mean_nis_per_dof()},
+                      {"noise_scale", a.noise_scale()}});
   return {{"aiding", aiding},
           {"vessel", m.vessel()},
           {"filter", m.filter()},

@@ -31,12 +31,19 @@ Eigen::Matrix3d C_bs_of(const DatasetOptions& options, const std::string& sensor
 }
 
 void read_imu(const std::filesystem::path& folder, const std::string& sensor, const Eigen::Matrix3d& C_bs,
-              Dataset& d) {
+              DatasetOptions::ImuStamp stamp, Dataset& d) {
   const CsvTable t = CsvTable::load(folder / "imu.csv", {"t_s", "ax", "ay", "az", "gx", "gy", "gz"});
   const auto c = columns(t, {"t_s", "ax", "ay", "az", "gx", "gy", "gz"});
   for (std::size_t r = 0; r < t.rows(); ++r) {
     t.require(r, c, "an IMU row needs its time, specific force and angular rate");
-    Measurement m = stamped(t.at(r, c[0]), sensor);
+    double t_s = t.at(r, c[0]);
+    if (stamp == DatasetOptions::ImuStamp::start) {
+      // The interval ends where the next row starts; the last one lasts as long as the one before.
+      if (r + 1 < t.rows()) t_s = t.at(r + 1, c[0]);
+      else if (r > 0) t_s += t_s - t.at(r - 1, c[0]);
+      if (std::isnan(t_s)) throw std::runtime_error(t.where(r + 1, c[0]) + " is empty: an IMU row needs its time");
+    }
+    Measurement m = stamped(t_s, sensor);
     ImuSample s;
     s.f_b_mps2 = {t.at(r, c[1]), t.at(r, c[2]), t.at(r, c[3])};
     s.omega_b_rps = {t.at(r, c[4]), t.at(r, c[5]), t.at(r, c[6])};
@@ -122,7 +129,7 @@ void read_heading(const std::filesystem::path& file, const std::string& sensor, 
 
 Dataset load_dataset(const std::filesystem::path& folder, const DatasetMapping& map, const DatasetOptions& options) {
   Dataset d;
-  if (!map.imu.empty()) read_imu(folder, map.imu, C_bs_of(options, map.imu), d);
+  if (!map.imu.empty()) read_imu(folder, map.imu, C_bs_of(options, map.imu), options.imu_stamp, d);
   if (!map.gps.empty()) read_gps(folder, map.gps, options.gps_velocity_sigma_mps, d);
   if (!map.mag.empty() && std::filesystem::exists(folder / "mag.csv"))
     read_magnetometer(folder / "mag.csv", map.mag, C_bs_of(options, map.mag), d);

@@ -27,6 +27,13 @@ struct DatasetOptions {
   /// The 1σ per axis of gps.csv's velocities when it has no sigma_vel_mps column
   /// (or the field is empty).
   double gps_velocity_sigma_mps = 0.1;
+  /// What an imu.csv row's t_s marks in the interval its values cover: its end
+  /// (seafuse's convention: the filters hold a sample over the interval that
+  /// ends at its time, as an IMU's integrated outputs mean) or its start (a
+  /// simulator integrating forward, state(t + dt) = f(state(t), imu(t))): each
+  /// row is then dated at the next row's time.
+  enum class ImuStamp { end, start };
+  ImuStamp imu_stamp = ImuStamp::end;
 };
 
 struct Dataset {

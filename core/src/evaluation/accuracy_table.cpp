@@ -58,6 +58,7 @@ nlohmann::json accuracy_json(const ErrorTable& filters, const ErrorTable& sensor
                    {"outage_inside_95_fraction", known(e.outage_states > 0, e.outage_inside_95_fraction())},
                    {"inside_95_fraction", e.inside_95_fraction()},
                    {"nees_in_band_fraction", known(e.nees_count > 0, e.nees_in_band_fraction())},
+                   {"nees_above_band_fraction", known(e.nees_count > 0, e.nees_above_band_fraction())},
                    {"raw_gps_horizontal_rms_m", raw.horizontal_rms_m()},
                    {"raw_gps_vertical_rms_m", raw.vertical_rms_m()},
                    {"raw_gps_inside_95_fraction", raw.inside_95_fraction()}});

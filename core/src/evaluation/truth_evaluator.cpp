@@ -15,13 +15,14 @@ namespace {
 double rms(double sum_sq, std::uint64_t n) { return n ? std::sqrt(sum_sq / static_cast<double>(n)) : 0.0; }
 double fraction(std::uint64_t k, std::uint64_t n) { return n ? static_cast<double>(k) / static_cast<double>(n) : 0.0; }
 
-// The two-sided 95 % NEES interval for 3, 6 or 9 dimensions.
-bool nees_in_band(double nees, int dof) {
+// Where a NEES lies against the two-sided 95 % interval for 3, 6 or 9
+// dimensions: −1 below, 0 inside, 1 above.
+int nees_band(double nees, int dof) {
   static const double lo[4] = {0, chi_square_quantile(0.025, 3), chi_square_quantile(0.025, 6),
                                chi_square_quantile(0.025, 9)};
   static const double hi[4] = {0, chi_square_quantile(0.975, 3), chi_square_quantile(0.975, 6),
                                chi_square_quantile(0.975, 9)};
-  return nees >= lo[dof / 3] && nees <= hi[dof / 3];
+  return nees < lo[dof / 3] ? -1 : nees > hi[dof / 3] ? 1 : 0;
 }
 
 }  // namespace
@@ -34,6 +35,7 @@ double ErrorStats::pitch_rms_deg() const { return rad_to_deg(rms(sum_sq_pitch, a
 double ErrorStats::heading_rms_deg() const { return rad_to_deg(rms(sum_sq_heading, heading_count)); }
 double ErrorStats::inside_95_fraction() const { return fraction(inside_95, count); }
 double ErrorStats::nees_in_band_fraction() const { return fraction(nees_in_band, nees_count); }
+double ErrorStats::nees_above_band_fraction() const { return fraction(nees_above_band, nees_count); }
 double ErrorStats::outage_rms_m() const { return rms(outage_sum_sq_horizontal_m2, outage_states); }
 double ErrorStats::outage_inside_95_fraction() const { return fraction(outage_inside_95, outage_states); }
 
@@ -118,7 +120,9 @@ void TruthEvaluator::on_state(const FusedState& state) {
     const Eigen::LDLT<Eigen::MatrixXd> ldlt(P);
     if (ldlt.info() == Eigen::Success && ldlt.isPositive()) {
       ++stats.nees_count;
-      if (nees_in_band(ed.dot(ldlt.solve(ed)), dof)) ++stats.nees_in_band;
+      const int band = nees_band(ed.dot(ldlt.solve(ed)), dof);
+      if (band == 0) ++stats.nees_in_band;
+      if (band > 0) ++stats.nees_above_band;
     }
   }
   if (in_outage(state.t_ns)) {

@@ -36,7 +36,7 @@ struct ErrorStats {
   double max_outage_drift_m = 0;
   std::uint64_t outage_states = 0, outage_inside_95 = 0;
   double outage_sum_sq_horizontal_m2 = 0;
-  std::uint64_t nees_count = 0, nees_in_band = 0;
+  std::uint64_t nees_count = 0, nees_in_band = 0, nees_above_band = 0;  ///< above: overconfident
 
   double horizontal_rms_m() const;
   double vertical_rms_m() const;
@@ -46,6 +46,7 @@ struct ErrorStats {
   double heading_rms_deg() const;
   double inside_95_fraction() const;
   double nees_in_band_fraction() const;
+  double nees_above_band_fraction() const;
   double outage_rms_m() const;
   double outage_inside_95_fraction() const;
 };

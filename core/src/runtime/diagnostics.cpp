@@ -84,6 +84,7 @@ void DiagnosticsWriter::write(const std::vector<SensorHealth>& sensors, const st
       d.since_accepted_s(a.last_accepted_ns == 0 || !f.latest ? -1.0
                                                               : ns_to_seconds(f.latest->t_ns - a.last_accepted_ns));
       d.mean_nis_per_dof(a.mean_nis_per_dof);
+      d.noise_scale(a.noise_scale);
       m.aiding().push_back(d);
     }
     m.resets(f.health.resets);

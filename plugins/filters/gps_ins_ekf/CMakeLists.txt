@@ -7,6 +7,7 @@ add_library(sf_gps_ins_math STATIC
   gps_restart.cpp
   measurement_models.cpp
   navigation_equations.cpp
+  noise_scale.cpp
   track_monitor.cpp
 )
 target_include_directories(sf_gps_ins_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

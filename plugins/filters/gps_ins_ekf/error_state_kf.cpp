@@ -64,15 +64,18 @@ void ErrorStateKf::propagate(const ImuInput& u, double dt, const ImuNoise& noise
 template <int M>
 UpdateResult ErrorStateKf::update(const Eigen::Matrix<double, M, 1>& nu,
                                   const Eigen::Matrix<double, M, kErrorStates>& H,
-                                  const Eigen::Matrix<double, M, M>& R, double gate) {
+                                  const Eigen::Matrix<double, M, M>& R_stated, double gate, double noise_scale) {
   UpdateResult result;
   result.dof = M;
   const Eigen::Matrix<double, kErrorStates, M> PHt = P_ * H.transpose();
-  const Eigen::Matrix<double, M, M> S = H * PHt + R;
+  const Eigen::Matrix<double, M, M> HPHt = H * PHt;
+  const Eigen::Matrix<double, M, M> R = noise_scale * R_stated;
+  const Eigen::Matrix<double, M, M> S = HPHt + R;
   const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
   if (llt.info() != Eigen::Success) return result;
   result.ok = true;
   result.nis = nu.dot(llt.solve(nu));
+  result.nis_stated = noise_scale == 1.0 ? result.nis : nu.dot(Eigen::Matrix<double, M, M>(HPHt + R_stated).llt().solve(nu));
   if (gate > 0 && result.nis > gate) return result;
 
   const Eigen::Matrix<double, kErrorStates, M> K = llt.solve(PHt.transpose()).transpose();
@@ -91,13 +94,13 @@ UpdateResult ErrorStateKf::update(const Eigen::Matrix<double, M, 1>& nu,
 
 template UpdateResult ErrorStateKf::update<1>(const Eigen::Matrix<double, 1, 1>&,
                                               const Eigen::Matrix<double, 1, kErrorStates>&,
-                                              const Eigen::Matrix<double, 1, 1>&, double);
+                                              const Eigen::Matrix<double, 1, 1>&, double, double);
 template UpdateResult ErrorStateKf::update<2>(const Eigen::Matrix<double, 2, 1>&,
                                               const Eigen::Matrix<double, 2, kErrorStates>&,
-                                              const Eigen::Matrix<double, 2, 2>&, double);
+                                              const Eigen::Matrix<double, 2, 2>&, double, double);
 template UpdateResult ErrorStateKf::update<3>(const Eigen::Matrix<double, 3, 1>&,
                                               const Eigen::Matrix<double, 3, kErrorStates>&,
-                                              const Eigen::Matrix<double, 3, 3>&, double);
+                                              const Eigen::Matrix<double, 3, 3>&, double, double);
 
 bool ErrorStateKf::check_covariance() {
   const Eigen::LLT<ErrorMatrix> llt(P_);

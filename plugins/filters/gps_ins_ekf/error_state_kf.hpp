@@ -12,7 +12,8 @@ namespace sf::ins {
 struct UpdateResult {
   bool ok = false;        ///< S was positive definite
   bool accepted = false;  ///< passed the gate and was applied
-  double nis = 0;         ///< νᵀ S⁻¹ ν
+  double nis = 0;         ///< νᵀ S⁻¹ ν, S = H P Hᵀ + noise_scale·R
+  double nis_stated = 0;  ///< the same with R as given (noise_scale 1)
   int dof = 0;
 };
 
@@ -32,12 +33,13 @@ class ErrorStateKf {
   /// far below what anyone knows of a sensor's noise densities.
   void propagate(const ImuInput& u, double dt_s, const ImuNoise& noise);
 
-  /// Innovation ν (M), its Jacobian H (M×21) and noise R: gates on νᵀS⁻¹ν ≤ gate
-  /// (gate ≤ 0: no gate) and applies the update, with the covariance in Joseph
-  /// form (I−KH)P(I−KH)ᵀ + KRKᵀ, evaluated through P Hᵀ so that it costs O(21²M).
+  /// Innovation ν (M), its Jacobian H (M×21) and noise noise_scale·R: gates on
+  /// νᵀS⁻¹ν ≤ gate (gate ≤ 0: no gate) and applies the update, with the
+  /// covariance in Joseph form (I−KH)P(I−KH)ᵀ + KRKᵀ, evaluated through P Hᵀ so
+  /// that it costs O(21²M).
   template <int M>
   UpdateResult update(const Eigen::Matrix<double, M, 1>& nu, const Eigen::Matrix<double, M, kErrorStates>& H,
-                      const Eigen::Matrix<double, M, M>& R, double gate);
+                      const Eigen::Matrix<double, M, M>& R, double gate, double noise_scale = 1.0);
 
   /// Checks that P is symmetric positive definite; if not, repairs it (eigenvalues
   /// clamped) and returns false, so the caller can report it.
@@ -55,12 +57,12 @@ class ErrorStateKf {
 
 extern template UpdateResult ErrorStateKf::update<1>(const Eigen::Matrix<double, 1, 1>&,
                                                      const Eigen::Matrix<double, 1, kErrorStates>&,
-                                                     const Eigen::Matrix<double, 1, 1>&, double);
+                                                     const Eigen::Matrix<double, 1, 1>&, double, double);
 extern template UpdateResult ErrorStateKf::update<2>(const Eigen::Matrix<double, 2, 1>&,
                                                      const Eigen::Matrix<double, 2, kErrorStates>&,
-                                                     const Eigen::Matrix<double, 2, 2>&, double);
+                                                     const Eigen::Matrix<double, 2, 2>&, double, double);
 extern template UpdateResult ErrorStateKf::update<3>(const Eigen::Matrix<double, 3, 1>&,
                                                      const Eigen::Matrix<double, 3, kErrorStates>&,
-                                                     const Eigen::Matrix<double, 3, 3>&, double);
+                                                     const Eigen::Matrix<double, 3, 3>&, double, double);
 
 }  // namespace sf::ins

@@ -84,6 +84,14 @@ ins::GpsInsConfig config_from_yaml(const YamlNode& node) {
     });
     m.finish();
   }
+  {
+    Params n(p.at("noise_adaptation"));
+    c.noise_window = n.get<int>("window", c.noise_window, [](const int& v) { return v >= 5 ? "" : "must be at least 5"; });
+    c.noise_max_scale = n.get("max_scale", c.noise_max_scale, [](const double& v) {
+      return v >= 1 && v <= 1e6 ? std::string() : "must be in [1, 1e6] (1: no adaptation)";
+    });
+    n.finish();
+  }
   c.innovation_window = p.get<int>("innovation_window", c.innovation_window,
                                    [](const int& v) { return v >= 5 ? "" : "must be at least 5"; });
   p.finish();

@@ -49,7 +49,7 @@ GpsInsFilter::GpsInsFilter(GpsInsConfig config, std::vector<FilterInput> inputs)
       alignment_(config_.alignment_s),
       position_track_("gps_position", track_policy(config_)),
       velocity_track_("gps_velocity", track_policy(config_)) {
-  for (const auto& in : inputs) inputs_.emplace_back(in, config_.innovation_window);
+  for (const auto& in : inputs) inputs_.emplace_back(in, config_);
   gate_pos_ = gate(config_.gate_gps_position, 3);
   gate_vel_2d_ = gate(config_.gate_gps_velocity, 2);
   gate_vel_3d_ = gate(config_.gate_gps_velocity, 3);
@@ -186,10 +186,16 @@ void GpsInsFilter::on_magnetometer(int index, TimeNs t, const Vector3& mag_b, Pl
   in.last_magnetometer_ns = t;
   const Linearised<3> h = magnetic_field(kf_.x(), config_.earth_field_ned_gauss);
   const double sigma = std::max(config_.sigma_magnetometer_gauss, config_.floor_magnetometer_gauss);
-  const auto r = kf_.update<3>(mag_b - h.predicted, h.H, Matrix3::Identity() * sigma * sigma, gate_mag_);
-  if (r.ok && !r.accepted) ++counters_.rejected_magnetometer;
-  if (r.accepted) ++counters_.fused_magnetometer;
-  if (r.ok) health_.record("magnetometer", r.nis, gate_mag_, r.accepted, t, 3);
+  const double scale = in.magnetometer_noise.value();
+  const auto r = kf_.update<3>(mag_b - h.predicted, h.H, Matrix3::Identity() * sigma * sigma, gate_mag_, scale);
+  if (!r.ok) return;
+  if (r.accepted) {
+    ++counters_.fused_magnetometer;
+    in.magnetometer_noise.record(r.nis, r.dof);
+  } else {
+    ++counters_.rejected_magnetometer;
+  }
+  health_.record({"magnetometer", r.nis, r.nis_stated, gate_mag_, r.dof, r.accepted, t, scale});
 }
 
 void GpsInsFilter::on_fix(int index, const Measurement& m, const GnssFix& f, PluginLog& log) {
@@ -207,8 +213,11 @@ void GpsInsFilter::on_fix(int index, const Measurement& m, const GnssFix& f, Plu
   // An isolated receiver is still scored (gate 0 would apply it: use an
   // impossible gate instead) so that it can be declared healthy again.
   const double g = in.faulty ? 1e-300 : gate_pos_;
-  const UpdateResult r = kf_.update<3>(nu, h.H, R, g);
-  if (r.ok) in.position.add(r.nis);
+  const NoiseScale noise = in.position_noise;
+  const UpdateResult r = kf_.update<3>(nu, h.H, R, g, noise.value());
+  // The fault isolation compares receivers by what each claims.
+  if (r.ok) in.position.add(r.nis_stated);
+  if (r.accepted && !in.faulty) in.position_noise.record(r.nis, r.dof);
   review_aiding_faults(log);
   if (in.faulty || !r.ok) return;
   if (r.accepted) {
@@ -225,7 +234,7 @@ void GpsInsFilter::on_fix(int index, const Measurement& m, const GnssFix& f, Plu
               std::to_string(gate_pos_));
   }
   const Vector3 nu_m = metres_to_llh(kf_.x().p_llh).inverse() * nu;
-  review_gps_test(position_track_, "gps_position", t, r, gate_pos_, nu_m, kPos, log);
+  review_gps_test(position_track_, "gps_position", t, r, gate_pos_, noise, nu_m, kPos, log);
 }
 
 void GpsInsFilter::remember_fix(int index, TimeNs t, const GnssFix& f) {
@@ -253,8 +262,9 @@ void GpsInsFilter::remember_fix(int index, TimeNs t, const GnssFix& f) {
 }
 
 void GpsInsFilter::review_gps_test(TrackMonitor& monitor, const char* kind, TimeNs t, const UpdateResult& r,
-                                   double gate, const Vector3& innovation, int block, PluginLog& log) {
-  health_.record(kind, r.nis, gate, r.accepted, t, r.dof);
+                                   double gate, const NoiseScale& noise, const Vector3& innovation, int block,
+                                   PluginLog& log) {
+  health_.record({kind, r.nis, r.nis_stated, gate, r.dof, r.accepted, t, noise.value()});
   const double radius = block == kPos ? config_.gps_glitch_radius_m : config_.gps_velocity_glitch_mps;
   const auto verdict = monitor.record(t, r.nis, r.dof, gate, r.accepted, innovation.head<2>().norm() <= radius);
   if (verdict.action == TrackMonitor::Action::restart) restart_from_gps_now(t, verdict.reason, log);
@@ -320,17 +330,23 @@ void GpsInsFilter::on_velocity(int index, const Measurement& m, const GnssVeloci
   const Matrix3 R = floored<3>(v.cov_ned_m2ps2, config_.floor_gps_velocity_mps);
   UpdateResult r;
   double gate = gate_vel_3d_;
+  const NoiseScale noise = in.velocity_noise;
   if (v.has_vertical) {
-    r = kf_.update<3>(nu, h.H, R, gate);
+    r = kf_.update<3>(nu, h.H, R, gate, noise.value());
   } else {
     gate = gate_vel_2d_;
     const Eigen::Matrix<double, 2, kErrorStates> H2 = h.H.topRows<2>();
-    r = kf_.update<2>(Eigen::Vector2d(nu.head<2>()), H2, Eigen::Matrix2d(R.topLeftCorner<2, 2>()), gate);
+    r = kf_.update<2>(Eigen::Vector2d(nu.head<2>()), H2, Eigen::Matrix2d(R.topLeftCorner<2, 2>()), gate,
+                      noise.value());
   }
   if (!r.ok) return;
-  if (r.accepted) ++counters_.fused_velocity;
-  else ++counters_.rejected_velocity;
-  review_gps_test(velocity_track_, "gps_velocity", t, r, gate, nu, kVel, log);
+  if (r.accepted) {
+    ++counters_.fused_velocity;
+    in.velocity_noise.record(r.nis, r.dof);
+  } else {
+    ++counters_.rejected_velocity;
+  }
+  review_gps_test(velocity_track_, "gps_velocity", t, r, gate, noise, nu, kVel, log);
 }
 
 void GpsInsFilter::on_attitude(int index, const Measurement& m, const Attitude& a, PluginLog& log) {
@@ -350,11 +366,15 @@ void GpsInsFilter::on_attitude(int index, const Measurement& m, const Attitude& 
   nu(0) = wrap_pi(measured - h.predicted(0));
   const double sigma = deg_to_rad(std::max(a.sigma_heading_deg, config_.floor_heading_deg));
   R(0) = sigma * sigma;
-  const UpdateResult r = kf_.update<1>(nu, h.H, R, in.faulty ? 1e-300 : gate_heading_);
-  if (r.ok) in.heading.add(r.nis);
+  const double scale = in.heading_noise.value();
+  const UpdateResult r = kf_.update<1>(nu, h.H, R, in.faulty ? 1e-300 : gate_heading_, scale);
+  if (r.ok) in.heading.add(r.nis_stated);
   if (!in.faulty && r.ok && !r.accepted) ++counters_.rejected_heading;
-  if (!in.faulty && r.accepted) ++counters_.fused_heading;
-  if (!in.faulty && r.ok) health_.record("heading", r.nis, gate_heading_, r.accepted, t, 1);
+  if (!in.faulty && r.accepted) {
+    ++counters_.fused_heading;
+    in.heading_noise.record(r.nis, r.dof);
+  }
+  if (!in.faulty && r.ok) health_.record({"heading", r.nis, r.nis_stated, gate_heading_, r.dof, r.accepted, t, scale});
   review_aiding_faults(log);
 }
 

@@ -14,6 +14,7 @@
 #include "error_state_kf.hpp"
 #include "fault_monitor.hpp"
 #include "gps_restart.hpp"
+#include "noise_scale.hpp"
 #include "sf/filter_plugin.hpp"
 #include "track_monitor.hpp"
 
@@ -53,6 +54,11 @@ struct GpsInsConfig {
   double floor_gps_velocity_mps = 0.02;
   double floor_heading_deg = 0.1;
   double floor_magnetometer_gauss = 0.001;
+  /// Each aiding sensor's stated noise scaled by what its innovations show
+  /// (noise_scale.hpp), over about this many accepted tests, at most by
+  /// noise_max_scale (1: never).
+  int noise_window = 50;
+  double noise_max_scale = 100.0;
   /// With no accepted fix for this long, states say kDeadReckoning.
   double dead_reckoning_after_s = 2.0;
   bool use_magnetometer = false;
@@ -92,12 +98,21 @@ class GpsInsFilter {
 
  private:
   struct Input {
-    Input(const FilterInput& in, int window)
-        : sensor(in.sensor), mounting(in.mounting), C_bs(in.mounting.C_bs()), position(3, window), heading(1, window) {}
+    Input(const FilterInput& in, const GpsInsConfig& c)
+        : sensor(in.sensor),
+          mounting(in.mounting),
+          C_bs(in.mounting.C_bs()),
+          position(3, c.innovation_window),
+          heading(1, c.innovation_window),
+          position_noise(c.noise_window, c.noise_max_scale),
+          velocity_noise(c.noise_window, c.noise_max_scale),
+          heading_noise(c.noise_window, c.noise_max_scale),
+          magnetometer_noise(c.noise_window, c.noise_max_scale) {}
     std::string sensor;
     Mounting mounting;
     Matrix3 C_bs;
     InnovationWindow position, heading;
+    NoiseScale position_noise, velocity_noise, heading_noise, magnetometer_noise;
     std::optional<ImuCrossCheck> imu_check;
     bool faulty = false;
     bool is_gps = false, is_compass = false, is_imu = false;
@@ -118,7 +133,7 @@ class GpsInsFilter {
   /// `innovation`: in metres (position, NED) or m/s (velocity); `block` the
   /// error-state block a covariance inflation applies to.
   void review_gps_test(TrackMonitor& monitor, const char* kind, TimeNs t, const UpdateResult& r, double gate,
-                       const Vector3& innovation, int block, PluginLog& log);
+                       const NoiseScale& noise, const Vector3& innovation, int block, PluginLog& log);
   void restart_from_gps_now(TimeNs t, const std::string& reason, PluginLog& log);
   /// Remembers GPS data for the alignment and a restart; during the alignment,
   /// derives a velocity from successive fixes for a receiver that gives none.
