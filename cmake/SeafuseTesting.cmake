@@ -2,6 +2,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Datasets seafuse did not make (an independent INS simulator's surveys, a real
+# walk): beside the repository, where CI has them too.
+set(SEAFUSE_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder of the independent datasets the navigation tests run on")
+
 # sf_test(<name> <source>... [LINK <target>...] [TIMEOUT <s>]): one GoogleTest
 # binary; each test case is registered with CTest on its own (so `ctest -j`
 # spreads them), each allowed TIMEOUT seconds (default 120).

@@ -131,10 +131,24 @@ filters:                      # optional
       gps_course_min_speed_mps: 1.0
       sigma_gps_course_deg: 5.0
       gates: {gps_position: 0.9999, gps_velocity: 0.9999, heading: 0.9999, magnetometer: 0.9999}  # 0: no gate
-      gps_reset_after_s: 10.0       # every fix rejected this long: restart the position from GPS
+      # Gating and recovery (docs/gps_ins_ekf.md): a filter must never lock itself out.
+      noise_floor:            # a stated σ below these is raised to them: the model's own resolution
+        gps_position_m: 0.03  #   (a taped lever arm, white noise for RTK errors correlated over seconds)
+        gps_velocity_mps: 0.02
+        heading_deg: 0.1
+        magnetometer_gauss: 0.001
+      noise_adaptation:       # each sensor's stated noise scaled by what its accepted innovations show
+        window: 50            #   accepted tests averaged
+        max_scale: 100        #   at most this factor on the variance (σ × 10); 1 turns it off
+      gps_inflate_after_s: 1.0      # fixes rejected this long, within the glitch radius: the position
+      gps_glitch_radius_m: 5.0      #   covariance grows by the innovation (beyond it: a jump, rejected)
+      gps_velocity_glitch_mps: 1.0  #   the same for velocities
+      gps_reset_after_s: 10.0       # every fix rejected this long: position and velocity restart from GPS
+      gps_lost_nis_ratio: 4.0       # accepted fixes averaging more NIS per dof than this: restart too (0: never)
       dead_reckoning_after_s: 2.0   # states say "dead reckoning" after this long without a fix
       # magnetometer: {declination_deg: 2.5, inclination_deg: 63.0, strength_gauss: 0.47,
-      #                sigma_gauss: 0.01, rate_hz: 5}  # the GX2's field as a measurement
+      #                sigma_gauss: 0.01, rate_hz: 5}  # the field of any input's samples (the GX2's,
+      #                                                #   a magnetometer of its own) as a measurement
       innovation_window: 20   # measurements per sensor in the fault monitor's window
 
   - name: kf                  # required, unique

@@ -44,6 +44,17 @@ add_subdirectory(security)
 add_subdirectory(fuzz)
 add_subdirectory(faults)
 
+# `seafuse evaluate` on the independent datasets, against the navigation aims
+# (tests/datasets/independent_datasets_test.py says each).
+foreach(case dev_survey_mems dev_survey_rtk dev_outage_90s walk_0827 walk_0827_degraded three_times_the_noise)
+  add_test(NAME independent_${case}
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/datasets/independent_datasets_test.py $<TARGET_FILE:seafuse>
+                   ${PROJECT_SOURCE_DIR} ${SEAFUSE_SHARED_DATA} ${case})
+  set_tests_properties(independent_${case} PROPERTIES TIMEOUT 300)
+endforeach()
+add_test(NAME evaluate_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/evaluate_test.sh $<TARGET_FILE:seafuse>
+         ${PROJECT_SOURCE_DIR})
+
 # End to end through the installed program and the README's commands.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_test.sh $<TARGET_FILE:seafuse>)
 add_test(NAME out_of_tree_plugin

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <fstream>
 #include <sstream>
 
@@ -24,15 +26,24 @@ std::vector<Row> ekf_rows(const std::filesystem::path& csv) {
   std::ifstream in(csv);
   std::vector<Row> rows;
   std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
+  const auto fields = [](const std::string& text) {
     std::vector<std::string> f;
-    std::stringstream ss(line);
+    std::stringstream ss(text);
     for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    // time_utc, t_ns, filter, …, status (17), faulty_inputs (18)
-    if (f.size() != 19 || f[2] != "ekf") continue;
-    rows.push_back({std::stod(f[1]) * 1e-9, static_cast<std::uint32_t>(std::stoul(f[17], nullptr, 16)),
-                    static_cast<std::uint32_t>(std::stoul(f[18], nullptr, 16))});
+    if (!text.empty() && text.back() == ',') f.emplace_back();
+    return f;
+  };
+  std::getline(in, line);
+  const auto header = fields(line);
+  const auto at = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t t = at("t_ns"), filter = at("filter"), status = at("status"), faulty = at("faulty_inputs");
+  while (std::getline(in, line)) {
+    const auto f = fields(line);
+    if (f.size() != header.size() || f[filter] != "ekf") continue;
+    rows.push_back({std::stod(f[t]) * 1e-9, static_cast<std::uint32_t>(std::stoul(f[status], nullptr, 16)),
+                    static_cast<std::uint32_t>(std::stoul(f[faulty], nullptr, 16))});
   }
   return rows;
 }

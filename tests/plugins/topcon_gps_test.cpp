@@ -251,3 +251,46 @@ TEST(TopconGps, FixTypeChangesAreReported) {
 
 }  // namespace
 }  // namespace sf
+
+namespace sf {
+namespace {
+
+TEST(TopconGps, ADualAntennaHeadingIsAnAttitudeOfItsEpoch) {
+  // Given a dual-antenna receiver's HDT after the epoch's GGA (the example of
+  // protocols.md: $GPHDT,274.07,T*03),
+  NmeaGpsConfig config;
+  config.sigma_heading_deg = 0.15;
+  NmeaGpsParser parser{config};
+  test::RecordingContext ctx;
+  parser.feed(test::bytes_of(nmea::with_checksum("GPRMC,120000.00,A,4629.4,N,00637.2,E,0.0,,150626,,,A") +
+                             nmea::with_checksum("GPGGA,120000.20,4629.4,N,00637.2,E,1,12,0.9,372.0,M,49.5,M,,") +
+                             "$GPHDT,274.07,T*03\r\n"),
+              0, ctx);
+  // when it is parsed, then it is a heading dated at the epoch, with the σ configured.
+  const auto headings = ctx.all<Attitude>();
+  ASSERT_EQ(headings.size(), 1u);
+  EXPECT_DOUBLE_EQ(headings[0].heading_true_deg, 274.07);
+  EXPECT_DOUBLE_EQ(headings[0].sigma_heading_deg, 0.15);
+  EXPECT_EQ(ctx.measurements.back().header.t_valid_ns, *utc_to_ns(2026, 6, 15, 12, 0, 0.2));
+  EXPECT_EQ(ctx.error_count(), 0);
+}
+
+TEST(TopconGps, ThsCountsOnlyWhenValidAndNeverBesideHdt) {
+  NmeaGpsParser parser{NmeaGpsConfig{}};
+  test::RecordingContext ctx;
+  const std::string epoch = nmea::with_checksum("GPRMC,120000.00,A,4629.4,N,00637.2,E,0.0,,150626,,,A");
+  // THS first (it becomes the heading source), then V (not valid), A, and an HDT
+  // of the same epoch, which would fuse the heading twice.
+  parser.feed(test::bytes_of(epoch + nmea::with_checksum("GPTHS,10.5,V") + nmea::with_checksum("GPTHS,11.5,A") +
+                             nmea::with_checksum("GPHDT,11.4,T") + nmea::with_checksum("GPTHS,,V")),
+              0, ctx);
+  const auto headings = ctx.all<Attitude>();
+  ASSERT_EQ(headings.size(), 1u);
+  EXPECT_DOUBLE_EQ(headings[0].heading_true_deg, 11.5);
+  // A malformed heading is a counted error.
+  parser.feed(test::bytes_of(nmea::with_checksum("GPTHS,abc,A")), 0, ctx);
+  EXPECT_EQ(ctx.error_count(), 1);
+}
+
+}  // namespace
+}  // namespace sf

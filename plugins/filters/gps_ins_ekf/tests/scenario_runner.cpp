@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "measurement_models.hpp"
 #include "sf/geodesy.hpp"
 
 namespace sf::ins::test {
@@ -25,8 +26,12 @@ Measurement make(double t_s, TimeNs start, std::string_view sensor, auto payload
 class FilterSink : public sim::ScenarioSink {
  public:
   FilterSink(const sim::ScenarioConfig& c, GpsInsFilter& f, double rate_hz,
-             const std::function<void(const StateError&)>& each)
-      : c_(c), filter_(f), every_(std::max(1L, std::lround(c.imu_rate_hz / rate_hz))), each_(each) {}
+             const std::function<void(const StateError&)>& each, const RunOptions& options)
+      : c_(c),
+        filter_(f),
+        every_(std::max(1L, std::lround(c.imu_rate_hz / rate_hz))),
+        each_(each),
+        options_(options) {}
 
   void truth(const sim::TrueState& s) override { truth_ = s; }
 
@@ -34,7 +39,14 @@ class FilterSink : public sim::ScenarioSink {
     ImuSample s;
     s.omega_b_rps = r.omega_b_rps;
     s.f_b_mps2 = r.f_b_mps2;
-    s.mag_b_gauss = r.mag_b_gauss;
+    if (options_.separate_magnetometer && r.imu == 0) {
+      ImuSample mag;
+      mag.has_specific_force = mag.has_angular_rate = false;
+      mag.mag_b_gauss = r.mag_b_gauss;
+      filter_.process(make(r.t_s, c_.start_ns, "mag", mag), log_);
+    } else {
+      s.mag_b_gauss = r.mag_b_gauss;
+    }
     const bool ready = filter_.process(make(r.t_s, c_.start_ns, r.imu == 0 ? "imu" : "imu_b", s), log_);
     if (!ready || tick_++ % every_ != 0) return;
     const auto state = filter_.state();
@@ -66,6 +78,7 @@ class FilterSink : public sim::ScenarioSink {
     f.fix = FixType::gps;
     f.cov_ned_m2 = g.sigma_ned_m.cwiseAbs2().asDiagonal();
     filter_.process(make(g.t_s, c_.start_ns, "gps", f), log_);
+    if (!options_.gps_velocity) return;
     GnssVelocity v;
     v.v_ned_mps = g.v_ned_mps;
     v.v_ned_mps.z() = 0;
@@ -76,6 +89,7 @@ class FilterSink : public sim::ScenarioSink {
   }
 
   void compass(const sim::CompassReading& r) override {
+    if (options_.heading_sensor.empty()) return;
     // What the compass plugin makes of it: deviation and declination applied.
     Attitude a;
     const double magnetic = r.sensor_heading_deg + sim::compass_deviation_deg(c_.compass, r.sensor_heading_deg);
@@ -83,7 +97,7 @@ class FilterSink : public sim::ScenarioSink {
     // The deviation model is evaluated at the sensor, not the magnetic, heading:
     // a residual of ≤ 0.1°, covered by a slightly larger σ.
     a.sigma_heading_deg = std::hypot(c_.noise_scale * c_.compass.sigma_deg, 0.1);
-    filter_.process(make(r.t_s, c_.start_ns, "compass", a), log_);
+    filter_.process(make(r.t_s, c_.start_ns, options_.heading_sensor, a), log_);
   }
 
  private:
@@ -92,6 +106,7 @@ class FilterSink : public sim::ScenarioSink {
   long every_;
   long tick_ = 0;
   const std::function<void(const StateError&)>& each_;
+  const RunOptions& options_;
   sim::TrueState truth_;
   bool gps_present_ = true;
   DiscardLog log_;
@@ -112,13 +127,23 @@ GpsInsConfig matched_config(const sim::ScenarioConfig& s) {
   return c;
 }
 
+GpsInsConfig with_magnetometer(GpsInsConfig c, const sim::ScenarioConfig& s) {
+  c.use_magnetometer = true;
+  c.declination_rad = deg_to_rad(s.compass.declination_deg);
+  c.earth_field_ned_gauss =
+      earth_field_ned(c.declination_rad, deg_to_rad(s.field_inclination_deg), s.field_strength_gauss);
+  c.sigma_magnetometer_gauss = s.noise_scale * s.imu.mag_noise_gauss;
+  return c;
+}
+
 GpsInsFilter run_filter(const sim::ScenarioConfig& scenario, const GpsInsConfig& config, double rate_hz,
-                        const std::function<void(const StateError&)>& each) {
+                        const std::function<void(const StateError&)>& each, const RunOptions& options) {
   std::vector<FilterInput> inputs{{"imu", {}}, {"gps", {}}, {"compass", {}}};
   inputs[1].mounting.lever_arm_b_m = scenario.gps.lever_arm_b_m;
   if (scenario.second_imu) inputs.push_back({"imu_b", {}});
+  inputs.push_back({"mag", {}});
   GpsInsFilter filter(config, inputs);
-  FilterSink sink(scenario, filter, rate_hz, each);
+  FilterSink sink(scenario, filter, rate_hz, each, options);
   sim::run_scenario(scenario, sink);
   return filter;
 }

@@ -4,6 +4,7 @@
 // compared with the truth of its instant.
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "gps_ins_filter.hpp"
@@ -21,10 +22,24 @@ struct StateError {
 
 /// The filter configuration whose noise model matches the simulator's IMU.
 GpsInsConfig matched_config(const sim::ScenarioConfig& scenario);
+/// The same with the magnetometer fused, its field and noise the simulator's.
+GpsInsConfig with_magnetometer(GpsInsConfig config, const sim::ScenarioConfig& scenario);
+
+/// Which of the simulated readings reach the filter, and how.
+struct RunOptions {
+  bool gps_velocity = true;  ///< false: the receiver gives fixes only
+  /// The compass's headings come from this sensor ("compass"; "gps" for a
+  /// dual-antenna receiver's HDT); empty: no headings at all.
+  std::string heading_sensor = "compass";
+  /// The IMU's magnetometer as measurements of a sensor of its own ("mag",
+  /// without specific force or angular rate), as a dataset's mag.csv is.
+  bool separate_magnetometer = false;
+};
 
 /// Runs the scenario; `each` sees every published state's error (at `rate_hz`).
 /// Returns the filter for inspection.
 GpsInsFilter run_filter(const sim::ScenarioConfig& scenario, const GpsInsConfig& config,
-                        double rate_hz, const std::function<void(const StateError&)>& each);
+                        double rate_hz, const std::function<void(const StateError&)>& each,
+                        const RunOptions& options = {});
 
 }  // namespace sf::ins::test
