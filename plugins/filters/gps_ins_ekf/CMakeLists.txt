@@ -5,9 +5,11 @@ add_library(sf_gps_ins_math STATIC
   fault_monitor.cpp
   gps_ins_filter.cpp
   gps_restart.cpp
+  initial_state.cpp
   measurement_models.cpp
   navigation_equations.cpp
   noise_scale.cpp
+  recent_gps.cpp
   track_monitor.cpp
 )
 target_include_directories(sf_gps_ins_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

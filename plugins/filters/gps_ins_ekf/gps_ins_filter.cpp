@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "initial_state.hpp"
 #include "measurement_models.hpp"
 #include "sf/chi_square.hpp"
 #include "sf/geodesy.hpp"
@@ -37,10 +38,6 @@ Eigen::Matrix<double, M, M> floored(Eigen::Matrix<double, M, M> R, double floor)
 TrackPolicy track_policy(const GpsInsConfig& c) {
   return {c.gps_inflate_after_s, c.gps_reset_after_s, c.innovation_window, c.gps_lost_nis_ratio};
 }
-
-// Course over ground (rad) from a velocity: the receiver's own course field is
-// not always filled in (a dataset, a DDS input), the velocity always is.
-double course_of(const GnssVelocity& v) { return std::atan2(v.v_ned_mps.y(), v.v_ned_mps.x()); }
 
 }  // namespace
 
@@ -203,7 +200,7 @@ void GpsInsFilter::on_fix(int index, const Measurement& m, const GnssFix& f, Plu
   Input& in = inputs_[index];
   in.is_gps = true;
   const TimeNs t = m.header.t_valid_ns;
-  remember_fix(index, t, f);
+  gps_.on_fix(index, t, f, !aligned_);
   if (!aligned_) return;
   propagate_to(t);
   const Linearised<3> h = gps_position(kf_.x(), in.mounting.lever_arm_b_m);
@@ -237,29 +234,6 @@ void GpsInsFilter::on_fix(int index, const Measurement& m, const GnssFix& f, Plu
   review_gps_test(position_track_, "gps_position", t, r, gate_pos_, noise, nu_m, kPos, log);
 }
 
-void GpsInsFilter::remember_fix(int index, TimeNs t, const GnssFix& f) {
-  latest_fix_ = Latest{t, f, index};
-  if (aligned_) return;
-  recent_fixes_.push_back(*latest_fix_);
-  while (t - recent_fixes_.front().t_ns > 5 * kNsPerSecond || recent_fixes_.front().input != index)
-    recent_fixes_.pop_front();
-  // A receiver that gives no velocity (GGA only, a dataset without one): the
-  // displacement over the last seconds, for the initial velocity and course.
-  const Latest& first = recent_fixes_.front();
-  const double dt = ns_to_seconds(t - first.t_ns);
-  if (dt < 1.0) return;
-  const Vector3 d_llh = llh_of(f) - llh_of(first.fix);
-  const Vector3 d_ned = metres_to_llh(llh_of(f)).inverse() * Vector3(d_llh.x(), wrap_pi(d_llh.y()), d_llh.z());
-  // Horizontal only: a height difference of noisy fixes over seconds is no
-  // velocity worth starting from.
-  GnssVelocity v;
-  v.v_ned_mps = Vector3(d_ned.x(), d_ned.y(), 0.0) / dt;
-  v.has_vertical = false;
-  v.speed_mps = v.v_ned_mps.head<2>().norm();
-  v.course_deg = rad_to_deg(course_of(v));
-  v.cov_ned_m2ps2 = (f.cov_ned_m2 + first.fix.cov_ned_m2) / (dt * dt);
-  derived_velocity_ = {t, v};
-}
 
 void GpsInsFilter::review_gps_test(TrackMonitor& monitor, const char* kind, TimeNs t, const UpdateResult& r,
                                    double gate, const NoiseScale& noise, const Vector3& innovation, int block,
@@ -284,16 +258,17 @@ void GpsInsFilter::review_gps_test(TrackMonitor& monitor, const char* kind, Time
 }
 
 void GpsInsFilter::restart_from_gps_now(TimeNs t, const std::string& reason, PluginLog& log) {
-  if (!latest_fix_ || t - latest_fix_->t_ns > kNsPerSecond) return;  // nothing recent to restart from
-  const Latest& fix = *latest_fix_;
+  const auto& latest = gps_.fix();
+  if (!latest || t - latest->t_ns > kNsPerSecond) return;  // nothing recent to restart from
+  const RecentGps::Fix& fix = *latest;
   GpsRestart gps;
   gps.antenna_llh = llh_of(fix.fix);
   gps.fix_cov_ned_m2 = floored<3>(fix.fix.cov_ned_m2, config_.floor_gps_position_m);
   gps.lever_b_m = inputs_[fix.input].mounting.lever_arm_b_m;
   gps.fix_age_s = ns_to_seconds(t - fix.t_ns);
   gps.fallback_velocity_var = config_.init_sigma_velocity_mps * config_.init_sigma_velocity_mps;
-  if (latest_velocity_ && t - latest_velocity_->first <= kNsPerSecond) {
-    const GnssVelocity& v = latest_velocity_->second;
+  if (const RecentGps::Velocity* recent = gps_.velocity(t, kNsPerSecond)) {
+    const GnssVelocity& v = recent->velocity;
     gps.v_ned_mps = v.v_ned_mps;
     gps.velocity_cov = floored<3>(v.cov_ned_m2ps2, config_.floor_gps_velocity_mps);
     if (!v.has_vertical) {  // speed and course only: the vertical velocity stays the filter's
@@ -322,7 +297,7 @@ void GpsInsFilter::on_velocity(int index, const Measurement& m, const GnssVeloci
   Input& in = inputs_[index];
   in.is_gps = true;
   const TimeNs t = m.header.t_valid_ns;
-  latest_velocity_ = {t, v};
+  gps_.on_velocity(t, v);
   if (!aligned_ || in.faulty) return;
   propagate_to(t);
   const Linearised<3> h = gps_velocity(kf_.x(), last_imu_.omega_b_rps, in.mounting.lever_arm_b_m);
@@ -408,76 +383,47 @@ void GpsInsFilter::review_aiding_faults(PluginLog& log) {
   }
 }
 
-void GpsInsFilter::try_initialise(TimeNs t, PluginLog& log) {
-  if (!alignment_.levelled() || !latest_fix_) return;
-  std::optional<double> yaw;
-  double sigma_yaw = 0;
-  std::string source;
-  // The receiver's velocity if it is recent, else one from the fixes' displacement.
-  const std::pair<TimeNs, GnssVelocity>* velocity = nullptr;
-  if (latest_velocity_ && t - latest_velocity_->first < kNsPerSecond) velocity = &*latest_velocity_;
-  else if (derived_velocity_ && t - derived_velocity_->first < kNsPerSecond) velocity = &*derived_velocity_;
-  const bool want_any = config_.heading_source == "auto";
-  if ((want_any || config_.heading_source == "compass") && latest_compass_rad_ &&
-      t - latest_compass_rad_->first < 2 * kNsPerSecond) {
-    yaw = latest_compass_rad_->second;
-    sigma_yaw = deg_to_rad(5.0);
-    source = "compass";
-  } else if ((want_any || config_.heading_source == "magnetometer") && config_.use_magnetometer &&
-             latest_mag_b_) {
-    yaw = alignment_.magnetic_heading_rad(*latest_mag_b_) + config_.declination_rad;
-    sigma_yaw = deg_to_rad(10.0);
-    source = "magnetometer";
-  } else if ((want_any || config_.heading_source == "gps_course") && velocity &&
-             velocity->second.speed_mps >= config_.gps_course_min_speed_mps) {
-    yaw = course_of(velocity->second);
+std::optional<GpsInsFilter::HeadingChoice> GpsInsFilter::initial_heading(TimeNs t,
+                                                                        const RecentGps::Velocity* velocity) const {
+  const bool any = config_.heading_source == "auto";
+  if ((any || config_.heading_source == "compass") && latest_compass_rad_ &&
+      t - latest_compass_rad_->first < 2 * kNsPerSecond)
+    return HeadingChoice{latest_compass_rad_->second, deg_to_rad(5.0), "compass"};
+  if ((any || config_.heading_source == "magnetometer") && config_.use_magnetometer && latest_mag_b_)
+    return HeadingChoice{alignment_.magnetic_heading_rad(*latest_mag_b_) + config_.declination_rad, deg_to_rad(10.0),
+                         "magnetometer"};
+  if ((any || config_.heading_source == "gps_course") && velocity &&
+      velocity->velocity.speed_mps >= config_.gps_course_min_speed_mps) {
     // The course's own uncertainty (large for one from noisy positions) on top
     // of how far the heading may be from the course.
-    const double sigma_course = std::sqrt(velocity->second.cov_ned_m2ps2.topLeftCorner<2, 2>().trace() / 2) /
-                                velocity->second.speed_mps;
-    sigma_yaw = std::hypot(deg_to_rad(config_.sigma_gps_course_deg), std::min(sigma_course, 1.0));
-    source = velocity == &*derived_velocity_ ? "GPS course from successive fixes" : "GPS course";
+    const GnssVelocity& v = velocity->velocity;
+    const double sigma_course = std::sqrt(v.cov_ned_m2ps2.topLeftCorner<2, 2>().trace() / 2) / v.speed_mps;
+    return HeadingChoice{course_of(v), std::hypot(deg_to_rad(config_.sigma_gps_course_deg), std::min(sigma_course, 1.0)),
+                         velocity->from_fixes ? "GPS course from successive fixes" : "GPS course"};
   }
-  if (!yaw) return;
-  sigma_yaw_at_alignment_rad_ = sigma_yaw;
+  return std::nullopt;
+}
 
-  NavState x;
-  x.q_nb = Eigen::Quaterniond(dcm_from_rpy(alignment_.roll_rad(), alignment_.pitch_rad(), wrap_pi(*yaw)));
-  const Latest& fix = *latest_fix_;
-  const Vector3 antenna = llh_of(fix.fix);
-  const Vector3 lever = inputs_[fix.input].mounting.lever_arm_b_m;
-  Vector3 v = Vector3::Zero();
-  if (velocity) v = velocity->second.v_ned_mps;
-  // The fix may be up to one GPS period older than now: carry it forward.
-  const double age = ns_to_seconds(t - fix.t_ns);
-  x.p_llh = antenna + metres_to_llh(antenna) * (v * age - x.C_nb() * lever);
-  x.v_ned_mps = v;
-
-  ErrorMatrix P = ErrorMatrix::Zero();
-  const double srp = deg_to_rad(config_.init_sigma_roll_pitch_deg);
-  // Roll/pitch/yaw uncertainties are about NED axes; δα is in the body frame.
-  const Matrix3 att_n = Vector3(srp * srp, srp * srp, sigma_yaw * sigma_yaw).asDiagonal();
-  const Matrix3 C_bn = x.C_nb().transpose();
-  P.block<3, 3>(kAtt, kAtt) = C_bn * att_n * C_bn.transpose();
-  Matrix3 pos_m = fix.fix.cov_ned_m2;
-  pos_m.diagonal().array() += (v * age).squaredNorm() + 0.25;  // carried forward, lever arm
-  P.block<3, 3>(kPos, kPos) = covariance_to_llh(pos_m, x.p_llh);
-  const double sv = config_.init_sigma_velocity_mps;
-  P.block<3, 3>(kVel, kVel).diagonal().setConstant(sv * sv);
-  const double sg = deg_to_rad(config_.init_sigma_gyro_bias_dps);
-  P.block<3, 3>(kBg, kBg).diagonal().setConstant(sg * sg);
-  P.block<3, 3>(kBa, kBa).diagonal().setConstant(config_.init_sigma_accel_bias_mps2 * config_.init_sigma_accel_bias_mps2);
-  P.block<3, 3>(kKg, kKg).diagonal().setConstant(config_.init_sigma_gyro_scale * config_.init_sigma_gyro_scale);
-  P.block<3, 3>(kKa, kKa).diagonal().setConstant(config_.init_sigma_accel_scale * config_.init_sigma_accel_scale);
-  kf_.initialise(x, P);
+void GpsInsFilter::try_initialise(TimeNs t, PluginLog& log) {
+  const auto& fix = gps_.fix();
+  if (!alignment_.levelled() || !fix) return;
+  const RecentGps::Velocity* velocity = gps_.velocity(t, kNsPerSecond);
+  const auto heading = initial_heading(t, velocity);
+  if (!heading) return;
+  sigma_yaw_at_alignment_rad_ = heading->sigma_rad;
+  const InitialState start = initial_state(
+      config_, {alignment_.roll_rad(), alignment_.pitch_rad(), heading->yaw_rad, heading->sigma_rad}, *fix,
+      inputs_[fix->input].mounting.lever_arm_b_m, velocity ? velocity->velocity.v_ned_mps : Vector3::Zero(), t);
+  kf_.initialise(start.x, start.P);
   t_ns_ = t;
   aligned_ = true;
-  last_gps_accept_ns_ = fix.t_ns;
-  recent_fixes_.clear();
+  last_gps_accept_ns_ = fix->t_ns;
+  gps_.aligned();
   char text[200];
   std::snprintf(text, sizeof text, "aligned: roll %.2f°, pitch %.2f°, heading %.1f° from %s; IMU %s",
                 rad_to_deg(alignment_.roll_rad()), rad_to_deg(alignment_.pitch_rad()),
-                std::fmod(rad_to_deg(*yaw) + 360.0, 360.0), source.c_str(), inputs_[primary_].sensor.c_str());
+                std::fmod(rad_to_deg(heading->yaw_rad) + 360.0, 360.0), heading->source,
+                inputs_[primary_].sensor.c_str());
   log.info(text);
 }
 

@@ -5,7 +5,6 @@
 // states out.
 
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,63 +12,14 @@
 #include "coarse_alignment.hpp"
 #include "error_state_kf.hpp"
 #include "fault_monitor.hpp"
+#include "gps_ins_config.hpp"
 #include "gps_restart.hpp"
+#include "recent_gps.hpp"
 #include "noise_scale.hpp"
 #include "sf/filter_plugin.hpp"
 #include "track_monitor.hpp"
 
 namespace sf::ins {
-
-struct GpsInsConfig {
-  ImuNoise noise;
-  double alignment_s = 5.0;
-  double init_sigma_roll_pitch_deg = 2.0;
-  double init_sigma_velocity_mps = 1.0;
-  double init_sigma_gyro_bias_dps = 0.3;
-  double init_sigma_accel_bias_mps2 = 0.1;
-  double init_sigma_gyro_scale = 0.01;
-  double init_sigma_accel_scale = 0.005;
-  /// auto (compass, else magnetometer, else GPS course), compass, magnetometer, gps_course.
-  std::string heading_source = "auto";
-  double gps_course_min_speed_mps = 1.0;
-  double sigma_gps_course_deg = 5.0;
-  /// Gate probabilities per measurement type; 0 turns a gate off.
-  double gate_gps_position = 0.9999;
-  double gate_gps_velocity = 0.9999;
-  double gate_heading = 0.9999;
-  double gate_magnetometer = 0.9999;
-  /// Gating and recovery (track_monitor.hpp): after gps_inflate_after_s of
-  /// rejected GPS tests whose innovation lies within the glitch radius the
-  /// covariance grows by it; after gps_reset_after_s of rejections, or when the
-  /// last innovation_window accepted tests average more than gps_lost_nis_ratio
-  /// NIS per dof (0: never), position and velocity restart from the GPS.
-  double gps_inflate_after_s = 1.0;
-  double gps_glitch_radius_m = 5.0;
-  double gps_velocity_glitch_mps = 1.0;
-  double gps_reset_after_s = 10.0;
-  double gps_lost_nis_ratio = 4.0;
-  /// Noise floors, 1σ: a measurement's stated σ below one is raised to it
-  /// (docs/gps_ins_ekf.md says why each is what it is).
-  double floor_gps_position_m = 0.03;
-  double floor_gps_velocity_mps = 0.02;
-  double floor_heading_deg = 0.1;
-  double floor_magnetometer_gauss = 0.001;
-  /// Each aiding sensor's stated noise scaled by what its innovations show
-  /// (noise_scale.hpp), over about this many accepted tests, at most by
-  /// noise_max_scale (1: never).
-  int noise_window = 50;
-  double noise_max_scale = 100.0;
-  /// With no accepted fix for this long, states say kDeadReckoning.
-  double dead_reckoning_after_s = 2.0;
-  bool use_magnetometer = false;
-  Vector3 earth_field_ned_gauss = Vector3::Zero();
-  double sigma_magnetometer_gauss = 0.01;
-  double magnetometer_rate_hz = 5.0;
-  /// Declination applied to a magnetometer heading at alignment (rad, E positive).
-  double declination_rad = 0.0;
-  double max_imu_step_s = 0.02;  ///< longer gaps are integrated in steps of this
-  int innovation_window = 20;
-};
 
 class GpsInsFilter {
  public:
@@ -135,9 +85,12 @@ class GpsInsFilter {
   void review_gps_test(TrackMonitor& monitor, const char* kind, TimeNs t, const UpdateResult& r, double gate,
                        const NoiseScale& noise, const Vector3& innovation, int block, PluginLog& log);
   void restart_from_gps_now(TimeNs t, const std::string& reason, PluginLog& log);
-  /// Remembers GPS data for the alignment and a restart; during the alignment,
-  /// derives a velocity from successive fixes for a receiver that gives none.
-  void remember_fix(int index, TimeNs t, const GnssFix& f);
+  struct HeadingChoice {
+    double yaw_rad, sigma_rad;
+    const char* source;
+  };
+  /// The alignment's heading from the configured source, if it has one now.
+  std::optional<HeadingChoice> initial_heading(TimeNs t, const RecentGps::Velocity* velocity) const;
   /// Aiding-sensor fault bookkeeping after a window changed.
   void review_aiding_faults(PluginLog& log);
   bool aiding_abnormal() const;
@@ -152,21 +105,12 @@ class GpsInsFilter {
   int primary_ = -1;
   TimeNs t_ns_ = 0;
   ImuInput last_imu_;
-  // Latest aiding data seen during alignment.
-  struct Latest {
-    TimeNs t_ns = 0;
-    GnssFix fix;
-    int input = -1;
-  };
-  std::optional<Latest> latest_fix_;
-  std::optional<std::pair<TimeNs, GnssVelocity>> latest_velocity_;
-  /// Fixes of the last few seconds before alignment (a velocity from positions).
-  std::deque<Latest> recent_fixes_;
-  std::optional<std::pair<TimeNs, GnssVelocity>> derived_velocity_;
-  double sigma_yaw_at_alignment_rad_ = 0;
-  TrackMonitor position_track_, velocity_track_;
+  RecentGps gps_;  ///< for the alignment and a restart
+  // Latest heading data seen during alignment.
   std::optional<std::pair<TimeNs, double>> latest_compass_rad_;  ///< true heading of the body
   std::optional<Vector3> latest_mag_b_;
+  double sigma_yaw_at_alignment_rad_ = 0;
+  TrackMonitor position_track_, velocity_track_;
   TimeNs last_gps_accept_ns_ = 0;
   TimeNs covariance_repaired_ns_ = -1;
   Counters counters_;

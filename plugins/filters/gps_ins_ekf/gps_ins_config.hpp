@@ -1,0 +1,63 @@
+#pragma once
+// What the GPS/INS filter is told: its noise model, initial uncertainty,
+// gates, recovery and aiding settings (gps_ins_ekf_plugin.cpp reads them from
+// the vessel file; config/example-vessel.yaml documents each key).
+
+#include <string>
+
+#include "ins_types.hpp"
+
+namespace sf::ins {
+
+struct GpsInsConfig {
+  ImuNoise noise;
+  double alignment_s = 5.0;
+  double init_sigma_roll_pitch_deg = 2.0;
+  double init_sigma_velocity_mps = 1.0;
+  double init_sigma_gyro_bias_dps = 0.3;
+  double init_sigma_accel_bias_mps2 = 0.1;
+  double init_sigma_gyro_scale = 0.01;
+  double init_sigma_accel_scale = 0.005;
+  /// auto (compass, else magnetometer, else GPS course), compass, magnetometer, gps_course.
+  std::string heading_source = "auto";
+  double gps_course_min_speed_mps = 1.0;
+  double sigma_gps_course_deg = 5.0;
+  /// Gate probabilities per measurement type; 0 turns a gate off.
+  double gate_gps_position = 0.9999;
+  double gate_gps_velocity = 0.9999;
+  double gate_heading = 0.9999;
+  double gate_magnetometer = 0.9999;
+  /// Gating and recovery (track_monitor.hpp): after gps_inflate_after_s of
+  /// rejected GPS tests whose innovation lies within the glitch radius the
+  /// covariance grows by it; after gps_reset_after_s of rejections, or when the
+  /// last innovation_window accepted tests average more than gps_lost_nis_ratio
+  /// NIS per dof (0: never), position and velocity restart from the GPS.
+  double gps_inflate_after_s = 1.0;
+  double gps_glitch_radius_m = 5.0;
+  double gps_velocity_glitch_mps = 1.0;
+  double gps_reset_after_s = 10.0;
+  double gps_lost_nis_ratio = 4.0;
+  /// Noise floors, 1σ: a measurement's stated σ below one is raised to it
+  /// (docs/gps_ins_ekf.md says why each is what it is).
+  double floor_gps_position_m = 0.03;
+  double floor_gps_velocity_mps = 0.02;
+  double floor_heading_deg = 0.1;
+  double floor_magnetometer_gauss = 0.001;
+  /// Each aiding sensor's stated noise scaled by what its innovations show
+  /// (noise_scale.hpp), over about this many accepted tests, at most by
+  /// noise_max_scale (1: never).
+  int noise_window = 50;
+  double noise_max_scale = 100.0;
+  /// With no accepted fix for this long, states say kDeadReckoning.
+  double dead_reckoning_after_s = 2.0;
+  bool use_magnetometer = false;
+  Vector3 earth_field_ned_gauss = Vector3::Zero();
+  double sigma_magnetometer_gauss = 0.01;
+  double magnetometer_rate_hz = 5.0;
+  /// Declination applied to a magnetometer heading at alignment (rad, E positive).
+  double declination_rad = 0.0;
+  double max_imu_step_s = 0.02;  ///< longer gaps are integrated in steps of this
+  int innovation_window = 20;
+};
+
+}  // namespace sf::ins
