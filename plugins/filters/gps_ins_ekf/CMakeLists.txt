@@ -19,6 +19,7 @@ seafuse_add_plugin(gps_ins_ekf SOURCES gps_ins_ekf_plugin.cpp LINK sf_gps_ins_ma
 
 if(BUILD_TESTING)
   sf_test(test_gps_ins_ekf tests/jacobian_test.cpp tests/propagation_test.cpp tests/track_monitor_test.cpp
+          tests/initial_state_test.cpp
           LINK sf_gps_ins_math)
   add_library(sf_gps_ins_scenarios STATIC tests/scenario_runner.cpp)
   target_link_libraries(sf_gps_ins_scenarios PUBLIC sf_gps_ins_math seafuse_sim)

@@ -8,7 +8,9 @@ namespace sf::ins {
 
 void CoarseAlignment::add_imu(TimeNs t_ns, const Vector3& f_b) {
   if (!start_ns_) start_ns_ = t_ns;
+  last_ns_ = t_ns;
   sum_f_ += f_b;
+  sum_ff_ += f_b * f_b.transpose();
   ++count_;
   if (t_ns - *start_ns_ < window_ns_ || count_ < 10) return;
   const Vector3 f = sum_f_ / static_cast<double>(count_);
@@ -26,9 +28,18 @@ double CoarseAlignment::magnetic_heading_rad(const Vector3& mag_b) const {
   return std::atan2(-m.y(), m.x());
 }
 
+double CoarseAlignment::horizontal_scatter_mps2() const {
+  if (count_ < 2) return 0.0;
+  const Vector3 mean = mean_specific_force();
+  const Matrix3 cov = sum_ff_ / static_cast<double>(count_) - mean * mean.transpose();
+  const Vector3 up = mean.normalized();
+  return std::sqrt(std::max(0.0, (cov.trace() - up.dot(cov * up)) / 2));
+}
+
 void CoarseAlignment::reset() {
   start_ns_.reset();
   sum_f_.setZero();
+  sum_ff_.setZero();
   count_ = 0;
   levelled_ = false;
 }

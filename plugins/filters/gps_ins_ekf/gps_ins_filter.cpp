@@ -412,7 +412,12 @@ void GpsInsFilter::try_initialise(TimeNs t, PluginLog& log) {
   if (!heading) return;
   sigma_yaw_at_alignment_rad_ = heading->sigma_rad;
   const InitialState start = initial_state(
-      config_, {alignment_.roll_rad(), alignment_.pitch_rad(), heading->yaw_rad, heading->sigma_rad}, *fix,
+      config_,
+      {alignment_.roll_rad(), alignment_.pitch_rad(), heading->yaw_rad, heading->sigma_rad,
+       alignment_.mean_specific_force(), alignment_.averaged_s(),
+       velocity ? std::sqrt(velocity->velocity.cov_ned_m2ps2.topLeftCorner<2, 2>().trace()) : 0.0,
+       alignment_.horizontal_scatter_mps2()},
+      *fix,
       inputs_[fix->input].mounting.lever_arm_b_m, velocity ? velocity->velocity.v_ned_mps : Vector3::Zero(), t);
   kf_.initialise(start.x, start.P);
   t_ns_ = t;

@@ -12,6 +12,12 @@ namespace sf::ins {
 struct InitialAttitude {
   double roll_rad = 0, pitch_rad = 0, yaw_rad = 0;
   double sigma_yaw_rad = 0;
+  /// The mean specific force the levelling made horizontal-free (body frame),
+  /// and how long it was averaged.
+  Vector3 levelled_f_b_mps2 = Vector3::Zero();
+  double levelling_s = 0;
+  double speed_sigma_mps = 0;  ///< 1σ of the initial velocity's horizontal speed
+  double horizontal_scatter_mps2 = 0;  ///< per-axis σ of the horizontal specific force while levelling
 };
 
 struct InitialState {
