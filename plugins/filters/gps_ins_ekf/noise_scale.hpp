@@ -8,7 +8,8 @@
 //
 // With R scaled by λ, a test's NIS times λ is, while R dominates the
 // innovation covariance, the ratio of the innovation's size to the stated
-// noise; its average over about `window` accepted tests is λ's estimate, never
+// noise; its average over about `window` accepted tests (all of them while
+// there are fewer) is λ's estimate, never
 // below 1 (the stated noise is a floor: a sensor is never trusted more than it
 // claims) and never above `max_scale`. Where the filter's own uncertainty
 // dominates, the NIS is about its dof whatever R is, and λ stays put. Rejected
@@ -27,7 +28,10 @@ class NoiseScale {
   void record(double nis, int dof);
 
  private:
-  double alpha_, max_;
+  int window_;
+  double max_;
+  static constexpr int kPriorTests = 5;
+  int count_ = kPriorTests;
   double estimate_ = 1.0;
 };
 

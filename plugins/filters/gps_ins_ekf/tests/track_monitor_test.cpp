@@ -79,7 +79,7 @@ TEST(GpsNoiseScale, AConsistentSensorKeepsItsStatedNoise) {
   NoiseScale s(50, 100);
   std::mt19937_64 rng(5);
   std::normal_distribution<double> n;
-  double sum = 0, largest = 0;
+  double sum = 0, largest = 0, largest_early = 0;
   for (int k = 0; k < 5000; ++k) {
     double x = 0;
     for (int i = 0; i < 3; ++i) {
@@ -89,11 +89,14 @@ TEST(GpsNoiseScale, AConsistentSensorKeepsItsStatedNoise) {
     // With R scaled by the current value, the NIS shrinks by it.
     s.record(x / s.value(), 3);
     sum += s.value();
-    largest = std::max(largest, s.value());
+    (k < 100 ? largest_early : largest) = std::max(k < 100 ? largest_early : largest, s.value());
   }
   // then the scale stays near 1: the average of 50 tests of χ²(3)/3 has a σ of
-  // 0.08, so 1.4 is 5σ away, and the mean excess is a fraction of that.
+  // 0.08, so 1.4 is 5σ away, and the mean excess is a fraction of that. Early
+  // on the average is over fewer tests (5 of them the stated noise's): at worst
+  // σ 0.26 (after 5), so 2.3 is 5σ away.
   EXPECT_LT(largest, 1.4);
+  EXPECT_LT(largest_early, 2.3);
   EXPECT_LT(sum / 5000, 1.1);
 }
 
