@@ -79,6 +79,96 @@ nlohmann::json health_json(const FilterHealthReport& h) {
   return {{"aiding", aiding}, {"resets", h.resets}, {"last_reset_reason", h.last_reset_reason}};
 }
 
+// The span scored (--window within the truth's), and the GPS outages of
+// --outages taken out of the data and handed to the evaluator.
+TimeSpan scoring_span(const EvaluateOptions& options, TimeNs data_start_ns, TruthEvaluator& evaluator) {
+  const std::vector<TruthSample>& truth = evaluator.truth().samples();
+  TimeSpan scored{truth.front().t_ns, truth.back().t_ns + 1};
+  if (options.window.empty()) return scored;
+  const TimeSpan w = parse_window(options.window, data_start_ns);
+  scored = {std::max(scored.begin_ns, w.begin_ns), std::min(scored.end_ns, w.end_ns)};
+  if (scored.end_ns <= scored.begin_ns) throw std::invalid_argument("--window: no truth inside it");
+  evaluator.set_window(scored);
+  return scored;
+}
+
+void make_outages(const EvaluateOptions& options, const std::string& gps, TimeSpan scored, Dataset& data,
+                  TruthEvaluator& evaluator) {
+  if (options.outages.empty()) return;
+  const TimeNs start = data.measurements.front().header.t_valid_ns;
+  const auto outages = spread_outages(parse_outages(options.outages), scored);
+  const std::size_t removed = remove_gps(data.measurements, gps, outages);
+  for (const auto& o : outages)
+    spdlog::info("GPS outage {:.1f}–{:.1f} s", ns_to_seconds(o.begin_ns - start), ns_to_seconds(o.end_ns - start));
+  spdlog::info("{} GPS measurements removed in {} outages", removed, outages.size());
+  evaluator.set_outages(outages);
+}
+
+std::vector<Candidate> make_candidates(const EvaluateOptions& options, const VesselConfig& vessel,
+                                       PluginLoader& loader) {
+  std::vector<Candidate> candidates;
+  for (const auto& f : vessel.filters) {
+    if (!options.filter.empty() && f.name != options.filter) continue;
+    Candidate c;
+    // The states a filter publishes are not scored: its prediction at each
+    // truth time is, the same instants for every filter.
+    c.channel = make_filter_channel(loader, f, vessel.sensors, [](const FusedState&) {});
+    c.inputs = f.inputs;
+    if (!options.trajectory_dir.empty())
+      c.trajectory = std::make_unique<CsvStateOutput>(options.trajectory_dir / (f.name + ".csv"));
+    candidates.push_back(std::move(c));
+  }
+  if (candidates.empty())
+    throw std::runtime_error(options.vessel.string() + ": no filter " +
+                             (options.filter.empty() ? std::string("at all") : "named '" + options.filter + "'"));
+  return candidates;
+}
+
+// Feeds the data in time order; each truth time inside `scored` is scored once
+// every measurement up to it has been fused, and none after the last
+// measurement (that would score an extrapolation).
+void run_and_score(const Dataset& data, TimeSpan scored, std::vector<Candidate>& candidates,
+                   TruthEvaluator& evaluator) {
+  const auto score_at = [&](TimeNs t) {
+    if (!scored.contains(t)) return;
+    for (Candidate& c : candidates) {
+      std::optional<FusedState> s = c.channel->predict(t);
+      if (!s) continue;
+      s->filter = c.channel->name();
+      c.scored = true;
+      evaluator.on_state(*s);
+      if (c.trajectory) c.trajectory->on_state(*s);
+    }
+  };
+  const std::vector<TruthSample>& truth = evaluator.truth().samples();
+  std::size_t next = 0;
+  for (const Measurement& m : data.measurements) {
+    while (next < truth.size() && truth[next].t_ns < m.header.t_valid_ns) score_at(truth[next++].t_ns);
+    evaluator.on_measurement(m);
+    for (Candidate& c : candidates)
+      if (c.reads(m.header.sensor)) c.channel->process(m);
+  }
+  while (next < truth.size() && truth[next].t_ns <= data.measurements.back().header.t_valid_ns)
+    score_at(truth[next++].t_ns);
+  for (Candidate& c : candidates) c.channel->finish();
+}
+
+void print_results(const EvaluateOptions& options, const TruthEvaluator& evaluator,
+                   const std::vector<Candidate>& candidates, const std::vector<std::string>& never_aligned,
+                   std::FILE* out) {
+  if (options.json) {
+    nlohmann::json rows = accuracy_json(evaluator.filters(), evaluator.sensors(), never_aligned);
+    for (auto& row : rows)
+      for (const Candidate& c : candidates)
+        if (row["filter"] == c.channel->name()) row["health"] = health_json(c.channel->health());
+    fmt::print(out, "{}\n", rows.dump(2));
+    return;
+  }
+  for (const auto& line : accuracy_table(evaluator.filters(), evaluator.sensors(), never_aligned))
+    fmt::print(out, "{}\n", line);
+  for (const Candidate& c : candidates) fmt::print(out, "{}\n", health_line(c.channel->name(), c.channel->health()));
+}
+
 }  // namespace
 
 int evaluate_dataset(const EvaluateOptions& options, std::FILE* out) {
@@ -97,79 +187,16 @@ int evaluate_dataset(const EvaluateOptions& options, std::FILE* out) {
 
   // Every state handed in is scored: evaluate hands in one per truth row.
   TruthEvaluator evaluator(TruthTrajectory::load(*data.truth), reading.mountings, /*max_rate_hz=*/0);
-  const std::vector<TruthSample>& truth = evaluator.truth().samples();
-  TimeSpan scored{truth.front().t_ns, truth.back().t_ns + 1};
-  if (!options.window.empty()) {
-    const TimeSpan w = parse_window(options.window, data.measurements.front().header.t_valid_ns);
-    scored = {std::max(scored.begin_ns, w.begin_ns), std::min(scored.end_ns, w.end_ns)};
-    if (scored.end_ns <= scored.begin_ns) throw std::invalid_argument("--window: no truth inside it");
-    evaluator.set_window(scored);
-  }
-  if (!options.outages.empty()) {
-    const auto outages = spread_outages(parse_outages(options.outages), scored);
-    const std::size_t removed = remove_gps(data.measurements, mapping.gps, outages);
-    for (const auto& o : outages)
-      spdlog::info("GPS outage {:.1f}–{:.1f} s", ns_to_seconds(o.begin_ns - data.measurements.front().header.t_valid_ns),
-                   ns_to_seconds(o.end_ns - data.measurements.front().header.t_valid_ns));
-    spdlog::info("{} GPS measurements removed in {} outages", removed, outages.size());
-    evaluator.set_outages(outages);
-  }
-
+  const TimeSpan scored = scoring_span(options, data.measurements.front().header.t_valid_ns, evaluator);
+  make_outages(options, mapping.gps, scored, data, evaluator);
   PluginLoader loader(plugin_search_path(vessel));
-  std::vector<Candidate> candidates;
-  for (const auto& f : vessel.filters) {
-    if (!options.filter.empty() && f.name != options.filter) continue;
-    Candidate c;
-    // The states a filter publishes are not scored: its prediction at each
-    // truth time is, the same instants for every filter.
-    c.channel = make_filter_channel(loader, f, vessel.sensors, [](const FusedState&) {});
-    c.inputs = f.inputs;
-    if (!options.trajectory_dir.empty())
-      c.trajectory = std::make_unique<CsvStateOutput>(options.trajectory_dir / (f.name + ".csv"));
-    candidates.push_back(std::move(c));
-  }
-  if (candidates.empty())
-    throw std::runtime_error(options.vessel.string() + ": no filter " +
-                             (options.filter.empty() ? std::string("at all") : "named '" + options.filter + "'"));
-
-  const auto score_at = [&](TimeNs t) {
-    if (!scored.contains(t)) return;
-    for (Candidate& c : candidates) {
-      std::optional<FusedState> s = c.channel->predict(t);
-      if (!s) continue;
-      s->filter = c.channel->name();
-      c.scored = true;
-      evaluator.on_state(*s);
-      if (c.trajectory) c.trajectory->on_state(*s);
-    }
-  };
-  // Each truth time is scored once every measurement up to it has been fused.
-  std::size_t next_truth = 0;
-  for (const Measurement& m : data.measurements) {
-    while (next_truth < truth.size() && truth[next_truth].t_ns < m.header.t_valid_ns) score_at(truth[next_truth++].t_ns);
-    evaluator.on_measurement(m);
-    for (Candidate& c : candidates)
-      if (c.reads(m.header.sensor)) c.channel->process(m);
-  }
-  // Truth beyond the last measurement would score an extrapolation: stop there.
-  while (next_truth < truth.size() && truth[next_truth].t_ns <= data.measurements.back().header.t_valid_ns)
-    score_at(truth[next_truth++].t_ns);
-  for (Candidate& c : candidates) c.channel->finish();
+  std::vector<Candidate> candidates = make_candidates(options, vessel, loader);
+  run_and_score(data, scored, candidates, evaluator);
 
   std::vector<std::string> never_aligned;
   for (const Candidate& c : candidates)
     if (!c.scored) never_aligned.push_back(c.channel->name());
-  if (options.json) {
-    nlohmann::json rows = accuracy_json(evaluator.filters(), evaluator.sensors(), never_aligned);
-    for (auto& row : rows)
-      for (const Candidate& c : candidates)
-        if (row["filter"] == c.channel->name()) row["health"] = health_json(c.channel->health());
-    fmt::print(out, "{}\n", rows.dump(2));
-  } else {
-    for (const auto& line : accuracy_table(evaluator.filters(), evaluator.sensors(), never_aligned))
-      fmt::print(out, "{}\n", line);
-    for (const Candidate& c : candidates) fmt::print(out, "{}\n", health_line(c.channel->name(), c.channel->health()));
-  }
+  print_results(options, evaluator, candidates, never_aligned, out);
   for (const auto& name : never_aligned) spdlog::error("filter {} never aligned: nothing of it was scored", name);
   return never_aligned.empty() ? 0 : kExitNeverAligned;
 }
