@@ -13,13 +13,7 @@
 namespace sf::ins {
 namespace {
 
-sim::ScenarioConfig survey(double duration_s) {
-  sim::ScenarioConfig c;
-  c.seed = 21;
-  c.start_ns = *utc_to_ns(2026, 6, 15, 9, 0, 0);
-  c.path.duration_s = duration_s;
-  return c;
-}
+sim::ScenarioConfig survey(double duration_s) { return test::survey(duration_s, 21); }
 
 struct HeadingErrors {
   double rms_deg = 0, last_deg = 0, last_sigma_deg = 0;

@@ -36,10 +36,7 @@ Outcome run(const GpsInsConfig& config, const sim::ScenarioConfig& c) {
 }
 
 sim::ScenarioConfig rtk_survey() {
-  sim::ScenarioConfig c;
-  c.seed = 33;
-  c.start_ns = *utc_to_ns(2026, 6, 15, 9, 0, 0);
-  c.path.duration_s = 400;
+  sim::ScenarioConfig c = test::survey(400, 33);
   c.gps.uere_m = 0.03;  // σ ≈ 2 cm per horizontal axis at HDOP 1: RTK fixed
   return c;
 }

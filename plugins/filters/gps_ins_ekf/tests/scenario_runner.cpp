@@ -127,6 +127,14 @@ GpsInsConfig matched_config(const sim::ScenarioConfig& s) {
   return c;
 }
 
+sim::ScenarioConfig survey(double duration_s, std::uint64_t seed) {
+  sim::ScenarioConfig c;
+  c.seed = seed;
+  c.start_ns = *utc_to_ns(2026, 6, 15, 9, 0, 0);
+  c.path.duration_s = duration_s;
+  return c;
+}
+
 GpsInsConfig with_magnetometer(GpsInsConfig c, const sim::ScenarioConfig& s) {
   c.use_magnetometer = true;
   c.declination_rad = deg_to_rad(s.compass.declination_deg);

@@ -20,6 +20,9 @@ struct StateError {
   std::uint32_t status;
 };
 
+/// A survey of `duration_s` from 2026-06-15 09:00 UTC with the simulator's defaults.
+sim::ScenarioConfig survey(double duration_s, std::uint64_t seed);
+
 /// The filter configuration whose noise model matches the simulator's IMU.
 GpsInsConfig matched_config(const sim::ScenarioConfig& scenario);
 /// The same with the magnetometer fused, its field and noise the simulator's.

@@ -10,13 +10,7 @@
 namespace sf::ins {
 namespace {
 
-sim::ScenarioConfig survey(double duration_s) {
-  sim::ScenarioConfig c;
-  c.seed = 7;
-  c.start_ns = *utc_to_ns(2026, 6, 15, 9, 0, 0);
-  c.path.duration_s = duration_s;
-  return c;
-}
+sim::ScenarioConfig survey(double duration_s) { return test::survey(duration_s, 7); }
 
 TEST(GpsInsScenarios, ASixtySecondGpsOutageIsBridgedWithHonestCovarianceGrowth) {
   // Given a survey whose GPS drops out for 60 s from t = 200 s,
