@@ -6,6 +6,7 @@ add_library(seafuse_sdk SHARED
   src/sdk/device_clock.cpp
   src/sdk/fused_state.cpp
   src/sdk/geodesy.cpp
+  src/sdk/geoid.cpp
   src/sdk/measurement.cpp
   src/sdk/mounting.cpp
   src/sdk/nmea.cpp

@@ -32,8 +32,11 @@ printf '%s\r\n' \
   '$GNGGA,001043.00,4404.14036,N,12118.85961,W,1,12,0.98,1113.0,M,-21.3,M,,*47' \
   '$GNGGA,001043.00,4404.14036,N,12118.85961,W,1,12,0.98,1113.0,M,-21.3,M,,*48' >"$tmp/capture.nmea"
 "$seafuse" decode topcon_gps "$tmp/capture.nmea" >"$tmp/decoded.jsonl" 2>"$tmp/decode.log"
-[[ $(wc -l <"$tmp/decoded.jsonl") -eq 3 ]] || fail "decode: expected 3 lines, got $(cat "$tmp/decoded.jsonl")"
-grep -q '"kind":"gnss_fix"' "$tmp/decoded.jsonl" || fail "decode: no fix"
+# The RMC's epoch (00:10:31) is a 2-D fix of its own, the GGA's (00:10:43) a
+# 3-D one: one fix per epoch, each saying which sentences it came from.
+[[ $(wc -l <"$tmp/decoded.jsonl") -eq 4 ]] || fail "decode: expected 4 lines, got $(cat "$tmp/decoded.jsonl")"
+grep -q '"has_height":false.*"sources":"GNRMC"' "$tmp/decoded.jsonl" || fail "decode: no 2-D fix from the RMC"
+grep -q '"has_height":true.*"sources":"GNGGA"' "$tmp/decoded.jsonl" || fail "decode: no fix from the GGA"
 grep -q '"lat_deg":44.069006' "$tmp/decoded.jsonl" || fail "decode: latitude"
 grep -q '"t_valid":"2017-01-10T00:10:43.000000000Z"' "$tmp/decoded.jsonl" || fail "decode: time"
 grep -q '"error":"bad checksum"' "$tmp/decoded.jsonl" || fail "decode: error line"

@@ -206,7 +206,9 @@ TEST(NavigationFaults, GpsTimestampsThatRepeatGoBackOrJumpAnHourAreRejectedAndCo
     const auto it = gps.errors_by_reason.find(why);
     return it == gps.errors_by_reason.end() ? 0u : it->second;
   };
-  EXPECT_EQ(count("time of validity repeats the previous one"), 2u) << "its fix and its velocity";
+  // (The repeated epoch never reaches the queue: the GPS plugin emits one fix and
+  // one velocity per epoch and drops a repeated burst itself.)
+  EXPECT_EQ(count("time of validity repeats the previous one"), 0u);
   EXPECT_EQ(count("time of validity goes back"), 2u);
   EXPECT_EQ(count("time of validity ahead of its receive time (a bad timestamp, or a host "
                   "clock not synchronised to UTC)"), 2u);

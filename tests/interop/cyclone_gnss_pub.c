@@ -77,6 +77,8 @@ int main(int argc, char** argv) {
     f.cov_ned_m2[4] = 0.03 * 0.03;
     f.cov_ned_m2[8] = 0.05 * 0.05;
     f.cov_from_receiver = true;
+    f.has_height = true;
+    f.geoid = 0; /* the receiver's own separation */
     if (dds_write(writer, &f) < 0) {
       fprintf(stderr, "cyclone_gnss_pub: write failed\n");
       return 1;

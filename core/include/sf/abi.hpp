@@ -9,6 +9,6 @@
 namespace sf {
 
 /// Bump whenever a type or virtual interface in core/include/sf/ changes layout.
-inline constexpr std::uint32_t kAbiVersion = 3;  // 2: FilterPlugin::health(); 3: resets, NIS mean
+inline constexpr std::uint32_t kAbiVersion = 3;  // 2: FilterPlugin::health(); 3: resets, NIS mean, GnssFix 2-D/geoid/sources
 
 }  // namespace sf

@@ -48,11 +48,24 @@ enum class FixType : std::uint8_t {
 
 std::string_view to_string(FixType fix);
 
+/// Where a fix's geoid separation (ellipsoidal − MSL height) came from.
+enum class GeoidSource : std::uint8_t {
+  receiver = 0,  ///< the receiver's own field (GGA/GNS)
+  model = 1,     ///< a geoid model (EGM96) at the fix, the receiver giving none
+  configured = 2,  ///< the vessel file's value
+};
+
+std::string_view to_string(GeoidSource source);
+
 struct GnssFix {
   double lat_deg = 0;
   double lon_deg = 0;
   double height_m = 0;      ///< above the WGS-84 ellipsoid (MSL + geoid separation)
   double height_msl_m = 0;  ///< above mean sea level (the geoid), as the receiver reports
+  /// False for a 2-D fix (no altitude: RMC, GLL, a GGA without one): the heights
+  /// are then a placeholder and cov_ned_m2(2, 2) is huge; use the horizontal part.
+  bool has_height = true;
+  GeoidSource geoid = GeoidSource::receiver;
   FixType fix = FixType::none;
   int satellites = 0;
   double hdop = 0;  ///< 0 when the receiver did not send it
@@ -60,6 +73,9 @@ struct GnssFix {
   /// sends them (`cov_from_receiver`), else from fix type and HDOP (plugin defaults).
   Eigen::Matrix3d cov_ned_m2 = Eigen::Matrix3d::Identity();
   bool cov_from_receiver = false;
+  /// What the plugin assembled the fix from, for people reading a decode (e.g.
+  /// "GNGGA GPGST GNGSA"); empty when it does not say.
+  std::string sources;
 };
 
 struct GnssVelocity {

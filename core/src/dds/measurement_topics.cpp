@@ -54,6 +54,8 @@ msg::GnssFix to_message(const Measurement& m, const GnssFix& f, const std::strin
   out.hdop(f.hdop);
   out.cov_ned_m2(flat<9>(f.cov_ned_m2));
   out.cov_from_receiver(f.cov_from_receiver);
+  out.has_height(f.has_height);
+  out.geoid(static_cast<std::uint8_t>(f.geoid));
   return out;
 }
 
@@ -104,6 +106,12 @@ std::optional<Measurement> from_message(const msg::GnssFix& in, std::string& why
   f.hdop = in.hdop();
   f.cov_ned_m2 = matrix(in.cov_ned_m2());
   f.cov_from_receiver = in.cov_from_receiver();
+  f.has_height = in.has_height();
+  if (in.geoid() > static_cast<std::uint8_t>(GeoidSource::configured)) {
+    why = "geoid source " + std::to_string(in.geoid()) + " is not 0, 1 or 2";
+    return std::nullopt;
+  }
+  f.geoid = static_cast<GeoidSource>(in.geoid());
   if (in.fix() > static_cast<std::uint8_t>(FixType::simulation)) {
     why = "fix type " + std::to_string(in.fix()) + " is not a GGA quality (0..8)";
     return std::nullopt;

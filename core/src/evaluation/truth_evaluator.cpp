@@ -157,7 +157,9 @@ void TruthEvaluator::on_measurement(const Measurement& m) {
     }
   }
   const Eigen::Vector3d p = truth_.plane().ned_from_lla_deg(fix->lat_deg, fix->lon_deg, fix->height_m);
-  add_position(sensors_[std::string(m.header.sensor)], p - antenna, fix->cov_ned_m2.topLeftCorner<2, 2>());
+  Eigen::Vector3d error = p - antenna;
+  if (!fix->has_height) error.z() = 0;  // a 2-D fix says nothing of its height
+  add_position(sensors_[std::string(m.header.sensor)], error, fix->cov_ned_m2.topLeftCorner<2, 2>());
 }
 
 }  // namespace sf

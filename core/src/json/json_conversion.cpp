@@ -30,7 +30,10 @@ json payload(const GnssFix& f) {
           {"satellites", f.satellites},
           {"hdop", f.hdop},
           {"cov_ned_m2", matrix_rows<3>(f.cov_ned_m2)},
-          {"cov_from_receiver", f.cov_from_receiver}};
+          {"cov_from_receiver", f.cov_from_receiver},
+          {"has_height", f.has_height},
+          {"geoid", to_string(f.geoid)},
+          {"sources", f.sources}};
 }
 
 json payload(const GnssVelocity& v) {

@@ -17,6 +17,15 @@ std::string_view to_string(FixType fix) {
   return "unknown";
 }
 
+std::string_view to_string(GeoidSource source) {
+  switch (source) {
+    case GeoidSource::receiver: return "receiver";
+    case GeoidSource::model: return "model";
+    case GeoidSource::configured: return "configured";
+  }
+  return "unknown";
+}
+
 std::string_view to_string(MeasurementKind kind) {
   switch (kind) {
     case MeasurementKind::gnss_fix: return "gnss_fix";

@@ -264,6 +264,12 @@ void GpsInsFilter::restart_from_gps_now(TimeNs t, const std::string& reason, Plu
   GpsRestart gps;
   gps.antenna_llh = llh_of(fix.fix);
   gps.fix_cov_ned_m2 = floored<3>(fix.fix.cov_ned_m2, config_.floor_gps_position_m);
+  if (!fix.fix.has_height) {  // a 2-D fix: the height stays the filter's
+    gps.antenna_llh.z() = gps_position(kf_.x(), inputs_[fix.input].mounting.lever_arm_b_m).predicted.z();
+    gps.fix_cov_ned_m2.row(2).setZero();
+    gps.fix_cov_ned_m2.col(2).setZero();
+    gps.fix_cov_ned_m2(2, 2) = kf_.P()(kPos + 2, kPos + 2);
+  }
   gps.lever_b_m = inputs_[fix.input].mounting.lever_arm_b_m;
   gps.fix_age_s = ns_to_seconds(t - fix.t_ns);
   gps.fallback_velocity_var = config_.init_sigma_velocity_mps * config_.init_sigma_velocity_mps;

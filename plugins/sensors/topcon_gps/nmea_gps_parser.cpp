@@ -10,10 +10,15 @@ namespace sf {
 
 namespace {
 
+using nmea_gps::Decoded;
+using nmea_gps::PositionReport;
+
 constexpr double kKnotsToMps = 1852.0 / 3600.0;
 constexpr TimeNs kHalfDayNs = kNsPerDay / 2;
 constexpr int kMinZdaYear = 1980;
 constexpr int kMaxZdaYear = 2200;
+/// A 2-D fix's vertical σ: nothing is known of its height.
+constexpr double kNoHeightSigma_m = 1e4;
 
 std::string text(std::string_view body) { return "$" + std::string(body); }
 
@@ -28,82 +33,168 @@ TimeNs closest_dating(TimeNs time_of_day_ns, TimeNs reference_ns) {
 
 }  // namespace
 
-void NmeaGpsParser::feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns,
-                         SensorContext& context) {
+void NmeaGpsParser::feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context) {
   framer_.feed(
       bytes, [&](const nmea::Sentence& s) { on_sentence(s, t_receive_ns, context); },
-      [&](nmea::FrameError e, std::string_view raw) {
-        context.parse_error(nmea::to_string(e), raw);
-      });
+      [&](nmea::FrameError e, std::string_view raw) { context.parse_error(nmea::to_string(e), raw); });
 }
 
-void NmeaGpsParser::on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns,
-                                SensorContext& context) {
-  const std::string_view type = s.type();
+void NmeaGpsParser::on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
   if (s.proprietary()) return;  // e.g. Topcon $PTPS…: no public description (protocols.md §A.4)
-  if (type == "GGA") return on_gga(s, t_receive_ns, context);
-  if (type == "GST") return on_gst(s, context);
-  if (type == "RMC") return on_rmc(s, t_receive_ns, context);
-  if (type == "VTG") return on_vtg(s, t_receive_ns, context);
-  if (type == "GSA") return on_gsa(s);
-  if (type == "ZDA") return on_zda(s, t_receive_ns, context);
-  if (type == "HDT" || type == "THS") return on_true_heading(s, t_receive_ns, context);
-  // Other sentences (GSV, GLL, GRS…) carry nothing this plugin uses.
+  const std::string_view type = s.type();
+  if (type == "GGA" || type == "GNS" || type == "GLL") {
+    nmea::split_fields(s.body, fields_);
+    on_position(type == "GGA"   ? nmea_gps::decode_gga(fields_)
+                : type == "GNS" ? nmea_gps::decode_gns(fields_)
+                                : nmea_gps::decode_gll(fields_),
+                s, t_receive_ns, context);
+  } else if (type == "RMC") {
+    on_rmc(s, t_receive_ns, context);
+  } else if (type == "GST") {
+    on_gst(s, t_receive_ns, context);
+  } else if (type == "VTG") {
+    on_vtg(s, t_receive_ns, context);
+  } else if (type == "GSA") {
+    on_gsa(s);
+  } else if (type == "ZDA") {
+    on_zda(s, t_receive_ns, context);
+  } else if (type == "HDT" || type == "THS") {
+    on_true_heading(s, t_receive_ns, context);
+  } else {
+    return;  // GSV, GRS, …: nothing this plugin uses, and no part of an epoch's cycle
+  }
+  if (epoch_) epoch_->note(s.tag, t_receive_ns);
+  close_if_complete(context);
 }
 
-Eigen::Matrix3d NmeaGpsParser::covariance_from_dop(FixType fix, double hdop) const {
-  const double uere = config_.uere_m[static_cast<std::size_t>(fix)];
-  const double sigma_h = hdop * uere / std::sqrt(2.0);
-  const double sigma_v = (vdop_ ? *vdop_ : config_.vdop_over_hdop * hdop) * uere;
-  return Eigen::Vector3d(sigma_h * sigma_h, sigma_h * sigma_h, sigma_v * sigma_v).asDiagonal();
+void NmeaGpsParser::close_if_complete(SensorContext& context) {
+  if (!epoch_ || !epoch_->has_position()) return;
+  const int rank = static_cast<int>(epoch_->position().sentence);
+  // Before any epoch has closed, a GNS or GGA is as good as it gets (an RMC may
+  // be followed by its GGA); later, the best the stream has sent.
+  const bool best = closed_epoch_ns_ ? rank == best_position_rank_ && (!combined_position_ || epoch_->position_is_combined())
+                                     : rank <= static_cast<int>(nmea_gps::PositionSentence::gga);
+  if (best && (!epochs_have_statistics_ || epoch_->statistics())) close_epoch(context);
 }
 
-void NmeaGpsParser::on_gga(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
+FixEpoch* NmeaGpsParser::epoch_at(TimeNs tod, TimeNs t_receive_ns, SensorContext& context) {
+  last_epoch_ns_ = tod;
+  if (epoch_ && epoch_->time_of_day_ns() == tod) return &*epoch_;
+  if (epoch_) {
+    // Closed by its successor: what it held is what the stream's epochs hold.
+    epochs_have_statistics_ = epoch_->statistics().has_value();
+    close_epoch(context);
+  }
+  if (closed_epoch_ns_ == tod) return nullptr;  // its epoch is gone (a repeated burst)
+  epoch_.emplace(tod, t_receive_ns);
+  return &*epoch_;
+}
+
+void NmeaGpsParser::on_position(const Decoded<PositionReport>& d, const nmea::Sentence& s, TimeNs t_receive_ns,
+                                SensorContext& context) {
+  if (d.error) return context.parse_error(d.error, text(s.body));
+  if (!d.value) return;  // no fix: not an error, nothing to add
+  if (d.value->fix == FixType::simulation && !config_.accept_simulation) {
+    if (!warned_simulation_) context.log().warn("the receiver reports simulated fixes: ignored (accept_simulation)");
+    warned_simulation_ = true;
+    return;
+  }
+  add_position(*d.value, s.tag, t_receive_ns, context);
+}
+
+void NmeaGpsParser::add_position(const PositionReport& r, std::string_view tag, TimeNs t_receive_ns,
+                                 SensorContext& context) {
+  const int rank = static_cast<int>(r.sentence);
+  if (rank < best_position_rank_) {
+    best_position_rank_ = rank;
+    combined_position_ = false;
+  }
+  if (rank == best_position_rank_ && tag.starts_with("GN")) combined_position_ = true;
+  if (FixEpoch* e = epoch_at(r.time_of_day_ns, t_receive_ns, context)) e->add_position(r, tag);
+}
+
+void NmeaGpsParser::on_rmc(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
   nmea::split_fields(s.body, fields_);
-  if (fields_.size() < 15) return context.parse_error("GGA with too few fields", text(s.body));
-  const auto quality = nmea::parse_int(fields_[6]);
-  if (!quality || *quality < 0 || *quality > 8)
-    return context.parse_error("GGA with a bad fix quality", text(s.body));
-  const auto fix_type = static_cast<FixType>(*quality);
-  report_fix_type(fix_type, context);
-  if (fix_type == FixType::none) return;  // no position: not an error, nothing to emit
+  const auto d = nmea_gps::decode_rmc(fields_);
+  if (d.error) return context.parse_error(d.error, text(s.body));
+  if (!d.value || !d.value->valid || !d.value->time_of_day_ns) return;  // V: no data, its date neither
+  const nmea_gps::RmcReport& r = *d.value;
+  // A fix of the previous epoch is dated before this date is learnt (it may
+  // belong to the day before, at midnight).
+  epoch_at(*r.time_of_day_ns, t_receive_ns, context);
+  learn_date(*r.day, *r.time_of_day_ns, context);
+  if (r.position) add_position(*r.position, s.tag, t_receive_ns, context);
+  if (velocity_epoch_ns_ == r.time_of_day_ns) return;  // a repeated burst: one velocity per epoch
+  velocity_epoch_ns_ = r.time_of_day_ns;
+  emit_velocity("RMC", *r.speed_kn, r.course_deg, *r.day * kNsPerDay + *r.time_of_day_ns, t_receive_ns, context);
+}
 
-  const auto tod = nmea::parse_time_of_day(fields_[1]);
-  const auto lat = nmea::parse_latitude(fields_[2], fields_[3]);
-  const auto lon = nmea::parse_longitude(fields_[4], fields_[5]);
-  const auto alt = nmea::parse_double(fields_[9]);
-  if (!tod || !lat || !lon || !alt)
-    return context.parse_error("GGA with a missing or malformed time, position or altitude",
-                               text(s.body));
+void NmeaGpsParser::close_epoch(SensorContext& context) {
+  if (!epoch_) return;
+  const FixEpoch epoch = std::move(*epoch_);
+  epoch_.reset();
+  closed_epoch_ns_ = epoch.time_of_day_ns();
+  if (!epoch.has_position()) return;
+  if (auto fix = fix_of(epoch, context)) dispatch({epoch.time_of_day_ns(), epoch.last_receive_ns(), *fix}, context);
+}
+
+std::pair<double, GeoidSource> NmeaGpsParser::separation_at(double lat_deg, double lon_deg) {
+  if (config_.geoid_separation_m) return {*config_.geoid_separation_m, GeoidSource::configured};
+  if (geoid_) return {geoid_->undulation_m(lat_deg, lon_deg), GeoidSource::model};
+  return {0.0, GeoidSource::configured};
+}
+
+std::optional<GnssFix> NmeaGpsParser::fix_of(const FixEpoch& e, SensorContext& context) {
+  const PositionReport& p = e.position();
   GnssFix fix;
-  fix.fix = fix_type;
-  fix.lat_deg = *lat;
-  fix.lon_deg = *lon;
-  fix.height_msl_m = *alt;
-  const auto separation = nmea::parse_double(fields_[11]);
-  fix.height_m = *alt + (separation ? *separation : config_.geoid_separation_m);
-  fix.satellites = nmea::parse_int(fields_[7]).value_or(0);
-  const auto hdop = nmea::parse_double(fields_[8]);
-  fix.hdop = hdop.value_or(0.0);
+  fix.fix = p.fix;
+  fix.lat_deg = p.lat_deg;
+  fix.lon_deg = p.lon_deg;
+  fix.satellites = e.satellites().value_or(0);
+  fix.hdop = e.hdop().value_or(0.0);
+  fix.sources = e.sources();
+  report_fix_type(fix.fix, context);
+  fix.has_height = e.altitude_msl_m().has_value();
+  if (fix.has_height) {
+    fix.height_msl_m = *e.altitude_msl_m();
+    if (e.geoid_separation_m()) {
+      fix.height_m = fix.height_msl_m + *e.geoid_separation_m();
+    } else {
+      const auto [n, source] = separation_at(fix.lat_deg, fix.lon_deg);
+      if (!geoid_ && !config_.geoid_separation_m && !warned_no_geoid_) {
+        context.log().warn("the receiver gives no geoid separation and no geoid model is loaded: "
+                           "heights above MSL are taken as ellipsoidal");
+        warned_no_geoid_ = true;
+      }
+      fix.height_m = fix.height_msl_m + n;
+      fix.geoid = source;
+    }
+  } else {
+    // 2-D: the last height known, with a σ that says it is not one.
+    fix.height_m = last_height_m_.value_or(0.0);
+    fix.height_msl_m = fix.height_m;
+  }
   // A reported HDOP below 0.5 is not physical for a single receiver; floor it so a
   // glitch cannot make the filter overconfident.
-  fix.cov_ned_m2 = covariance_from_dop(fix_type, std::max(hdop.value_or(config_.default_hdop), 0.5));
+  fix.cov_ned_m2 = covariance_from_dop(fix.fix, std::max(e.hdop().value_or(config_.default_hdop), 0.5));
+  if (e.statistics()) {
+    fix.cov_ned_m2 = *e.statistics();
+    fix.cov_from_receiver = true;
+  }
+  if (!fix.has_height) {
+    fix.cov_ned_m2.row(2).setZero();
+    fix.cov_ned_m2.col(2).setZero();
+    fix.cov_ned_m2(2, 2) = kNoHeightSigma_m * kNoHeightSigma_m;
+  }
   // parse_double() takes any finite number, and 1e308 + 1e308 or (1e200)² is not one
   // (found with the fuzz target's checks): an infinite height or covariance would
   // poison the filters.
-  if (!std::isfinite(fix.height_m) || !fix.cov_ned_m2.allFinite())
-    return context.parse_error("GGA with an out-of-range value", text(s.body));
-
-  new_epoch(*tod, context);
-  UndatedFix complete{*tod, t_receive_ns, fix};
-  if (last_gst_ && last_gst_->time_of_day_ns == *tod) {  // GST came first this epoch
-    complete.fix.cov_ned_m2 = last_gst_->cov_ned_m2;
-    complete.fix.cov_from_receiver = true;
-  } else if (gst_seen_) {
-    awaiting_gst_ = complete;
-    return;
+  if (!std::isfinite(fix.height_m) || !fix.cov_ned_m2.allFinite()) {
+    context.parse_error("fix with an out-of-range value", fix.sources);
+    return std::nullopt;
   }
-  dispatch(complete, context);
+  if (fix.has_height) last_height_m_ = fix.height_m;
+  return fix;
 }
 
 void NmeaGpsParser::dispatch(UndatedFix u, SensorContext& context) {
@@ -115,26 +206,28 @@ void NmeaGpsParser::dispatch(UndatedFix u, SensorContext& context) {
   if (undated_.size() > config_.max_undated_fixes) flush(context);
 }
 
-void NmeaGpsParser::new_epoch(TimeNs time_of_day_ns, SensorContext& context) {
-  last_epoch_ns_ = time_of_day_ns;
-  if (awaiting_gst_ && awaiting_gst_->time_of_day_ns != time_of_day_ns) {
-    UndatedFix u = *awaiting_gst_;
-    awaiting_gst_.reset();
-    dispatch(u, context);
-  }
+Eigen::Matrix3d NmeaGpsParser::covariance_from_dop(FixType fix, double hdop) const {
+  const double uere = config_.uere_m[static_cast<std::size_t>(fix)];
+  const double sigma_h = hdop * uere / std::sqrt(2.0);
+  const double sigma_v = (vdop_ ? *vdop_ : config_.vdop_over_hdop * hdop) * uere;
+  return Eigen::Vector3d(sigma_h * sigma_h, sigma_h * sigma_h, sigma_v * sigma_v).asDiagonal();
 }
 
-void NmeaGpsParser::on_gst(const nmea::Sentence& s, SensorContext& context) {
+void NmeaGpsParser::on_gst(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
   nmea::split_fields(s.body, fields_);
   if (fields_.size() < 9) return context.parse_error("GST with too few fields", text(s.body));
+  if (fields_[1].empty()) return;  // no time: no statistics
   const auto tod = nmea::parse_time_of_day(fields_[1]);
   if (!tod) return context.parse_error("GST with a malformed time", text(s.body));
-  new_epoch(*tod, context);
+  FixEpoch* epoch = epoch_at(*tod, t_receive_ns, context);
+  // A GST for an epoch already gone: the stream sends them after the position,
+  // so the next epochs wait for theirs.
+  if (!epoch) epochs_have_statistics_ = true;
   const auto major = nmea::parse_double(fields_[3]), minor = nmea::parse_double(fields_[4]);
   const auto orientation = nmea::parse_double(fields_[5]);
   const auto sigma_lat = nmea::parse_double(fields_[6]), sigma_lon = nmea::parse_double(fields_[7]);
   const auto sigma_alt = nmea::parse_double(fields_[8]);
-  if (!sigma_lat || !sigma_lon || !sigma_alt) return;  // no statistics this epoch
+  if (!sigma_lat || !sigma_lon || !sigma_alt || !epoch) return;  // no statistics this epoch
   Eigen::Matrix3d cov = Eigen::Vector3d(*sigma_lat * *sigma_lat, *sigma_lon * *sigma_lon,
                                         *sigma_alt * *sigma_alt)
                             .asDiagonal();
@@ -153,16 +246,7 @@ void NmeaGpsParser::on_gst(const nmea::Sentence& s, SensorContext& context) {
   if (!cov.allFinite()) return context.parse_error("GST with an out-of-range value", text(s.body));
   // A receiver claiming millimetres is never that good: floor at 1 cm.
   for (int i = 0; i < 3; ++i) cov(i, i) = std::max(cov(i, i), 1e-4);
-  if (!gst_seen_) context.log().info("receiver sends GST: fix covariance from its error statistics");
-  gst_seen_ = true;
-  last_gst_ = ErrorStatistics{*tod, cov};
-  if (awaiting_gst_ && awaiting_gst_->time_of_day_ns == *tod) {
-    UndatedFix u = *awaiting_gst_;
-    awaiting_gst_.reset();
-    u.fix.cov_ned_m2 = cov;
-    u.fix.cov_from_receiver = true;
-    dispatch(u, context);
-  }
+  epoch->add_statistics(cov);
 }
 
 void NmeaGpsParser::on_gsa(const nmea::Sentence& s) {
@@ -171,41 +255,19 @@ void NmeaGpsParser::on_gsa(const nmea::Sentence& s) {
   if (auto vdop = nmea::parse_double(fields_[17]); vdop && *vdop > 0) vdop_ = *vdop;
 }
 
-void NmeaGpsParser::on_rmc(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
-  nmea::split_fields(s.body, fields_);
-  if (fields_.size() < 10) return context.parse_error("RMC with too few fields", text(s.body));
-  const auto tod = nmea::parse_time_of_day(fields_[1]);
-  const auto day = nmea::parse_date_ddmmyy(fields_[9]);
-  // A fix of the previous epoch still waiting for its GST is dated before this
-  // sentence's date is learnt (it may be the day before, at midnight).
-  if (tod) new_epoch(*tod, context);
-  if (tod && day) learn_date(*day, *tod, context);
-  if (fields_[2] != "A") return;  // V: the receiver says the data is not valid
-  // FAA mode N (NMEA 2.3+) also means "not valid".
-  if (fields_.size() > 12 && fields_[12] == "N") return;
-  const auto speed_kn = nmea::parse_double(fields_[7]);
-  if (!tod || !day || !speed_kn || *speed_kn < 0)
-    return context.parse_error("RMC with a missing or malformed time, date or speed", text(s.body));
-  emit_velocity("RMC", *speed_kn, nmea::parse_double(fields_[8]), *day * kNsPerDay + *tod,
-                t_receive_ns, context);
-}
-
 void NmeaGpsParser::on_vtg(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
   nmea::split_fields(s.body, fields_);
   // NMEA 3.01+: cog,T,cog_mag,M,sog_kn,N,sog_kmh,K[,mode]; older: cog,cog_mag,sog_kn,sog_kmh
-  // (told apart by field 2 being 'T', protocols.md §A.3).
-  std::optional<double> course, speed_kn;
-  if (fields_.size() >= 9 && fields_[2] == "T") {
-    if (fields_.size() > 9 && fields_[9] == "N") return;  // mode N: not valid
-    course = nmea::parse_double(fields_[1]);
-    speed_kn = nmea::parse_double(fields_[5]);
-  } else if (fields_.size() >= 5) {
-    course = nmea::parse_double(fields_[1]);
-    speed_kn = nmea::parse_double(fields_[3]);
-  } else {
-    return context.parse_error("VTG with too few fields", text(s.body));
-  }
-  if (!speed_kn || *speed_kn < 0) return context.parse_error("VTG without speed", text(s.body));
+  // (told apart by field 2 being 'T', protocols.md §A.3). A receiver without a
+  // fix sends the fields empty (the unit letters too) and mode N: no data.
+  if (fields_.size() < 5) return context.parse_error("VTG with too few fields", text(s.body));
+  const bool modern = fields_.size() >= 9 && (fields_[2] == "T" || fields_[6] == "K" || fields_[4] == "N");
+  if (modern && fields_.size() > 9 && fields_[9] == "N") return;  // mode N: not valid
+  const auto course = nmea::parse_double(fields_[1]);
+  const std::string_view speed_field = modern ? fields_[5] : fields_[3];
+  if (speed_field.empty()) return;  // no speed: no data
+  const auto speed_kn = nmea::parse_double(speed_field);
+  if (!speed_kn || *speed_kn < 0) return context.parse_error("VTG with a malformed speed", text(s.body));
   // VTG has no time: it belongs to the epoch of the sentences around it.
   std::optional<TimeNs> t;
   if (last_epoch_ns_ && day_) t = *day_ * kNsPerDay + *last_epoch_ns_;
@@ -237,9 +299,8 @@ void NmeaGpsParser::on_true_heading(const nmea::Sentence& s, TimeNs t_receive_ns
   context.emit(std::move(m));
 }
 
-void NmeaGpsParser::emit_velocity(std::string_view source, double speed_kn,
-                                  std::optional<double> course, std::optional<TimeNs> t_valid_ns,
-                                  TimeNs t_receive_ns, SensorContext& context) {
+void NmeaGpsParser::emit_velocity(std::string_view source, double speed_kn, std::optional<double> course,
+                                  std::optional<TimeNs> t_valid_ns, TimeNs t_receive_ns, SensorContext& context) {
   if (config_.velocity_from == "none") return;
   if (config_.velocity_from == "auto" && velocity_source_.empty()) {
     velocity_source_ = source;
@@ -264,8 +325,7 @@ void NmeaGpsParser::emit_velocity(std::string_view source, double speed_kn,
     var += v.speed_mps * v.speed_mps;
   }
   // A speed of 1e200 kn squares to infinity (found with the fuzz target's checks).
-  if (!std::isfinite(var))
-    return context.parse_error(std::string(source) + " with an out-of-range speed");
+  if (!std::isfinite(var)) return context.parse_error(std::string(source) + " with an out-of-range speed");
   v.cov_ned_m2ps2 = Eigen::Vector3d(var, var, 0.0).asDiagonal();
 
   Measurement m;
@@ -275,9 +335,11 @@ void NmeaGpsParser::emit_velocity(std::string_view source, double speed_kn,
   context.emit(std::move(m));
 }
 
-void NmeaGpsParser::on_zda(const nmea::Sentence& s, TimeNs, SensorContext& context) {
+void NmeaGpsParser::on_zda(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
   nmea::split_fields(s.body, fields_);
   if (fields_.size() < 5) return context.parse_error("ZDA with too few fields", text(s.body));
+  // A receiver without time sends the fields empty ($GPZDA,,,,,00,00): no data.
+  if (fields_[1].empty() && fields_[2].empty() && fields_[3].empty() && fields_[4].empty()) return;
   const auto tod = nmea::parse_time_of_day(fields_[1]);
   const auto dd = nmea::parse_int(fields_[2]);
   const auto mm = nmea::parse_int(fields_[3]);
@@ -285,10 +347,11 @@ void NmeaGpsParser::on_zda(const nmea::Sentence& s, TimeNs, SensorContext& conte
   std::optional<std::int64_t> day;
   // Years from the GPS epoch to 2200 only: a garbled year such as 0226 (found by
   // fuzzing) made day × kNsPerDay overflow TimeNs, which ends in 2262.
-  if (dd && mm && yyyy && *yyyy >= kMinZdaYear && *yyyy <= kMaxZdaYear)
-    day = days_from_civil(*yyyy, *mm, *dd);
+  if (dd && mm && yyyy && *yyyy >= kMinZdaYear && *yyyy <= kMaxZdaYear) day = days_from_civil(*yyyy, *mm, *dd);
   if (!tod || !day) return context.parse_error("ZDA with a malformed time or date", text(s.body));
-  new_epoch(*tod, context);
+  // A fix of the previous epoch is dated before this one's date is learnt (it
+  // may belong to the day before, at midnight).
+  epoch_at(*tod, t_receive_ns, context);
   learn_date(*day, *tod, context);
 }
 
@@ -307,19 +370,18 @@ void NmeaGpsParser::learn_date(std::int64_t day, TimeNs time_of_day_ns, SensorCo
 
 std::optional<TimeNs> NmeaGpsParser::date_time_of_day(TimeNs time_of_day_ns) {
   if (!day_) return std::nullopt;
-  // Time of day falling back by more than half a day: midnight has passed.
+  // Each time of day belongs to the day that puts it nearest the last dated
+  // one: falling back by more than half a day, midnight has passed; jumping on
+  // by more than half a day, the date was moved on by a glitch (an epoch dated
+  // an hour ahead across midnight) and this one belongs to the day before.
   if (time_of_day_ns + kHalfDayNs < last_time_of_day_ns_) ++*day_;
+  else if (time_of_day_ns > last_time_of_day_ns_ + kHalfDayNs) --*day_;
   last_time_of_day_ns_ = time_of_day_ns;
   return *day_ * kNsPerDay + time_of_day_ns;
 }
 
 void NmeaGpsParser::flush(SensorContext& context) {
-  if (awaiting_gst_) {
-    UndatedFix u = *awaiting_gst_;
-    awaiting_gst_.reset();
-    dispatch(u, context);  // may land in undated_, handled below
-    if (undated_.empty()) return;
-  }
+  close_epoch(context);
   if (undated_.empty()) return;
   if (!warned_host_dating_) {
     context.log().warn("no RMC or ZDA sentence gives the date: dating fixes from the host clock");
@@ -336,20 +398,18 @@ void NmeaGpsParser::flush(SensorContext& context) {
   }
 }
 
-void NmeaGpsParser::emit_fix(GnssFix fix, TimeNs t_valid_ns, TimeNs t_receive_ns,
-                             SensorContext& context) {
+void NmeaGpsParser::emit_fix(GnssFix fix, TimeNs t_valid_ns, TimeNs t_receive_ns, SensorContext& context) {
   Measurement m;
   m.header.t_valid_ns = t_valid_ns;
   m.header.t_receive_ns = t_receive_ns;
-  m.data = fix;
+  m.data = std::move(fix);
   context.emit(std::move(m));
 }
 
 void NmeaGpsParser::report_fix_type(FixType fix, SensorContext& context) {
   if (last_fix_type_ == fix) return;
   if (last_fix_type_) {
-    context.log().info("fix type " + std::string(to_string(*last_fix_type_)) + " → " +
-                       std::string(to_string(fix)));
+    context.log().info("fix type " + std::string(to_string(*last_fix_type_)) + " → " + std::string(to_string(fix)));
   } else {
     context.log().info("first fix type: " + std::string(to_string(fix)));
   }

@@ -9,8 +9,14 @@ namespace sf {
 
 namespace {
 
-NmeaGpsConfig config_from_yaml(const YamlNode& node) {
-  NmeaGpsConfig c;
+struct PluginConfig {
+  NmeaGpsConfig parser;
+  std::string geoid_model;  ///< GTX grid; empty: none
+};
+
+PluginConfig config_from_yaml(const YamlNode& node) {
+  PluginConfig out;
+  NmeaGpsConfig& c = out.parser;
   Params p(node);
   {
     Params uere(p.at("uere_m"));
@@ -27,22 +33,35 @@ NmeaGpsConfig config_from_yaml(const YamlNode& node) {
   c.vdop_over_hdop = p.get("vdop_over_hdop", c.vdop_over_hdop, positive);
   c.default_hdop = p.get("default_hdop", c.default_hdop, positive);
   c.sigma_velocity_mps = p.get("sigma_velocity_mps", c.sigma_velocity_mps, positive);
-  c.geoid_separation_m = p.get("geoid_separation_m", c.geoid_separation_m);
+  c.geoid_separation_m = p.optional<double>("geoid_separation_m");
+  c.accept_simulation = p.get("accept_simulation", c.accept_simulation);
   c.require_checksum = p.get("require_checksum", c.require_checksum);
   c.velocity_from = p.get<std::string>("velocity_from", c.velocity_from, [](const std::string& v) {
     return v == "auto" || v == "RMC" || v == "VTG" || v == "none" ? ""
                                                                   : "must be auto, RMC, VTG or none";
   });
   c.sigma_heading_deg = p.get("sigma_heading_deg", c.sigma_heading_deg, positive);
+  out.geoid_model = p.get<std::string>("geoid_model", GeoidGrid::kEgm96Path);
   p.finish();
-  return c;
+  return out;
 }
 
 }  // namespace
 
 class TopconGpsPlugin : public SensorPlugin {
  public:
-  explicit TopconGpsPlugin(const SensorSetup& setup) : parser_(config_from_yaml(setup.params)) {}
+  explicit TopconGpsPlugin(const SensorSetup& setup) : TopconGpsPlugin(config_from_yaml(setup.params)) {}
+
+  // The geoid grid is a file: read here, on the transport thread, not while the
+  // vessel file is checked.
+  void start(SensorContext& context) override {
+    if (geoid_model_.empty()) return;
+    try {
+      parser_.set_geoid(std::make_shared<const GeoidGrid>(GeoidGrid::load_gtx(geoid_model_)));
+    } catch (const std::exception& e) {
+      context.log().warn(std::string(e.what()) + ": fixes without a geoid separation take geoid_separation_m, or 0");
+    }
+  }
 
   void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns,
                 SensorContext& context) override {
@@ -52,7 +71,10 @@ class TopconGpsPlugin : public SensorPlugin {
   void stop(SensorContext& context) override { parser_.flush(context); }
 
  private:
+  explicit TopconGpsPlugin(PluginConfig config) : parser_(config.parser), geoid_model_(std::move(config.geoid_model)) {}
+
   NmeaGpsParser parser_;
+  std::string geoid_model_;
 };
 
 }  // namespace sf
