@@ -54,14 +54,18 @@ sensors:                      # required, at least one
       lever_arm_m: [0.0, 0.0, -1.2]   # sensor origin (GPS: antenna phase centre) in body FRD, m
       rpy_deg: [0, 0, 0]              # sensor frame rotation relative to body: roll, pitch, yaw
     params:                   # the plugin's own keys (each plugin checks them strictly)
-      # topcon_gps: the fix covariance comes from HDOP × UERE per fix type:
+      # topcon_gps (docs/nmea-gps.md): one fix per epoch from GNS, GGA, RMC or GLL of any
+      # talker; the fix covariance comes from the epoch's GST, else HDOP × UERE per fix type:
       # horizontal σ per axis = HDOP · UERE / √2, vertical σ = vdop_over_hdop · HDOP · UERE.
       uere_m: {gps: 3.5, dgps: 0.7, pps: 3.5, rtk_fixed: 0.03, rtk_float: 0.35,
                dead_reckoning: 15.0, manual: 1.0, simulation: 1.0}
       vdop_over_hdop: 1.5     # GGA carries no VDOP
       default_hdop: 2.0       # assumed when a fix has no HDOP
       sigma_velocity_mps: 0.1 # 1σ per axis of the RMC speed/course velocity
-      geoid_separation_m: 0.0 # used only when GGA leaves the geoid separation empty
+      # geoid_separation_m: 49.5  # when the receiver leaves the geoid separation empty: this value;
+      #                          #   without the key, the geoid model's at the fix (say which: GnssFix.geoid)
+      geoid_model: /usr/share/proj/egm96_15.gtx  # EGM96 (Debian's proj-data); "" for none (then 0 m)
+      accept_simulation: false  # a fix of quality 8 / mode S (a simulator) on a real boat is ignored
       require_checksum: true  # false accepts sentences without *hh
       velocity_from: auto     # auto (the first of RMC/VTG seen) | RMC | VTG | none
       # A dual-antenna receiver's HDT (or THS) heading is the heading of its antenna
