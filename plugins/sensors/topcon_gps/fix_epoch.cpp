@@ -1,12 +1,28 @@
 #include "fix_epoch.hpp"
 
+#include <algorithm>
+#include <string>
+
 namespace sf {
 
 void FixEpoch::note(std::string_view tag, TimeNs t_receive_ns) {
   last_receive_ns_ = t_receive_ns;
-  if (sources_.find(tag) != std::string::npos) return;
-  if (!sources_.empty()) sources_ += ' ';
-  sources_ += tag;
+  tag = tag.substr(0, kTagLength);
+  for (std::size_t i = 0; i < tag_count_; ++i)
+    if (tags_[i].view() == tag) return;
+  if (tag_count_ == kMaxTags) return;
+  Tag& slot = tags_[tag_count_++];
+  std::copy(tag.begin(), tag.end(), slot.text.begin());
+  slot.length = tag.size();
+}
+
+std::string FixEpoch::sources() const {
+  std::string out;
+  for (std::size_t i = 0; i < tag_count_; ++i) {
+    if (i) out += ' ';
+    out += tags_[i].view();
+  }
+  return out;
 }
 
 void FixEpoch::add_position(const nmea_gps::PositionReport& r, std::string_view tag) {

@@ -7,6 +7,7 @@
 // satellites and HDOP from GNS/GGA; the covariance from the epoch's GST (the
 // parser falls back on DOP).
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -40,7 +41,7 @@ class FixEpoch {
   std::optional<double> hdop() const { return hdop_; }
   const std::optional<Eigen::Matrix3d>& statistics() const { return statistics_; }
   /// The sentences it came from, in order ("GNGGA GPGST GNRMC").
-  const std::string& sources() const { return sources_; }
+  std::string sources() const;
 
  private:
   TimeNs time_of_day_ns_, last_receive_ns_;
@@ -51,7 +52,16 @@ class FixEpoch {
   std::optional<double> altitude_msl_m_, separation_m_, hdop_;
   std::optional<int> satellites_;
   std::optional<Eigen::Matrix3d> statistics_;
-  std::string sources_;
+  // The tags seen, kept without allocating (the parser's hot path): a tag is
+  // at most 5 letters in practice, 8 of them more than any receiver's cycle.
+  static constexpr std::size_t kMaxTags = 8, kTagLength = 7;
+  struct Tag {
+    std::array<char, kTagLength> text{};
+    std::size_t length = 0;
+    std::string_view view() const { return {text.data(), length}; }
+  };
+  std::array<Tag, kMaxTags> tags_{};
+  std::size_t tag_count_ = 0;
 };
 
 }  // namespace sf

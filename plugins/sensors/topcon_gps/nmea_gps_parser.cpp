@@ -121,9 +121,15 @@ void NmeaGpsParser::on_rmc(const nmea::Sentence& s, TimeNs t_receive_ns, SensorC
   const nmea_gps::RmcReport& r = *d.value;
   // A fix of the previous epoch is dated before this date is learnt (it may
   // belong to the day before, at midnight).
-  epoch_at(*r.time_of_day_ns, t_receive_ns, context);
+  FixEpoch* epoch = epoch_at(*r.time_of_day_ns, t_receive_ns, context);
   learn_date(*r.day, *r.time_of_day_ns, context);
-  if (r.position) add_position(*r.position, s.tag, t_receive_ns, context);
+  // Its position only where it can matter: an epoch without a better one.
+  const int rmc_rank = static_cast<int>(nmea_gps::PositionSentence::rmc);
+  if (epoch && (!epoch->has_position() || static_cast<int>(epoch->position().sentence) > rmc_rank)) {
+    const auto p = nmea_gps::rmc_position(fields_, r);
+    if (p.error) return context.parse_error(p.error, text(s.body));
+    add_position(*p.value, s.tag, t_receive_ns, context);
+  }
   if (velocity_epoch_ns_ == r.time_of_day_ns) return;  // a repeated burst: one velocity per epoch
   velocity_epoch_ns_ = r.time_of_day_ns;
   emit_velocity("RMC", *r.speed_kn, r.course_deg, *r.day * kNsPerDay + *r.time_of_day_ns, t_receive_ns, context);

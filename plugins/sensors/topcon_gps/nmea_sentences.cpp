@@ -131,12 +131,16 @@ Decoded<RmcReport> decode_rmc(const Fields& f) {
   r.speed_kn = nmea::parse_double(field(f, 7));
   if (!r.speed_kn || *r.speed_kn < 0) return Decoded<RmcReport>::failed("RMC with a missing or malformed speed");
   r.course_deg = nmea::parse_double(field(f, 8));
+  r.mode = mode;
+  return {r};
+}
+
+Decoded<PositionReport> rmc_position(const Fields& f, const RmcReport& rmc) {
   PositionReport p;
   p.sentence = PositionSentence::rmc;
-  p.fix = mode;
-  if (!position_at(f, 1, 3, p)) return Decoded<RmcReport>::failed("RMC with a missing or malformed position");
-  r.position = p;
-  return {r};
+  p.fix = rmc.mode;
+  if (!position_at(f, 1, 3, p)) return Decoded<PositionReport>::failed("RMC with a missing or malformed position");
+  return {p};
 }
 
 }  // namespace sf::nmea_gps

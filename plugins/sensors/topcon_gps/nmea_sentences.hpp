@@ -49,10 +49,14 @@ struct RmcReport {
   std::optional<TimeNs> time_of_day_ns;
   std::optional<std::int64_t> day;  ///< days since the epoch; only from a valid RMC
   bool valid = false;               ///< status A and a mode that is not N
-  std::optional<PositionReport> position;
+  FixType mode = FixType::gps;
   std::optional<double> speed_kn, course_deg;
 };
+/// Time, status, date, speed and course; the position is decoded apart
+/// (rmc_position), only when the epoch has no better one — in the usual stream
+/// it has, and parsing it is a fifth of the parser's time.
 Decoded<RmcReport> decode_rmc(const Fields& f);
+Decoded<PositionReport> rmc_position(const Fields& f, const RmcReport& rmc);
 
 /// The fix type an NMEA 2.3+ mode indicator (RMC, GLL, VTG; one per
 /// constellation in GNS) means: A autonomous, D differential, P precise, R RTK
