@@ -6,10 +6,13 @@ add_library(sf_ysi_parser STATIC
   sdi12_session.cpp
   six_series_fields.cpp
   six_series_parser.cpp
+  text_decoder.cpp
   ysi_columns.cpp
   ysi_config.cpp
+  ysi_line_tally.cpp
   ysi_sonde_plugin.cpp
   ysi_text.cpp
+  ysi_timestamps.cpp
 )
 target_include_directories(sf_ysi_parser PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_ysi_parser PUBLIC seafuse::sdk)
@@ -23,5 +26,10 @@ if(BUILD_TESTING)
           tests/ysi_config_test.cpp
           tests/ysi_sdi12_test.cpp
           tests/ysi_writer_round_trip_test.cpp
+          tests/ysi_files_test.cpp
+          tests/ysi_units_test.cpp
+          tests/text_decoder_test.cpp
           LINK sf_ysi_parser seafuse_sim)
+  target_compile_definitions(test_ysi_sonde PRIVATE
+                             YSI_TEST_FILES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests/files")
 endif()

@@ -13,9 +13,10 @@ namespace sf {
 
 class LineFramer {
  public:
-  /// Longer than any 6-series header (about 10 characters per column, 32 columns at
-  /// most on an EXO) with room to spare; a longer line is garbage.
-  static constexpr std::size_t kMaxLineChars = 1024;
+  /// Longer than any header: about 10 characters per column on a 6-series, up to 20
+  /// in a KorEXO export ("Chlorophyll µg/L"), 32 columns at most on an EXO, with room
+  /// to spare; a longer line is garbage.
+  static constexpr std::size_t kMaxLineChars = 2048;
 
   /// `on_line(std::string_view line)` per complete non-empty line (without its end);
   /// `on_too_long(std::string_view start)` once per line over kMaxLineChars, at its end.

@@ -18,12 +18,13 @@ std::string_view unquote(std::string_view s) {
 
 bool is_comma_line(std::string_view line) { return line.find(',') != std::string_view::npos; }
 
-std::vector<TextField> split_fields(std::string_view line) {
+std::vector<TextField> split_fields(std::string_view line, char separator) {
   std::vector<TextField> fields;
-  if (is_comma_line(line)) {
+  if (separator == 0 && is_comma_line(line)) separator = ',';
+  if (separator != 0) {
     std::size_t begin = 0;
     while (true) {
-      const std::size_t comma = line.find(',', begin);
+      const std::size_t comma = line.find(separator, begin);
       const std::size_t end = comma == std::string_view::npos ? line.size() : comma;
       fields.push_back({unquote(line.substr(begin, end - begin)), end});
       if (comma == std::string_view::npos) break;
@@ -46,21 +47,41 @@ bool is_rule_line(std::string_view line) {
   for (char c : line) {
     if (c == '=' || c == '-') {
       ++rule_chars;
-    } else if (!is_blank(c) && c != '"' && c != ',') {
+    } else if (!is_blank(c) && c != '"' && c != ',' && c != ';') {
       return false;
     }
   }
   return rule_chars >= 3;
 }
 
+std::optional<std::vector<ColumnSpec>> header_with_units_in_names(
+    const std::vector<TextField>& fields) {
+  if (fields.size() < 2) return std::nullopt;
+  std::vector<ColumnSpec> specs;
+  int known = 0, known_with_unit = 0;
+  bool has_time = false;
+  for (const auto& f : fields) {
+    if (f.text.empty() || ysi::parse_decimal(f.text)) return std::nullopt;
+    ColumnSpec spec = split_name_and_unit(f.text);
+    const ColumnMapping m = map_column(spec);
+    known += m.role != ColumnRole::text && (m.known || is_known_column_name(spec.name));
+    known_with_unit += m.known && m.role == ColumnRole::parameter && !spec.unit.empty();
+    has_time = has_time || m.role == ColumnRole::time || m.role == ColumnRole::datetime;
+    specs.push_back(std::move(spec));
+  }
+  if (known < 2 || (known_with_unit == 0 && !has_time)) return std::nullopt;
+  return specs;
+}
+
 std::optional<std::vector<ColumnSpec>> pair_header(std::string_view names_line,
-                                                   std::string_view units_line, std::string& why) {
-  const auto names = split_fields(names_line);
-  const auto units = split_fields(units_line);
+                                                   std::string_view units_line, char separator,
+                                                   std::string& why) {
+  const auto names = split_fields(names_line, separator);
+  const auto units = split_fields(units_line, separator);
   std::vector<ColumnSpec> columns;
   for (const auto& n : names) columns.push_back({std::string(n.text), ""});
 
-  if (is_comma_line(names_line) || is_comma_line(units_line)) {
+  if (separator != 0 || is_comma_line(names_line) || is_comma_line(units_line)) {
     if (names.size() != units.size()) {
       why = std::to_string(names.size()) + " names but " + std::to_string(units.size()) + " units";
       return std::nullopt;

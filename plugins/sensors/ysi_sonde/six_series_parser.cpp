@@ -4,17 +4,11 @@
 #include <utility>
 
 #include "ysi_text.hpp"
+#include "ysi_timestamps.hpp"
 
 namespace sf {
 
 namespace {
-
-// Two-digit years: the 6-series dates from the late 1990s, so 80–99 → 19xx, else 20xx.
-constexpr int kTwoDigitYearPivot = 80;
-
-struct CivilDate {
-  int year = 0, month = 0, day = 0;
-};
 
 // The `#` prompt may precede output on the same line. It is blanked, not cut, and
 // leading blanks stay: a fixed-width header pairs names and units by position.
@@ -31,51 +25,6 @@ std::string without_prompt(std::string_view line) {
   return out;
 }
 
-// Splits "a<sep>b<sep>c" into three runs of digits.
-bool three_numbers(std::string_view s, char sep, int out[3]) {
-  for (int i = 0; i < 3; ++i) {
-    const std::size_t end = i < 2 ? s.find(sep) : s.size();
-    if (end == std::string_view::npos) return false;
-    const std::string_view part = s.substr(0, end);
-    if (!ysi::all_digits(part) || part.size() > 4) return false;
-    out[i] = std::stoi(std::string(part));
-    s = i < 2 ? s.substr(end + 1) : std::string_view{};
-  }
-  return true;
-}
-
-bool is_date_shape(std::string_view s) {
-  int parts[3];
-  return three_numbers(s, '/', parts);
-}
-
-bool is_time_shape(std::string_view s) {
-  int parts[3];
-  return three_numbers(s, ':', parts);
-}
-
-std::optional<CivilDate> parse_date(std::string_view s, DateOrder order) {
-  int p[3];
-  if (!three_numbers(s, '/', p)) return std::nullopt;
-  CivilDate d;
-  const int year_index = order == DateOrder::ymd ? 0 : 2;
-  const std::size_t year_digits =
-      order == DateOrder::ymd ? s.find('/') : s.size() - s.rfind('/') - 1;
-  if (year_digits != 2 && year_digits != 4) return std::nullopt;
-  d.year = p[year_index];
-  if (year_digits == 2) d.year += d.year < kTwoDigitYearPivot ? 2000 : 1900;
-  d.month = order == DateOrder::dmy ? p[1] : order == DateOrder::mdy ? p[0] : p[1];
-  d.day = order == DateOrder::dmy ? p[0] : order == DateOrder::mdy ? p[1] : p[2];
-  if (!days_from_civil(d.year, d.month, d.day)) return std::nullopt;
-  return d;
-}
-
-std::optional<TimeNs> parse_time_of_day(std::string_view s) {
-  int p[3];
-  if (!three_numbers(s, ':', p) || p[0] > 23 || p[1] > 59 || p[2] > 59) return std::nullopt;
-  return (p[0] * 3600 + p[1] * 60 + p[2]) * kNsPerSecond;
-}
-
 // What the sondes print in place of a value they cannot give (protocols.md §D.1
 // task notes): "error"/"Error", a run of '*' (over range) or of '-' (no sensor).
 bool is_error_marker(std::string_view s) {
@@ -83,6 +32,12 @@ bool is_error_marker(std::string_view s) {
   if (s.size() < 2) return false;
   return s.find_first_not_of('*') == std::string_view::npos ||
          s.find_first_not_of('-') == std::string_view::npos;
+}
+
+// An empty field, or KorEXO's "NA": this row has no reading of this parameter.
+bool is_no_reading(std::string_view s) {
+  const std::string lower = ysi::to_lower(s);
+  return lower.empty() || lower == "na" || lower == "n/a";
 }
 
 bool is_name_like(std::string_view s) {
@@ -95,7 +50,9 @@ bool is_names_line(const std::vector<TextField>& fields) {
   bool any_known = false;
   for (const auto& f : fields) {
     if (!is_name_like(f.text)) return false;
-    any_known = any_known || is_known_column_name(f.text);
+    // A text column ("Site", "Station") alone does not make a YSI header.
+    any_known = any_known || (is_known_column_name(f.text) &&
+                              map_column({std::string(f.text), ""}).role != ColumnRole::text);
   }
   return any_known;
 }
@@ -103,7 +60,14 @@ bool is_names_line(const std::vector<TextField>& fields) {
 bool is_data_line(const std::vector<TextField>& fields) {
   if (fields.empty()) return false;
   const std::string_view first = fields.front().text;
-  return is_date_shape(first) || is_time_shape(first) || ysi::parse_decimal(first).has_value();
+  return ysi::is_date_shape(first) || ysi::is_time_shape(first) ||
+         ysi::is_datetime_shape(first) || ysi::parse_decimal(first).has_value();
+}
+
+bool has_any_unit(const std::vector<ColumnSpec>& specs) {
+  for (const auto& s : specs)
+    if (!s.unit.empty()) return true;
+  return false;
 }
 
 std::string describe(const std::vector<ColumnMapping>& columns,
@@ -130,37 +94,93 @@ SixSeriesParser::SixSeriesParser(const YsiConfig& config)
       emitter_(config.lag_ns),
       specs_(config.columns) {
   for (const auto& c : specs_) columns_.push_back(map_column(c));
+  warned_text_in_column_.assign(columns_.size(), false);
+}
+
+void SixSeriesParser::reject(std::string_view reason, std::string_view line,
+                             SensorContext& context) {
+  tally_.reject(reason);
+  context.parse_error(reason, line);
 }
 
 void SixSeriesParser::on_line(std::string_view raw, TimeNs t_receive_ns, SensorContext& context) {
   const std::string text = without_prompt(raw);
   const std::string_view line = text;
-  if (ysi::trim(line).empty() || ysi::contains_ci(line, "stabiliz")) return;
-  if (is_rule_line(line)) return;
-  const auto fields = split_fields(line);
-  if (pending_names_) {
-    if (!is_data_line(fields)) return on_units_line(line, context);
-    context.parse_error("header names line without a units line", *pending_names_);
-    pending_names_.reset();
-  }
-  if (is_data_line(fields)) return on_data_line(line, fields, t_receive_ns, context);
-  if (is_names_line(fields)) {
-    pending_names_ = std::string(line);
+  if (ysi::trim(line).empty()) return;
+  if (line.find('\0') != std::string_view::npos) return reject("NUL bytes in line", {}, context);
+  if (ysi::contains_ci(line, "stabiliz")) {
+    ++tally_.stabilizing_lines;
     return;
   }
-  if (ysi::contains_ci(line, "error")) context.parse_error("sonde error message", line);
+  if (is_rule_line(line)) {
+    ++tally_.rule_lines;
+    return;
+  }
+  const auto fields = split_fields(line, separator_);
+  const bool data = is_data_line(fields);
+  if (pending_names_) {
+    if (!data) return on_units_line(line, context);
+    on_pending_names_then_data(context);
+  }
+  if (data) return on_data_line(line, fields, t_receive_ns, context);
+  if (on_preamble_line(line, fields) || on_header_line(line, fields, context)) return;
+  if (ysi::contains_ci(line, "error")) return reject("sonde error message", line, context);
+  tally_.text(line);
+}
+
+bool SixSeriesParser::on_preamble_line(std::string_view line,
+                                       const std::vector<TextField>& fields) {
+  // Excel's separator declaration, which European exports carry: with ';' the
+  // values may use a decimal comma.
+  const std::string lower = ysi::to_lower(ysi::trim(line));
+  if (lower.starts_with("sep=") && lower.size() == 5) {
+    separator_ = lower[4];
+    ++tally_.preamble_lines;
+    return true;
+  }
+  // KorEXO's title line and its "Label:,value" lines (file creation time, sensor
+  // serial numbers, the MEAN VALUE / STANDARD DEVIATION rows under the data).
+  bool labelled = ysi::contains_ci(line, "korexo") || ysi::contains_ci(line, "kor export");
+  for (const auto& f : fields) labelled = labelled || f.text.ends_with(':');
+  if (labelled) ++tally_.preamble_lines;
+  return labelled;
+}
+
+bool SixSeriesParser::on_header_line(std::string_view line, const std::vector<TextField>& fields,
+                                     SensorContext& context) {
+  auto one_line = header_with_units_in_names(fields);
+  if (one_line && has_any_unit(*one_line)) {
+    ++tally_.header_lines;
+    set_columns(std::move(*one_line), "the file's header", context);
+    return true;
+  }
+  if (!one_line && !is_names_line(fields)) return false;
+  ++tally_.header_lines;
+  pending_names_ = std::string(line);
+  return true;
 }
 
 void SixSeriesParser::on_units_line(std::string_view line, SensorContext& context) {
   const std::string names = std::move(*pending_names_);
   pending_names_.reset();
   std::string why;
-  auto specs = pair_header(names, line, why);
+  auto specs = pair_header(names, line, separator_, why);
   if (!specs) {
-    return context.parse_error("header units do not line up with its names",
-                               why + ": " + names + " / " + std::string(line));
+    return reject("header units do not line up with its names",
+                  why + ": " + names + " / " + std::string(line), context);
   }
+  ++tally_.header_lines;
   set_columns(std::move(*specs), "the sonde's header", context);
+}
+
+void SixSeriesParser::on_pending_names_then_data(SensorContext& context) {
+  const std::string names = std::move(*pending_names_);
+  pending_names_.reset();
+  // A header of names only (a spreadsheet's "DateTime,Temp,SpCond"): the names are
+  // the columns, without units.
+  auto specs = header_with_units_in_names(split_fields(names, separator_));
+  if (!specs) return reject("header names line without a units line", names, context);
+  set_columns(std::move(*specs), "the file's header", context);
 }
 
 void SixSeriesParser::set_columns(std::vector<ColumnSpec> specs, std::string_view origin,
@@ -170,6 +190,7 @@ void SixSeriesParser::set_columns(std::vector<ColumnSpec> specs, std::string_vie
   specs_ = std::move(specs);
   columns_.clear();
   for (const auto& c : specs_) columns_.push_back(map_column(c));
+  warned_text_in_column_.assign(columns_.size(), false);
   context.log().info(std::string(replacing ? "column map replaced by " : "columns from ") +
                      std::string(origin) + ": " + describe(columns_, specs_));
 }
@@ -178,61 +199,115 @@ std::optional<DateOrder> SixSeriesParser::date_order(std::size_t column) const {
   return date_order_override_ ? date_order_override_ : columns_[column].date_order;
 }
 
+std::optional<double> SixSeriesParser::number(std::string_view text) {
+  if (separator_ != ';' || text.find(',') == std::string_view::npos) return ysi::parse_decimal(text);
+  decimal_point_text_.assign(text);
+  for (char& c : decimal_point_text_)
+    if (c == ',') c = '.';
+  return ysi::parse_decimal(decimal_point_text_);
+}
+
 void SixSeriesParser::on_data_line(std::string_view line, const std::vector<TextField>& fields,
                                    TimeNs t_receive_ns, SensorContext& context) {
   if (columns_.empty()) {
     if (!warned_no_columns_) {
       context.log().warn(
-          "data lines arrive but the sonde sent no header: set `columns` in the vessel file "
-          "(the sonde's Report setup order, protocols.md §D.1)");
+          "data lines arrive but no header was recognised: set `columns` in the vessel file "
+          "(the sonde's Report setup order, docs/ysi-sonde.md)");
       warned_no_columns_ = true;
     }
-    return context.parse_error("data line before any header", line);
+    return reject("data line before any header", line, context);
   }
-  if (fields.size() != columns_.size()) return context.parse_error("wrong column count", line);
+  // Spreadsheets pad rows with empty fields; anything else must match the header.
+  std::size_t count = fields.size();
+  while (count > columns_.size() && fields[count - 1].text.empty()) --count;
+  if (count != columns_.size()) return reject("wrong column count", line, context);
 
   parameters_.clear();
-  std::optional<CivilDate> date;
-  std::optional<TimeNs> time_of_day_ns;
-  bool date_seen = false;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
+  std::optional<ysi::CivilDate> date;
+  std::optional<double> seconds_of_day;
+  std::optional<TimeNs> datetime_ns;
+  double fraction = 0.0;
+  bool date_seen = false, order_unknown = false;
+  for (std::size_t i = 0; i < count; ++i) {
     const std::string_view text = fields[i].text;
     const ColumnMapping& c = columns_[i];
-    if (is_error_marker(text)) return context.parse_error("sonde error value", line);
     switch (c.role) {
-      case ColumnRole::date: {
+      case ColumnRole::date:
+      case ColumnRole::datetime: {
         date_seen = true;
-        const auto order = date_order(i);
-        if (!is_date_shape(text) || (order && !(date = parse_date(text, *order))))
-          return context.parse_error("malformed date", line);
-        break;
+        const bool joint = c.role == ColumnRole::datetime;
+        if (!(joint ? ysi::is_datetime_shape(text) : ysi::is_date_shape(text)))
+          return reject(joint ? "malformed date and time" : "malformed date", line, context);
+        auto order = date_order(i);
+        if (!order && ysi::is_year_first(text)) order = DateOrder::ymd;
+        if (!order) {
+          order_unknown = true;
+          break;
+        }
+        const bool read = joint ? (datetime_ns = ysi::parse_datetime(text, *order)).has_value()
+                                : (date = ysi::parse_date(text, *order)).has_value();
+        if (read) break;
+        const std::string date_text(text.substr(0, text.find_first_of(" T")));
+        if (const auto other = ysi::order_that_reads(date_text); other && *other != *order) {
+          return reject("date not in the header's order",
+                        date_text + " reads as " + std::string(to_string(*other)) + ", not as " +
+                            std::string(to_string(*order)) + ": set date_order: " +
+                            std::string(to_string(*other)) +
+                            " (KorEXO writes dates in the exporting computer's locale)",
+                        context);
+        }
+        return reject(joint ? "malformed date and time" : "malformed date", line, context);
       }
       case ColumnRole::time:
-        if (!(time_of_day_ns = parse_time_of_day(text)))
-          return context.parse_error("malformed time", line);
+        if (!(seconds_of_day = ysi::parse_time_of_day(text)))
+          return reject("malformed time", line, context);
+        break;
+      case ColumnRole::time_fraction: {
+        const auto f = text.empty() ? std::optional<double>(0.0) : number(text);
+        if (!f || *f < 0.0 || *f >= 1.0) return reject("malformed time fraction", line, context);
+        fraction = *f;
+        break;
+      }
+      case ColumnRole::text:
         break;
       case ColumnRole::parameter: {
-        const auto value = ysi::parse_decimal(text);
-        if (!value) return context.parse_error("non-numeric value", line);
+        if (is_no_reading(text)) break;  // e.g. a sensor added mid-file
+        if (is_error_marker(text)) return reject("sonde error value", line, context);
+        const auto value = number(text);
+        if (!value && !c.known) {
+          // A column the table does not know, holding text: not a parameter.
+          if (!warned_text_in_column_[i]) {
+            context.log().warn("column '" + specs_[i].name + "' holds text ('" +
+                               std::string(text) + "'): not read as a parameter");
+            warned_text_in_column_[i] = true;
+          }
+          break;
+        }
+        if (!value) return reject("non-numeric value", line, context);
         const double normalised = *value * c.scale + c.offset;
         // A 300-digit "value" times a unit scale (mS/cm → µS/cm) is infinite (found with
         // the fuzz target's checks): not a reading; it must not reach the survey database.
-        if (!std::isfinite(normalised)) return context.parse_error("value out of range", line);
+        if (!std::isfinite(normalised)) return reject("value out of range", line, context);
         parameters_.push_back({c.name, c.unit, normalised});
         break;
       }
     }
   }
+  if (parameters_.empty()) return reject("line without any value", line, context);
 
   TimeNs t_reading_ns = t_receive_ns - latency_ns_;
   if (time_source_ == TimeSource::sonde) {
-    if (!date_seen || !time_of_day_ns)
-      return context.parse_error("no sonde date and time columns for time_source: sonde", line);
-    if (!date) return context.parse_error("sonde date order unknown: set date_order", line);
-    const auto t_local_ns = utc_to_ns(date->year, date->month, date->day, 0, 0, 0.0);
-    if (!t_local_ns) return context.parse_error("malformed date", line);
-    t_reading_ns = *t_local_ns + *time_of_day_ns - utc_offset_ns_;
+    if (!datetime_ns && !order_unknown && (!date_seen || !seconds_of_day))
+      return reject("no sonde date and time columns for time_source: sonde", line, context);
+    if (order_unknown) return reject("sonde date order unknown: set date_order", line, context);
+    const auto t_local_ns =
+        datetime_ns ? std::optional<TimeNs>(*datetime_ns + seconds_to_ns(fraction))
+                    : ysi::to_time_ns(*date, *seconds_of_day + fraction);
+    if (!t_local_ns) return reject("malformed date", line, context);
+    t_reading_ns = *t_local_ns - utc_offset_ns_;
   }
+  ++tally_.sample_lines;
   emitter_.emit(parameters_, t_reading_ns, t_receive_ns, context);
 }
 

@@ -1,24 +1,30 @@
 #pragma once
-// YSI 6-series run/discrete output over RS-232 → sf::WaterQualitySample
-// (protocols.md §D.1). Pure: lines and receive times in, measurements and error
-// reports out through the SensorContext; no I/O, no clock.
+// YSI sonde text → sf::WaterQualitySample: the 6-series run/discrete output over
+// RS-232 (protocols.md §D.1) and the files of the same data that EcoWatch and KorEXO
+// export (docs/ysi-sonde.md, "Files"). Pure: lines and receive times in, measurements
+// and error reports out through the SensorContext; no I/O, no clock.
 //
-// The column map comes from the sonde's header — a names line and a units line,
-// optionally between `===` and `---` rules, fixed-width or comma/quoted — or, until
-// a header arrives, from the configured `columns` (a sonde with its header
-// disabled). A later header that differs replaces the map (one info log line).
+// The column map comes from the header — a names line and a units line, optionally
+// between `===` and `---` rules, fixed-width or comma/quoted; or one line whose
+// fields hold their units (KorEXO: "Cond µS/cm", "Date (MM/DD/YYYY)") — or, until a
+// header arrives, from the configured `columns` (a sonde with its header disabled).
+// A later header that differs replaces the map (one info log line).
 //
 // How a line is read, in this order (leading `#` prompt characters are dropped
 // first, since the prompt may precede output on the same line):
-//  1. "Stabilizing…" (the discrete-sample countdown): ignored.
-//  2. a rule line (only `=`/`-`, blanks, quotes, commas): ignored.
-//  3. after a names line, the next line is its units line, unless it is data.
-//  4. a names line: two or more name-like fields (no `/ : ( ) *`, not numbers), at
-//     least one of them a known column name (Date, Time, Temp, SpCond, …).
-//  5. a data line: its first field is a date (d/d/d), a time (h:m:s) or a number.
-//     Its fields must match the column map in count and kind.
-//  6. anything else is text (menus, prompts, messages): ignored, except that a text
+//  1. "Stabilizing…" (the discrete-sample countdown): counted, not read.
+//  2. a rule line (only `=`/`-`, blanks, quotes, commas): counted, not read.
+//  3. a file preamble line: `sep=;` (sets the separator; with ';' values may carry a
+//     decimal comma), KorEXO's title, and its "Label:,value" lines.
+//  4. after a names line, the next line is its units line, unless it is data: then
+//     the names line was a header on its own (names without units, or KorEXO's).
+//  5. a header line: a one-line header with units inside its fields, or a names line
+//     (two or more name-like fields, at least one a known column name).
+//  6. a data line: its first field is a date, a time or a number. Its fields must
+//     match the column map in count (empty trailing fields aside) and kind.
+//  7. anything else is text (menus, prompts, messages): not read, except that a text
 //     line containing "error" is counted as a sonde error message.
+// Every line lands in the YsiLineTally with what it was or why it was rejected.
 
 #include <optional>
 #include <string>
@@ -29,6 +35,7 @@
 #include "sf/sensor_plugin.hpp"
 #include "six_series_fields.hpp"
 #include "ysi_config.hpp"
+#include "ysi_line_tally.hpp"
 
 namespace sf {
 
@@ -43,13 +50,20 @@ class SixSeriesParser {
 
   /// The columns now in use (from the header or the configuration); empty if none.
   const std::vector<ColumnSpec>& columns() const { return specs_; }
+  const YsiLineTally& tally() const { return tally_; }
 
  private:
-  void set_columns(std::vector<ColumnSpec> specs, std::string_view origin, SensorContext& context);
+  bool on_preamble_line(std::string_view line, const std::vector<TextField>& fields);
+  bool on_header_line(std::string_view line, const std::vector<TextField>& fields,
+                      SensorContext& context);
   void on_units_line(std::string_view line, SensorContext& context);
+  void on_pending_names_then_data(SensorContext& context);
+  void set_columns(std::vector<ColumnSpec> specs, std::string_view origin, SensorContext& context);
   void on_data_line(std::string_view line, const std::vector<TextField>& fields,
                     TimeNs t_receive_ns, SensorContext& context);
   std::optional<DateOrder> date_order(std::size_t column) const;
+  std::optional<double> number(std::string_view text);
+  void reject(std::string_view reason, std::string_view line, SensorContext& context);
 
   TimeSource time_source_;
   TimeNs utc_offset_ns_;
@@ -57,11 +71,15 @@ class SixSeriesParser {
   std::optional<DateOrder> date_order_override_;
   LaggedSampleEmitter emitter_;
 
+  char separator_ = 0;  ///< 0: commas when a line has one, else blanks
   std::vector<ColumnSpec> specs_;
   std::vector<ColumnMapping> columns_;
+  std::vector<bool> warned_text_in_column_;
   std::optional<std::string> pending_names_;
   std::vector<WaterQualityParameter> parameters_;  // reused per line
+  std::string decimal_point_text_;                 // reused per value with a decimal comma
   bool warned_no_columns_ = false;
+  YsiLineTally tally_;
 };
 
 }  // namespace sf

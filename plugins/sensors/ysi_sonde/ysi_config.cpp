@@ -23,7 +23,8 @@ std::string one_of_time_sources(const std::string& v) {
 std::string one_of_date_orders(const std::string& v) {
   return v == "auto" || date_order_from_text(v)
              ? ""
-             : "must be auto, y/m/d, m/d/y or d/m/y (got '" + v + "')";
+             : "must be auto, y/m/d, m/d/y or d/m/y (or spelt as a header does: "
+               "MM/DD/YYYY, yyyy-mm-dd; got '" + v + "')";
 }
 
 // SDI-12 addresses are one printable character: 0–9, then A–Z and a–z.
@@ -123,8 +124,8 @@ YsiConfig ysi_config_from_yaml(const YamlNode& params) {
   bool has_date = false, has_time = false;
   for (std::size_t i = 0; i < c.columns.size(); ++i) {
     const ColumnMapping m = map_column(c.columns[i]);
-    has_date = has_date || m.role == ColumnRole::date;
-    has_time = has_time || m.role == ColumnRole::time;
+    has_date = has_date || m.role == ColumnRole::date || m.role == ColumnRole::datetime;
+    has_time = has_time || m.role == ColumnRole::time || m.role == ColumnRole::datetime;
     if (sdi12 && m.role != ColumnRole::parameter)
       element(columns, i).fail("SDI-12 values are numbers: no Date or Time column");
     if (m.role == ColumnRole::parameter &&

@@ -54,7 +54,9 @@ TEST(YsiConfig, UnknownKeysAndBadValuesNameFileLineAndColumn) {
   EXPECT_NE(error("lag_s: {do_concentation: 8}").find("did you mean 'do_concentration'"),
             std::string::npos);
   EXPECT_NE(error("lag_s: {do_concentration: -8}").find("must not be negative"), std::string::npos);
-  EXPECT_NE(error("date_order: y-m-d").find("y/m/d"), std::string::npos);
+  EXPECT_NE(error("date_order: ymd").find("y/m/d"), std::string::npos);
+  EXPECT_NE(error("date_order: y/y/d").find("y/m/d"), std::string::npos);
+  EXPECT_EQ(error("date_order: yyyy-mm-dd"), "");  // as KorEXO's header spells it
   EXPECT_NE(error("time_source: gps").find("receive or sonde"), std::string::npos);
   EXPECT_NE(error("utc_offset_h: 2").find("time_source: sonde only"), std::string::npos);
   EXPECT_NE(error("time_source: sonde\nutc_offset_h: 15").find("[-14, 14]"), std::string::npos);

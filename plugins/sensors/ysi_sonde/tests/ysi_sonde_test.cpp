@@ -147,7 +147,7 @@ TEST(YsiSixSeries, ConvertsFahrenheitKelvinMicroSiemensAndFeet) {
   EXPECT_EQ(param(s[0], "depth").unit, "m");
 }
 
-TEST(YsiSixSeries, RealHeaderWithBlankPhUnitAndUnknownColumns) {
+TEST(YsiSixSeries, RealHeaderWithBlankPhUnit) {
   // A real EcoWatch header (CMA pier, 2020): pH has no unit, the second pH is mV.
   Sonde run;
   run.feed(
@@ -161,8 +161,8 @@ TEST(YsiSixSeries, RealHeaderWithBlankPhUnitAndUnknownColumns) {
   ASSERT_EQ(s.size(), 1u);
   EXPECT_EQ(run.ctx.error_count(), 0);
   EXPECT_NEAR(param(s[0], "specific_conductance").value, 51234.0, kTol);
-  EXPECT_EQ(param(s[0], "resist").unit, "Ohm*cm");  // not in the table: kept as sent
-  EXPECT_NEAR(param(s[0], "resist").value, 19.52, kTol);
+  EXPECT_EQ(param(s[0], "resistivity").unit, "ohm*cm");
+  EXPECT_NEAR(param(s[0], "resistivity").value, 19.52, kTol);
   EXPECT_NEAR(param(s[0], "tds").value, 33.30, kTol);
   EXPECT_EQ(param(s[0], "tds").unit, "g/L");
   EXPECT_NEAR(param(s[0], "pressure").value, 14.912, kTol);
