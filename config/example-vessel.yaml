@@ -101,7 +101,7 @@ sensors:                      # required, at least one
       require_checksum: true
 
   - name: sonde
-    plugin: ysi_sonde         # YSI 6-series RS-232 run output, or an EXO over SDI-12 (protocols.md §D)
+    plugin: ysi_sonde         # YSI 6-series RS-232 run output, an EXO over SDI-12, or EcoWatch/KorEXO files (docs/ysi-sonde.md)
     transport: {type: serial, device: /dev/ttyUSB3, baud: 9600}
     mounting: {lever_arm_m: [0.5, 0.0, 0.6]}   # the probe, 0.6 m below the reference point
     params:
@@ -237,6 +237,9 @@ outputs:                      # optional
   files:
     - {type: csv, path: out/state.csv}                                 # fused states, one row each
     - {type: jsonl, content: states, path: out/state.jsonl}            # the same as JSON lines
+    # One filter's states, at most 10 a second of data time: the track `seafuse
+    # import-sonde` places a sonde's own log on (docs/ysi-sonde.md), about 90 MB an hour.
+    - {type: jsonl, content: states, filter: ekf, rate_hz: 10, path: out/ekf_states.jsonl}
     - {type: jsonl, content: measurements, path: out/measurements.jsonl}  # every raw measurement, in fusion order
   survey:                     # water-quality samples placed where and when they were taken
     filter: ekf               # whose states place them (interpolated between states) and draw the track

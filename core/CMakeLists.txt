@@ -28,6 +28,7 @@ set_target_properties(seafuse_sdk PROPERTIES
 add_library(seafuse_runtime STATIC
   src/cli/bus_tools.cpp
   src/cli/decode.cpp
+  src/cli/import_sonde.cpp
   src/cli/echo.cpp
   src/cli/evaluate.cpp
   src/cli/logging.cpp
@@ -64,6 +65,7 @@ add_library(seafuse_runtime STATIC
   src/runtime/replay_driver.cpp
   src/runtime/runtime.cpp
   src/runtime/sensor_channel.cpp
+  src/survey/clock_offset.cpp
   src/survey/sample_georeferencer.cpp
   src/survey/survey_database.cpp
   src/survey/survey_output.cpp

@@ -25,7 +25,7 @@ sf_test(test_linear_kf plugins/linear_kf_test.cpp
         LINK sf_linear_kf_math sf_nmea_gps_parser seafuse_sim seafuse_runtime)
 
 sf_test(test_core core/vessel_config_test.cpp core/dds_config_test.cpp core/measurement_queue_test.cpp
-        core/sample_georeferencer_test.cpp
+        core/sample_georeferencer_test.cpp core/clock_offset_test.cpp
         core/plugin_loader_test.cpp LINK seafuse_runtime)
 add_dependencies(test_core abi_mismatch_plugin not_a_plugin topcon_gps linear_kf)
 
@@ -63,7 +63,9 @@ add_test(NAME demo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/demo_test.sh ${PROJEC
 add_test(NAME survey_sigkill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/survey_kill_test.sh $<TARGET_FILE:seafuse>)
 add_test(NAME survey_sigterm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/survey_sigterm_test.sh $<TARGET_FILE:seafuse>)
 add_test(NAME bus_tools COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/bus_tools_test.sh $<TARGET_FILE:seafuse>)
-set_tests_properties(cli out_of_tree_plugin demo survey_sigkill survey_sigterm bus_tools PROPERTIES TIMEOUT 300)
+add_test(NAME import_sonde COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/import_sonde_test.sh $<TARGET_FILE:seafuse>)
+set_tests_properties(cli out_of_tree_plugin demo survey_sigkill survey_sigterm bus_tools import_sonde
+                     PROPERTIES TIMEOUT 300)
 # The demo replays at 20× real time on domain 42; run it alone so the
 # loopback-only DDS it uses is quiet.
 set_tests_properties(demo PROPERTIES RUN_SERIAL TRUE)

@@ -9,6 +9,7 @@
 
 #include "cli/bus_tools.hpp"
 #include "cli/decode.hpp"
+#include "cli/import_sonde.hpp"
 #include "cli/echo.hpp"
 #include "cli/evaluate.hpp"
 #include "cli/logging.hpp"
@@ -154,6 +155,31 @@ int main(int argc, char** argv) {
   decode->add_option("--params", decode_options.params_yaml, "Plugin params as YAML, e.g. '{require_checksum: false}'");
   decode->add_option("--plugin-path", plugin_dirs, "Extra folder to search for plugins (repeatable)");
 
+  auto* import = app.add_subcommand("import-sonde",
+                                    "Place a sonde's own log (EcoWatch or KorEXO export) on a recorded track");
+  sf::ImportSondeOptions import_options;
+  import->add_option("file", import_options.file, "The sonde's log file")->required()->check(CLI::ExistingFile);
+  import->add_option("--vessel", import_options.vessel, "Vessel YAML file (the sonde's params and mounting)")
+      ->required()->check(CLI::ExistingFile);
+  import->add_option("--states", import_options.states,
+                     "Fused states as JSON lines (outputs.files: {type: jsonl, content: states})")
+      ->required()->check(CLI::ExistingFile);
+  import->add_option("--survey", import_options.survey, "Survey GeoPackage to add the samples to (created if missing)")
+      ->required();
+  import->add_option("--sensor", import_options.sensor, "The vessel's sonde (default: its only ysi_sonde sensor)");
+  import->add_option("--filter", import_options.filter, "Whose states (default: outputs.survey's filter)");
+  import->add_option("--utc-offset", import_options.utc_offset_h,
+                     "Hours the sonde's clock is ahead of UTC (default: the vessel's utc_offset_h, else 0)");
+  import->add_option("--date-order", import_options.date_order, "y/m/d, m/d/y or d/m/y, when the file does not say");
+  import->add_option("--clock-offset", import_options.clock_offset,
+                     "Seconds the sonde's clock runs ahead after the UTC offset, or auto: estimated from the "
+                     "survey's live samples")
+      ->default_val("0");
+  import->add_option("--max-wait", import_options.max_wait_s,
+                     "Seconds outside the recorded track a sample is still placed")
+      ->default_val(5.0)->check(CLI::PositiveNumber);
+  import->add_option("--plugin-path", plugin_dirs, "Extra folder to search for plugins (repeatable)");
+
   auto* evaluate = app.add_subcommand("evaluate", "Run a vessel's filters over a dataset folder (CSV) and score them");
   sf::EvaluateOptions evaluate_options;
   std::string imu_stamp = "end";
@@ -272,6 +298,10 @@ int main(int argc, char** argv) {
       const auto files = sf::write_report(report_options);
       spdlog::info("wrote {} and {}", files.svg.string(), files.summary.string());
       return 0;
+    }
+    if (*import) {
+      for (const auto& d : plugin_dirs) import_options.plugin_path.emplace_back(d);
+      return sf::print_import_sonde(sf::import_sonde(import_options), stdout);
     }
     if (*decode) {
       for (const auto& d : plugin_dirs) decode_options.plugin_path.emplace_back(d);

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "config/vessel_config.hpp"
+#include "json/json_conversion.hpp"
 #include "runtime/runtime.hpp"
 #include "sf/nmea.hpp"
 #include "sim/nmea_writer.hpp"
@@ -117,6 +118,40 @@ TEST_F(RuntimeReplayTest, TwoReceiversMergeInTimeOrderIntoTwoFilters) {
   const double fused = s.filter_errors.at("kf").horizontal_rms_m();
   EXPECT_LT(fused, s.sensor_errors.at("gps_a").horizontal_rms_m());
   EXPECT_LT(fused, s.sensor_errors.at("gps_b").horizontal_rms_m());
+}
+
+TEST_F(RuntimeReplayTest, AStateFileOfOneFilterIsDecimatedByDataTimeAndReadsBack) {
+  std::string yaml = vessel();
+  const std::string csv_line = "    - {type: csv, path: out/state.csv}\n";
+  yaml.replace(yaml.find(csv_line), csv_line.size(),
+               csv_line + "    - {type: jsonl, content: states, filter: kf_a, rate_hz: 0.5, path: out/kf_a.jsonl}\n");
+  const RunSummary s = run(yaml);
+  const auto lines = lines_of(dir_ / "out/kf_a.jsonl");
+  ASSERT_FALSE(lines.empty());
+  constexpr TimeNs kPeriodNs = 2 * kNsPerSecond;
+  TimeNs first = 0, previous = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const auto j = nlohmann::json::parse(lines[i]);
+    EXPECT_EQ(j["filter"], "kf_a");
+    // Read back, the state writes the same JSON (its filter name aside, which the
+    // reader leaves to the caller).
+    FusedState back = fused_state_from_json(j);
+    back.filter = "kf_a";
+    EXPECT_EQ(to_json(back).dump(), j.dump());
+    const TimeNs t = j["t_ns"];
+    if (i == 0) first = t;
+    // At most one state per period of data time (the decimator allows 0.1 % early).
+    if (i > 0) {
+      EXPECT_GE(t - previous, kPeriodNs - kPeriodNs / 1000);
+    }
+    previous = t;
+  }
+  // And no fewer: kf_a's states come at the GPS rate, far above 0.5 Hz, so every
+  // period holds one.
+  const double span_s = ns_to_seconds(previous - first);
+  EXPECT_GE(static_cast<double>(lines.size()), span_s / 2.0);
+  EXPECT_LE(static_cast<double>(lines.size()), span_s / 2.0 + 1.0);
+  EXPECT_GT(s.filters[1].states_out, 4 * lines.size());
 }
 
 TEST_F(RuntimeReplayTest, ReplayIsDeterministic) {

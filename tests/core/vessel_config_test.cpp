@@ -56,7 +56,9 @@ TEST(ShippedVesselFiles, TheCommentedExampleIsValidAndSetsEveryKey) {
   ASSERT_EQ(v.dds.size(), 2u);
   EXPECT_EQ(v.dds[0].topics.size(), 10u);
   EXPECT_EQ(v.dds[1].profile, DdsLinkConfig::Profile::shore);
-  EXPECT_EQ(v.files.size(), 3u);
+  ASSERT_EQ(v.files.size(), 4u);
+  EXPECT_EQ(v.files[2].filter, "ekf");
+  EXPECT_EQ(v.files[2].rate_hz, 10.0);
   EXPECT_EQ(v.sensors.size(), 4u);
   ASSERT_TRUE(v.survey);
   EXPECT_EQ(v.survey->filter, "ekf");
@@ -140,6 +142,17 @@ sensors:
   - {name: gps, plugin: topcon_gps, transport: {type: replay, file: gps.nmea}}
 )"),
             "4:12: sensors[1].name: duplicate sensor name 'gps'");
+}
+
+TEST_F(VesselConfigTest, StateFileSelectionAppliesToStatesAndNamesAFilter) {
+  const std::string head = std::string(kValid) + "outputs:\n  files:\n";
+  EXPECT_EQ(error_of(head + "    - {type: jsonl, content: states, filter: ekf, path: s.jsonl}\n"),
+            "10:46: outputs.files[0].filter: names no filter of this vessel");
+  EXPECT_EQ(error_of(head + "    - {type: jsonl, content: measurements, rate_hz: 5, path: m.jsonl}\n"),
+            "10:53: outputs.files[0].rate_hz: applies to content: states only");
+  EXPECT_EQ(error_of(head + "    - {type: csv, rate_hz: 0, path: s.csv}\n"),
+            "10:28: outputs.files[0].rate_hz: must be greater than 0");
+  EXPECT_EQ(error_of(head + "    - {type: jsonl, content: states, filter: kf, rate_hz: 10, path: s.jsonl}\n"), "");
 }
 
 TEST_F(VesselConfigTest, MissingReplayFile) {

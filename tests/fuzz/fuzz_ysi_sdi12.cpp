@@ -33,7 +33,7 @@ void run(std::span<const std::uint8_t> data, const sf::YsiConfig& config) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::span<const std::uint8_t> input(data, size);
 
-  // protocols.md §D.1: Temp, SpCond, DO%, DO mg/L, pH, ORP, Depth.
+  // docs/ysi-sonde.md §3: Temp, SpCond, DO%, DO mg/L, pH, ORP, Depth.
   sf::YsiConfig six_series;
   six_series.format = sf::YsiFormat::sdi12;
   six_series.address = '1';
@@ -41,7 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                         {"pH", ""},    {"Orp", "mV"},       {"Depth", "meters"}};
   run(input, six_series);
 
-  // protocols.md §D.2: the EXO's 0D0!…0D2! order.
+  // docs/ysi-sonde.md §3: the EXO's 0D0!…0D2! order.
   sf::YsiConfig exo;
   exo.format = sf::YsiFormat::sdi12;
   exo.address = '0';

@@ -127,7 +127,8 @@ FilterConfig read_filter(YamlNode node) {
   return f;
 }
 
-FileOutputConfig read_file_output(YamlNode node, const std::filesystem::path& base_dir) {
+FileOutputConfig read_file_output(YamlNode node, const std::filesystem::path& base_dir,
+                                  const std::vector<FilterConfig>& filters) {
   Params p(node);
   FileOutputConfig f;
   const YamlNode type = p.at("type");
@@ -147,6 +148,16 @@ FileOutputConfig read_file_output(YamlNode node, const std::filesystem::path& ba
     content.fail("measurements are written as jsonl only (their fields differ per kind)");
   }
   f.path = resolve(base_dir, p.require<std::string>("path"));
+  const YamlNode filter = p.at("filter"), rate = p.at("rate_hz");
+  f.filter = p.get<std::string>("filter", "");
+  if (filter.defined() && std::none_of(filters.begin(), filters.end(),
+                                       [&](const FilterConfig& c) { return c.name == f.filter; }))
+    filter.fail("names no filter of this vessel");
+  f.rate_hz = p.get("rate_hz", 0.0, positive);
+  if (f.content == FileOutputConfig::Content::measurements) {
+    if (filter.defined()) filter.fail("applies to content: states only");
+    if (rate.defined()) rate.fail("applies to content: states only");
+  }
   p.finish();
   return f;
 }
@@ -250,7 +261,7 @@ VesselConfig load_vessel_config(const std::filesystem::path& file, VesselUse use
       v.dds = read_dds_links(dds, base_dir, v.vessel, filter_names, sensor_names);
     }
     v.files = read_list<FileOutputConfig>(out.at("files"), [&](YamlNode n) {
-      return read_file_output(n, base_dir);
+      return read_file_output(n, base_dir, v.filters);
     });
     if (YamlNode survey = out.at("survey"); survey.defined()) {
       Params sp(survey);

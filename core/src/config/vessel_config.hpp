@@ -69,6 +69,11 @@ struct FileOutputConfig {
   Format format = Format::csv;
   Content content = Content::states;
   std::filesystem::path path;
+  /// States only: one filter's (empty: every filter's), at most rate_hz per second of
+  /// data time (0: every state). A 10 Hz record of one filter is what `seafuse
+  /// import-sonde` needs to place a sonde's own log, at a tenth of the size.
+  std::string filter;
+  double rate_hz = 0;
 };
 
 /// Compares fused states and raw fixes against a simulator's true trajectory.

@@ -1,6 +1,8 @@
 #include "json/json_conversion.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace sf {
 
@@ -79,15 +81,17 @@ json to_json(const Measurement& m) {
   return j;
 }
 
+// The status bits by their JSON names (both directions use this one table).
+constexpr std::pair<StatusFlag, const char*> kStatusNames[] = {
+    {kPositionValid, "position_valid"}, {kVelocityValid, "velocity_valid"},
+    {kAttitudeValid, "attitude_valid"}, {kHeadingValid, "heading_valid"},
+    {kDeadReckoning, "dead_reckoning"}, {kAligning, "aligning"},
+    {kInitialising, "initialising"},   {kSensorFault, "sensor_fault"},
+    {kCovarianceRepaired, "covariance_repaired"}};
+
 json to_json(const FusedState& s) {
   json status = json::array();
-  static constexpr std::pair<StatusFlag, const char*> kFlags[] = {
-      {kPositionValid, "position_valid"}, {kVelocityValid, "velocity_valid"},
-      {kAttitudeValid, "attitude_valid"}, {kHeadingValid, "heading_valid"},
-      {kDeadReckoning, "dead_reckoning"}, {kAligning, "aligning"},
-      {kInitialising, "initialising"},   {kSensorFault, "sensor_fault"},
-      {kCovarianceRepaired, "covariance_repaired"}};
-  for (const auto& [flag, name] : kFlags)
+  for (const auto& [flag, name] : kStatusNames)
     if (s.has(flag)) status.push_back(name);
   const Eigen::Matrix2d cov_ne = s.cov.topLeftCorner<2, 2>();
   return {{"filter", s.filter},
@@ -105,6 +109,39 @@ json to_json(const FusedState& s) {
           {"status", status},
           {"faulty_inputs", s.faulty_inputs},
           {"cov", matrix_rows<9>(s.cov)}};
+}
+
+FusedState fused_state_from_json(const json& j) {
+  FusedState s;
+  s.t_ns = j.at("t_ns").get<TimeNs>();
+  s.lat_deg = j.at("lat_deg").get<double>();
+  s.lon_deg = j.at("lon_deg").get<double>();
+  s.height_m = j.at("height_m").get<double>();
+  const auto& v = j.at("v_ned_mps");
+  s.v_ned_mps = {v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()};
+  const auto& q = j.at("q_nb_wxyz");
+  s.q_nb = Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(),
+                              q.at(3).get<double>());
+  const auto& rpy = j.at("rpy_deg");
+  s.rpy_deg = {rpy.at(0).get<double>(), rpy.at(1).get<double>(), rpy.at(2).get<double>()};
+  for (const auto& name : j.at("status")) {
+    bool known = false;
+    for (const auto& [flag, text] : kStatusNames) {
+      if (name.get<std::string>() == text) {
+        s.status |= flag;
+        known = true;
+      }
+    }
+    if (!known) throw std::invalid_argument("unknown status '" + name.get<std::string>() + "'");
+  }
+  s.faulty_inputs = j.at("faulty_inputs").get<std::uint32_t>();
+  const auto& cov = j.at("cov");
+  if (cov.size() != 9) throw std::invalid_argument("'cov' must have 9 rows");
+  for (int r = 0; r < 9; ++r) {
+    if (cov.at(r).size() != 9) throw std::invalid_argument("'cov' rows must have 9 values");
+    for (int c = 0; c < 9; ++c) s.cov(r, c) = cov.at(r).at(c).get<double>();
+  }
+  return s;
 }
 
 }  // namespace sf

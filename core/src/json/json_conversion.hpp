@@ -12,4 +12,9 @@ namespace sf {
 nlohmann::json to_json(const Measurement& measurement);
 nlohmann::json to_json(const FusedState& state);
 
+/// A state written by to_json, back (its `filter` left empty: the caller keeps the
+/// name, since FusedState only views it). Throws nlohmann::json::exception or
+/// std::invalid_argument naming the field for a missing or malformed one.
+FusedState fused_state_from_json(const nlohmann::json& j);
+
 }  // namespace sf

@@ -19,6 +19,7 @@
 #include "evaluation/accuracy_table.hpp"
 #include "output/async_output.hpp"
 #include "output/csv_state_output.hpp"
+#include "output/state_selection.hpp"
 #include "output/dds_outputs.hpp"
 #include "runtime/dds_input.hpp"
 #include "runtime/diagnostics.hpp"
@@ -254,6 +255,8 @@ RunSummary Runtime::run(bool handle_signals) {
       output = std::make_unique<JsonLinesOutput>(
           f.path, f.content == FileOutputConfig::Content::measurements);
     }
+    if (!f.filter.empty() || f.rate_hz > 0)
+      output = std::make_unique<StateSelection>(std::move(output), f.filter, f.rate_hz);
     spdlog::info("writing {}", output->describe());
     impl.outputs.push_back(std::make_unique<AsyncOutput>(std::move(output), kOutputQueueCapacity, replay_only));
   }

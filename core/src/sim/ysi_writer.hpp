@@ -1,5 +1,5 @@
 #pragma once
-// Writes YSI sonde output as the sondes do (protocols.md §D.1): the 6-series header
+// Writes YSI sonde output as the sondes do (docs/ysi-sonde.md §2): the 6-series header
 // and data lines of a run over RS-232, and the SDI-12 responses. Lines end with
 // "\r\n".
 //

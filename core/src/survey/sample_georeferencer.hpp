@@ -37,6 +37,9 @@ class SampleGeoreferencer {
   void on_time(TimeNs t_ns);
   /// End of data: places every pending sample with what is known.
   void flush();
+  /// A water-quality measurement no state can place (far outside a recorded track):
+  /// kept, flagged no-fix.
+  void place_without_fix(const Measurement& m) { emit(m, std::nullopt, 0); }
 
   std::size_t pending() const { return pending_.size(); }
 

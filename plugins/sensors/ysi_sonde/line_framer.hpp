@@ -1,6 +1,6 @@
 #pragma once
 // Cuts a byte stream, split anywhere, into text lines. `\r\n`, `\n` and `\r` each end
-// a line (protocols.md §D.1: the 6-series ends samples with `\r\n`; SDI-12 responses
+// a line (docs/ysi-sonde.md §2: the 6-series ends samples with `\r\n`; SDI-12 responses
 // end with `<CR><LF>`; a countdown may rewrite its line with a bare `\r`). Empty lines
 // are dropped, so `\r\n` split between two chunks gives the same lines as whole.
 

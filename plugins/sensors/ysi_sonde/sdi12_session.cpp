@@ -21,7 +21,7 @@ bool has_letter(std::string_view s) {
   return false;
 }
 
-// "+17.5+12.05-3" → 17.5, 12.05, -3: each value starts with its sign (§D.1).
+// "+17.5+12.05-3" → 17.5, 12.05, -3: each value starts with its sign (docs/ysi-sonde.md §3).
 bool parse_signed_values(std::string_view body, std::vector<double>& out) {
   while (!body.empty()) {
     const std::size_t next = body.find_first_of("+-", 1);
@@ -86,7 +86,7 @@ void Sdi12Session::on_line(std::string_view raw, TimeNs t_receive_ns, SensorCont
   }
   if (body.size() == 4 && ysi::all_digits(body)) return on_measurement_reply(body, context);
   if (body.front() == '+' || body.front() == '-') return on_data(line, body, t_receive_ns, context);
-  // Identification (`a13YSIIWQSG…`, §D.1/§D.2) and other replies this plugin does not
+  // Identification (`a13YSIIWQSG…`, docs/ysi-sonde.md §3) and other replies this plugin does not
   // ask for carry letters; digits-only bodies of another length are corrupt.
   if (!has_letter(body)) context.parse_error("unrecognised SDI-12 response", line);
 }

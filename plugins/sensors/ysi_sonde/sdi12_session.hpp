@@ -1,5 +1,5 @@
 #pragma once
-// The SDI-12 side of a YSI sonde (6-series or EXO; protocols.md §D.1 SDI-12, §D.2):
+// The SDI-12 side of a YSI sonde (6-series or EXO; docs/ysi-sonde.md §3):
 // drives the measurement exchange and turns its responses into
 // sf::WaterQualitySample. Pure: lines in, commands out through context.write().
 //

@@ -1,6 +1,6 @@
 #pragma once
 // Splitting 6-series lines into fields, and pairing a header's names line with its
-// units line (protocols.md §D.1). Two layouts:
+// units line (docs/ysi-sonde.md §2). Two layouts:
 //  - fixed width: fields separated by spaces, each column right-aligned, so a name
 //    and its unit end at the same place. A unit may be blank (pH has none in real
 //    headers: "pH      pH" over "        mV"), so names and units are paired by

@@ -25,7 +25,7 @@ std::string without_prompt(std::string_view line) {
   return out;
 }
 
-// What the sondes print in place of a value they cannot give (protocols.md §D.1
+// What the sondes print in place of a value they cannot give (docs/ysi-sonde.md §2
 // task notes): "error"/"Error", a run of '*' (over range) or of '-' (no sensor).
 bool is_error_marker(std::string_view s) {
   if (ysi::contains_ci(s, "error")) return true;

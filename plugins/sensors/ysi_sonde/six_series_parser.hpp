@@ -1,7 +1,7 @@
 #pragma once
 // YSI sonde text → sf::WaterQualitySample: the 6-series run/discrete output over
-// RS-232 (protocols.md §D.1) and the files of the same data that EcoWatch and KorEXO
-// export (docs/ysi-sonde.md, "Files"). Pure: lines and receive times in, measurements
+// RS-232 (docs/ysi-sonde.md §2) and the files of the same data that EcoWatch and KorEXO
+// export (docs/ysi-sonde.md §4). Pure: lines and receive times in, measurements
 // and error reports out through the SensorContext; no I/O, no clock.
 //
 // The column map comes from the header — a names line and a units line, optionally

@@ -1,6 +1,6 @@
 #pragma once
 // Turns the bytes of a sonde stream or an exported file into UTF-8 text, whatever
-// the encoding it arrives in (docs/ysi-sonde.md, "Files"): KorEXO writes its CSV
+// the encoding it arrives in (docs/ysi-sonde.md §4): KorEXO writes its CSV
 // exports in UTF-16 little-endian with a byte-order mark, EcoWatch and the sondes
 // themselves write ASCII (with Latin-1 µ and ° in some units), a spreadsheet re-save
 // may add a UTF-8 byte-order mark.

@@ -29,7 +29,7 @@ constexpr double kMegaToUnit = 1.0e6;
 constexpr double kFeetToMetres = 0.3048;  // international foot
 
 // Adds one row per (name, unit row) pair: the parameter families whose columns have
-// several spellings (protocols.md §D.1, §D.3).
+// several spellings (docs/ysi-sonde.md §2, §5).
 // `out_name`, when given, names the parameter of every unit row.
 void add_family(std::vector<Row>& out, std::initializer_list<std::string_view> names,
                 std::initializer_list<Row> units, std::string_view out_name = {}) {
@@ -305,12 +305,13 @@ ColumnSpec split_name_and_unit(std::string_view field) {
             std::string(ysi::trim(field.substr(open + 1, field.size() - open - 2)))};
   }
   // "Name unit", where either may hold blanks ("ODO % sat", "nLF Cond µS/cm",
-  // "Pressure psi a"): the first cut, from the whole field leftwards, that the
-  // table knows.
+  // "Pressure psi a"): the whole field if the table knows it as a name ("pH mV"),
+  // else the first cut from the left that it knows, so the unit takes all it can
+  // ("ODO" / "% sat", not "ODO %" / "sat").
   ColumnSpec whole{std::string(field), ""};
   if (map_column(whole).known) return whole;
-  for (std::size_t cut = field.rfind(' '); cut != std::string_view::npos && cut > 0;
-       cut = field.rfind(' ', cut - 1)) {
+  for (std::size_t cut = field.find(' '); cut != std::string_view::npos;
+       cut = field.find(' ', cut + 1)) {
     ColumnSpec c{std::string(ysi::trim(field.substr(0, cut))),
                  std::string(ysi::trim(field.substr(cut + 1)))};
     if (map_column(c).known) return c;

@@ -1,5 +1,5 @@
 #pragma once
-// What a YSI column is (protocols.md §D.1 header lines, §D.3 codes and units) and
+// What a YSI column is (docs/ysi-sonde.md §2 header lines, §5 units) and
 // how its values are normalised. Pure functions, no state.
 //
 // Normalised parameters (sf::WaterQualityParameter name / unit), and what maps to
@@ -63,7 +63,7 @@ struct ColumnSpec {
   friend bool operator==(const ColumnSpec&, const ColumnSpec&) = default;
 };
 
-/// The sonde's date format, set in its menu (protocols.md §D.3 codes 51–53).
+/// The sonde's date format, set in its menu (docs/ysi-sonde.md §2, §6).
 enum class DateOrder { ymd, mdy, dmy };
 
 /// "y/m/d", "m/d/y", "d/m/y".

@@ -7,7 +7,7 @@ namespace sf {
 
 namespace {
 
-// protocols.md §D.1: an aM! response announces at most 9 values.
+// docs/ysi-sonde.md §3: an aM! response announces at most 9 values.
 constexpr std::size_t kMaxSdi12Values = 9;
 // The widest offset of any time zone (UTC+14, Line Islands; UTC−12).
 constexpr double kMaxUtcOffsetH = 14.0;

@@ -14,7 +14,7 @@
 
 namespace sf {
 
-/// How the sonde talks (protocols.md §D.1, §D.2).
+/// How the sonde talks (docs/ysi-sonde.md §2, §3).
 enum class YsiFormat {
   six_series,  ///< 6-series run/discrete ASCII lines over RS-232 (also the comma variant)
   sdi12,       ///< SDI-12 aM!/aD0! exchanges (6-series or EXO)

@@ -94,7 +94,7 @@ std::optional<std::string> no_sample_hint(const YsiLineTally& tally, TextEncodin
     hint += " (read as " + std::string(to_string(encoding)) + ")";
   if (!tally.first_text_line.empty()) hint += "; the first line: \"" + tally.first_text_line + "\"";
   return hint + ". seafuse reads the 6-series output, EcoWatch CSV and KorEXO CSV "
-                "(docs/ysi-sonde.md, \"Files\")";
+                "(docs/ysi-sonde.md §4)";
 }
 
 }  // namespace sf

@@ -1,6 +1,6 @@
 #pragma once
-// What became of every line a YSI stream or file held (docs/ysi-sonde.md, "Every
-// line counted"): samples, the lines that describe them (header, file preamble,
+// What became of every line a YSI stream or file held (docs/ysi-sonde.md §7):
+// samples, the lines that describe them (header, file preamble,
 // rules, the countdown), text the parser does not read, and rejected lines with
 // their reason. Logged when the plugin stops, with a one-line hint when nothing at
 // all became a sample — so an empty survey always comes with a reason.

@@ -1,5 +1,5 @@
 #pragma once
-// The YSI water-quality sonde sensor plugin (protocols.md §D): YAML parameters → the
+// The YSI water-quality sonde sensor plugin (docs/ysi-sonde.md): YAML parameters → the
 // 6-series line parser or the SDI-12 session, fed line by line.
 //
 // Lifecycle (sensor_plugin.hpp), all calls on the transport thread: constructed while

@@ -1,6 +1,6 @@
 #pragma once
 // Small text helpers shared by the YSI parsers: ASCII-only case folding and the
-// number shapes the sondes print (protocols.md §D.1: "23.76", "-0.008", "5.4").
+// number shapes the sondes print (docs/ysi-sonde.md §2: "23.76", "-0.008", "5.4").
 
 #include <optional>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The date and time fields of YSI lines and files (docs/ysi-sonde.md, "Time"): the
+// The date and time fields of YSI lines and files (docs/ysi-sonde.md §6): the
 // sondes' y/m/d, m/d/y or d/m/y with two- or four-digit years, ISO yyyy-mm-dd,
 // times hh:mm:ss with optional fractional seconds and AM/PM (spreadsheet re-saves),
 // and both in one field ("11/12/2019 08:40:30", "2019-11-12T08:40:30Z").

@@ -1,4 +1,4 @@
-// The ysi_sonde column table (protocols.md §D.3) and its strict parameters.
+// The ysi_sonde column table (docs/ysi-sonde.md §5) and its strict parameters.
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The files survey groups bring from YSI software (docs/ysi-sonde.md, "Files"):
+// The files survey groups bring from YSI software (docs/ysi-sonde.md §4):
 // EcoWatch CSV exports, KorEXO CSV exports in UTF-16, spreadsheet re-saves, and what
 // becomes of every line. The sample files in tests/files/ were written for these
 // tests from the layouts the docs describe; their values are checked here one by one.

@@ -1,6 +1,6 @@
-// The ysi_sonde plugin, SDI-12 format: the exchange it drives (protocols.md §D.1
+// The ysi_sonde plugin, SDI-12 format: the exchange it drives (docs/ysi-sonde.md §2
 // SDI-12 example `1M!`→`10617`, `1D0!`→`1+17.5+12.05+98.7+8.25+6.45`, `1D1!`→
-// `1-325+10`; the EXO shape of §D.2), the replay of a recorded conversation without
+// `1-325+10`; the EXO shape of docs/ysi-sonde.md §3), the replay of a recorded conversation without
 // its commands, and the responses it refuses.
 
 #include <gtest/gtest.h>
@@ -22,7 +22,7 @@ constexpr double kTolMicro = 1e-6;  // ×1000 for mS/cm → uS/cm
 constexpr TimeNs kT0 = 1'700'000'000 * kNsPerSecond;
 constexpr TimeNs kMs = 1'000'000;
 
-// Temp, SpCond, DO%, DO mg/L, pH, ORP, Depth: the §D.1 example's Report-setup order.
+// Temp, SpCond, DO%, DO mg/L, pH, ORP, Depth: the docs/ysi-sonde.md §3 example's Report-setup order.
 constexpr const char* kSixSeries = R"(
 format: sdi12
 address: 1
@@ -37,7 +37,7 @@ columns:
   - {name: Depth, unit: meters}
 )";
 
-// The §D.1 conversation as the sonde sends it (no commands).
+// The docs/ysi-sonde.md §3 conversation as the sonde sends it (no commands).
 constexpr const char* kMeasurement = "10617\r\n";
 constexpr const char* kServiceRequest = "1\r\n";
 constexpr const char* kD0 = "1+17.5+12.05+98.7+8.25+6.45\r\n";
@@ -162,7 +162,7 @@ TEST(YsiSdi12, ACountThatDiffersFromTheColumnsIsRefused) {
 }
 
 TEST(YsiSdi12, ExoShapeOverThreeDataCommands) {
-  // protocols.md §D.2's EXO order (Temp, SpCond µS/cm, pH, pH mV / DO %sat, DO mg/L,
+  // docs/ysi-sonde.md §3's EXO order (Temp, SpCond µS/cm, pH, pH mV / DO %sat, DO mg/L,
   // turbidity FNU, wiper V / depth), with 9 values as its `00629` announces.
   Sonde run(R"(
 format: sdi12

@@ -1,5 +1,5 @@
-// The ysi_sonde plugin, 6-series format, against hand-checked lines (protocols.md
-// §D.1: the LAVC1010 header block and the 0610SB6W comma/quoted variant verbatim, the
+// The ysi_sonde plugin, 6-series format, against hand-checked lines (docs/ysi-sonde.md
+// §2: the LAVC1010 header block and the 0610SB6W comma/quoted variant verbatim, the
 // MBARI Report-setup order for a headerless stream).
 
 #include <gtest/gtest.h>
@@ -22,7 +22,7 @@ constexpr double kTolMicro = 1e-6;
 constexpr TimeNs kT0 = 1'700'000'000 * kNsPerSecond;
 constexpr TimeNs kMs = 1'000'000;
 
-// protocols.md §D.1 (twdb/sonde LAVC1010.txt), with the file's `===` rule.
+// docs/ysi-sonde.md §2 (twdb/sonde LAVC1010.txt), with the file's `===` rule.
 constexpr const char* kLavcHeader =
     "=========================================================================\r\n"
     "    Date     Time  Temp SpCond  Cond    Sal   Depth ODOsat    ODO Battery\r\n"
@@ -33,7 +33,7 @@ constexpr const char* kLavcLine =
 constexpr const char* kLavcLine2 =
     "10/10/04 16:00:31 23.99  20.19 19.80  12.05   0.875  100.0   7.86     5.4\r\n";
 
-// protocols.md §D.1 (0610SB6W.txt), with the file's quoted rule lines.
+// docs/ysi-sonde.md §2 (0610SB6W.txt), with the file's quoted rule lines.
 constexpr const char* kCommaBlock =
     "\"==========\",\"========\",\"=====\",\"======\",\"=====\",\"======\",\"=======\","
     "\"=======\"\r\n"
@@ -207,7 +207,7 @@ TEST(YsiSixSeries, ANewHeaderMidStreamReplacesTheColumnMap) {
 }
 
 TEST(YsiSixSeries, HeaderlessStreamUsesTheConfiguredColumns) {
-  // The MBARI Report setup of protocols.md §D.1, its header disabled.
+  // The MBARI Report setup of docs/ysi-sonde.md §2, its header disabled.
   Sonde run(R"(
 time_source: sonde
 columns:
@@ -249,7 +249,7 @@ TEST(YsiSixSeries, BadLinesAreCountedAndSkipped) {
   run.feed(kLavcHeader);
   // Ignored silently: the prompt, menu text, the run screen's menu line, and the
   // "Stabilizing" countdown rewriting its line with a bare \r. Its exact screen is not
-  // documented (protocols.md §D.1 only names it): a line mentioning it is ignored
+  // documented (docs/ysi-sonde.md §2 only names it): a line mentioning it is ignored
   // whatever its shape, even when it starts with a number.
   run.feed("#\r\n1-Run          5-System setup\r\n");
   run.feed("*** 1-LOG last sample   2-LOG ON/OFF, 3-Clean optics ***\r\n");

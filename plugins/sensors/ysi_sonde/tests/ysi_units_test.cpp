@@ -1,4 +1,4 @@
-// The unit-spelling table (ysi_columns.hpp, docs/ysi-sonde.md "Units"): one test per
+// The unit-spelling table (ysi_columns.hpp, docs/ysi-sonde.md §5): one test per
 // spelling YSI software writes, with the exact conversion to the canonical unit.
 // Written from the table's sources, not from the code: a row missing there, or a
 // wrong factor, fails here.

@@ -21,7 +21,7 @@ using test::Sonde;
 double printed_tol(int decimals) { return 0.5 * std::pow(10.0, -decimals) + 1e-9; }
 
 TEST(YsiWriter, WritesTheDocumentedSdi12Replies) {
-  // protocols.md §D.1: `1M!`→`10617`, `1D1!`→`1-325+10`; §D.2: `0M!`→`00629`.
+  // docs/ysi-sonde.md §3: `1M!`→`10617`, `1D1!`→`1-325+10`; the EXO: `0M!`→`00629`.
   EXPECT_EQ(sim::sdi12_measurement_response('1', 61, 7), "10617\r\n");
   EXPECT_EQ(sim::sdi12_measurement_response('0', 62, 9), "00629\r\n");
   EXPECT_EQ(sim::sdi12_service_request('1'), "1\r\n");
