@@ -11,6 +11,7 @@
 // (framing, checksums, decoding, building measurements). `scripts/bench` runs it.
 
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -168,10 +169,55 @@ void BM_ParseYsi(benchmark::State& state) {
       [](YsiSondePlugin& p, auto bytes, TimeNs t, SensorContext& c) { p.on_bytes(bytes, t, c); });
 }
 
+// A KorEXO export as `seafuse import-sonde` reads it: an hour of 2 Hz logging with
+// 12 parameters, UTF-16LE with a byte-order mark, in 64 KiB blocks.
+Capture korexo_export() {
+  std::string text =
+      "sep=,\r\nKorEXO MEASUREMENT DATA FILE EXPORT\r\n\r\n"
+      "Date (MM/DD/YYYY),Time (HH:mm:ss),Time (Fract. Sec),Site Name,Chlorophyll \xB5g/L,"
+      "Cond \xB5S/cm,Depth m,fDOM QSU,ODO % sat,ODO mg/L,Pressure psi a,Sal psu,"
+      "SpCond \xB5S/cm,Turbidity FNU,pH,Temp \xB0" "C\r\n";
+  for (int i = 0; i < 2 * 3600; ++i) {
+    const int s = i / 2;
+    text += fmt::format("06/14/2021,{:02}:{:02}:{:02},0.{},,4.25,{:.1f},{:.3f},11.5,97.3,9.17,"
+                        "0.412,0.19,417.2,2.42,7.81,{:.3f}\r\n",
+                        9 + s / 3600, s / 60 % 60, s % 60, (i % 2) * 5, 401.0 + 0.1 * (i % 50),
+                        0.29 + 0.001 * (i % 900), 18.0 + 0.001 * (i % 700));
+  }
+  Capture c;
+  c.bytes = {0xFF, 0xFE};
+  for (const char ch : text) {  // ASCII and Latin-1 (µ, °): one UTF-16 unit each
+    c.bytes.push_back(static_cast<std::uint8_t>(ch));
+    c.bytes.push_back(0);
+  }
+  for (std::size_t at = 0; at < c.bytes.size(); at += 65536)
+    c.blocks.push_back({at, std::min<std::size_t>(65536, c.bytes.size() - at), 0});
+  c.records = c.blocks;
+  return c;
+}
+
+void BM_ReadKorExoExport(benchmark::State& state) {
+  static const Capture file = korexo_export();
+  YsiConfig config;
+  config.time_source = TimeSource::sonde;
+  CountingContext context;
+  for (auto _ : state) {
+    YsiSondePlugin plugin(config);
+    for (const Chunk& c : file.blocks)
+      plugin.on_bytes(std::span<const std::uint8_t>(file.bytes.data() + c.offset, c.size), 0, context);
+    plugin.stop(context);
+  }
+  const auto iterations = static_cast<double>(state.iterations());
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * file.bytes.size()));
+  state.counters["samples"] = static_cast<double>(context.measurements) / iterations;
+  state.counters["errors"] = static_cast<double>(context.errors) / iterations;
+}
+
 BENCHMARK(BM_ParseNmeaGps)->Arg(0)->Arg(1);
 BENCHMARK(BM_ParseNmeaCompass)->Arg(0)->Arg(1);
 BENCHMARK(BM_ParseGx2)->Arg(0)->Arg(1);
 BENCHMARK(BM_ParseYsi)->Arg(0)->Arg(1);
+BENCHMARK(BM_ReadKorExoExport)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace sf

@@ -74,7 +74,7 @@ sensors:                      # required, at least one
       sigma_heading_deg: 0.2  # 1σ of HDT/THS: about 0.2° divided by the baseline in metres
 
   - name: imu
-    plugin: microstrain_gx2   # MicroStrain 3DM-GX2 binary protocol (protocols.md §B)
+    plugin: microstrain_gx2   # MicroStrain 3DM-GX2 binary protocol (docs/microstrain-gx2.md)
     transport: {type: serial, device: /dev/ttyUSB1, baud: 115200}
     # The IMU's axes relative to the body (here: mounted with its x axis to starboard).
     mounting: {lever_arm_m: [0.2, 0.0, -0.3], rpy_deg: [0, 0, 90]}
@@ -88,7 +88,7 @@ sensors:                      # required, at least one
       sigma_heading_deg: 2.0
 
   - name: compass
-    plugin: nmea_compass      # HDG/HDT/HDM/XDR, Honeywell $PTNTHPR, OceanServer OS5000 (protocols.md §C)
+    plugin: nmea_compass      # HDG/HDT/HDM/XDR, Honeywell $PTNTHPR, OceanServer OS5000 (docs/compass.md)
     transport: {type: serial, device: /dev/ttyUSB2, baud: 19200}
     params:
       heading_from: auto      # auto | HDG | HDT | HDM | PTNTHPR | OS5000: one sentence type per epoch

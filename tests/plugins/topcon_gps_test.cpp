@@ -1,4 +1,4 @@
-// The GPS parser against hand-checked sentences (protocols.md §A examples and
+// The GPS parser against hand-checked sentences (docs/nmea-gps.md examples and
 // the cases a survey group's receivers send: RMC-, GLL- or GNS-only streams,
 // one GGA per constellation, fields left empty when there is no fix).
 
@@ -477,7 +477,7 @@ TEST(TopconGpsReceivers, AFixLeavesWithTheSentenceThatCompletesIt) {
 
 TEST(TopconGps, ADualAntennaHeadingIsAnAttitudeOfItsEpoch) {
   // Given a dual-antenna receiver's HDT after the epoch's GGA (the example of
-  // protocols.md: $GPHDT,274.07,T*03),
+  // docs/nmea-gps.md#field-layouts: $GPHDT,274.07,T*03),
   NmeaGpsConfig config;
   config.sigma_heading_deg = 0.15;
   const RecordingContext ctx = parse_all(s("GPRMC,120000.00,A,4629.4,N,00637.2,E,0.0,,150626,,,A") +

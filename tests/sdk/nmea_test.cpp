@@ -26,7 +26,7 @@ Framed frame(std::string_view input, std::size_t chunk = 0, bool require_checksu
 }
 
 TEST(Nmea, ChecksumOfPublishedExamples) {
-  // Examples from protocols.md §A, whose checksums were recomputed there.
+  // Examples from docs/nmea-gps.md#framing-and-checksum, whose checksums were recomputed there.
   EXPECT_EQ(nmea::checksum("GNGGA,001043.00,4404.14036,N,12118.85961,W,1,12,0.98,1113.0,M,-21.3,M,,"), 0x47);
   EXPECT_EQ(nmea::checksum("GPGGA,,,,,,0,,,,M,,M,,"), 0x66);
   EXPECT_EQ(nmea::with_checksum("GPHDT,274.07,T"), "$GPHDT,274.07,T*03\r\n");

@@ -4,7 +4,7 @@
 /// depth sounder): finds `$…*hh` sentences in a byte stream split anywhere,
 /// verifies the XOR checksum, and splits fields. No I/O, no allocation per byte.
 ///
-/// Resynchronisation rules (protocols.md §A.1, §A.5): a `$` or `!` always starts a
+/// Resynchronisation rules (docs/nmea-gps.md#framing-and-checksum): a `$` or `!` always starts a
 /// new sentence, abandoning a partial one (a sentence cut off mid-line with the next
 /// spliced in); a line longer than kMaxSentence, or one holding a control or
 /// non-ASCII byte, is rejected; `\r\r\n` and bare `\n` both end a line.

@@ -51,7 +51,7 @@ std::string xdr_pitch_roll_sentence(double pitch_deg, double roll_deg, const std
 std::string ptnthpr_sentence(double heading_deg, double pitch_deg, double roll_deg,
                              char heading_status, char pitch_status, char roll_status) {
   // "If any of the three status fields indicates alarm, then the heading field will be
-  // null as well as the corresponding measurement field" (HMR3000 manual, §C.2).
+  // null as well as the corresponding measurement field" (HMR3000 manual; docs/compass.md §4.2).
   const bool any_alarm =
       is_alarm(heading_status) || is_alarm(pitch_status) || is_alarm(roll_status);
   const std::string heading = any_alarm ? "" : heading_text(heading_deg);
@@ -63,7 +63,7 @@ std::string ptnthpr_sentence(double heading_deg, double pitch_deg, double roll_d
 
 std::string os5000_line(double heading_deg, double pitch_deg, double roll_deg,
                         double temperature_c) {
-  // The "$C" body has the same `$…*cc` framing and XOR checksum as NMEA (§C.3).
+  // The "$C" body has the same `$…*cc` framing and XOR checksum as NMEA (docs/compass.md §5).
   return nmea::with_checksum(fmt::format("C{}P{:.1f}R{:.1f}T{:.1f}", heading_text(heading_deg),
                                          pitch_deg, roll_deg, temperature_c));
 }

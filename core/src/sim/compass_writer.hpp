@@ -1,6 +1,6 @@
 #pragma once
-// Writes digital-compass output as the devices would (protocols.md §A.3, §C.2,
-// §C.3): complete lines with checksum and CRLF. Angles are printed with one
+// Writes digital-compass output as the devices would (docs/compass.md §3, §4,
+// §5): complete lines with checksum and CRLF. Angles are printed with one
 // decimal, as the HMR3000 and OS5000 examples are.
 
 #include <optional>

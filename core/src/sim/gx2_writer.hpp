@@ -1,5 +1,5 @@
 #pragma once
-// Encodes MicroStrain 3DM-GX2 replies as the unit sends them (protocols.md §B.2),
+// Encodes MicroStrain 3DM-GX2 replies as the unit sends them (docs/microstrain-gx2.md §4),
 // for the simulator and for tests. Independent of the microstrain_gx2 plugin: the
 // two are written from the same byte tables and check each other.
 

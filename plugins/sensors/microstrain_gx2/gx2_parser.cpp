@@ -15,7 +15,7 @@ namespace gx2 {
 
 namespace {
 
-// Reply lengths, protocols.md §B.2. 0xCF's length (31) is in PeRL
+// Reply lengths, docs/microstrain-gx2.md §4. 0xCF's length (31) is in PeRL
 // microstrain_gx3.h, MicroStrain's own 3DM-GX3 sample code (i3dmgx3_Cmd table:
 // 207,1,31) and the mbed Blaze513/3DM-GX2 driver (6 floats, packet 31 bytes).
 // 0xC4's reply is 8 bytes in the same i3dmgx3 table and in gcangussu/3dmgx2
@@ -55,10 +55,10 @@ constexpr double kMaxAngle_rad = 2.0 * kPi;
 constexpr double kMaxRotationEntry = 1.01;
 constexpr double kMinRotationDeterminant = 0.5;
 
-// 115200 baud, 8N1: 10 bits on the wire per byte (protocols.md §B.1).
+// 115200 baud, 8N1: 10 bits on the wire per byte (docs/microstrain-gx2.md §2.1).
 constexpr double kSecondsPerByte = 10.0 / 115200.0;
 
-// Big-endian throughout (protocols.md §B.1).
+// Big-endian throughout (docs/microstrain-gx2.md §2.3).
 std::uint32_t be32(const std::uint8_t* p) {
   return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
          std::uint32_t{p[3]};
@@ -83,13 +83,13 @@ bool decode_fields(const std::uint8_t* first, std::size_t count, Fields& out) {
 
 Eigen::Vector3d vec3(const Fields& f, std::size_t at) { return {f[at], f[at + 1], f[at + 2]}; }
 
-// M11, M12, M13, M21 … M33 (row-major, protocols.md §B.2).
+// M11, M12, M13, M21 … M33 (row-major, docs/microstrain-gx2.md §4.1).
 Eigen::Matrix3d mat3(const Fields& f, std::size_t at) {
   return Eigen::Map<const Eigen::Matrix<float, 3, 3, Eigen::RowMajor>>(f.data() + at)
       .cast<double>();
 }
 
-// Sum of every byte before the checksum, header included, mod 2¹⁶ (protocols.md §B.1).
+// Sum of every byte before the checksum, header included, mod 2¹⁶ (docs/microstrain-gx2.md §2.4).
 // Eight bytes a step into four 16-bit lanes: each step adds at most 2·255 to a lane,
 // and a reply takes at most 9 steps, so no lane overflows into the next.
 std::uint16_t checksum(const std::uint8_t* reply, std::size_t length) {
@@ -232,7 +232,7 @@ std::size_t Gx2Parser::scan(const std::uint8_t* data, std::size_t size, std::siz
     const std::uint16_t sum = checksum(data + p, length);
     if (sent != sum) {
       // The header may have been a data byte: a real reply can start at the next
-      // byte, inside the span this one claimed (protocols.md §B.1: sync by scanning).
+      // byte, inside the span this one claimed (docs/microstrain-gx2.md §7: sync by scanning).
       Detail d;
       d.hex(data[p], 2).text(" reply: checksum ").hex(sent, 4).text(", sum ").hex(sum, 4);
       context.parse_error("bad checksum", d.view());
@@ -265,10 +265,10 @@ void Gx2Parser::on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t
   if (!decode_fields(reply + 1, (length - 7) / 4, f))
     return context.parse_error("non-finite value", reply_detail(header).view());
 
-  // Field offsets in floats, from the byte tables of protocols.md §B.2. Units as sent:
-  // g, rad/s, rad; the magnetometer in Gauss is protocols.md's [U] (MicroStrain's
-  // later 3DM-GX5 protocol manual states Gauss for its scaled magnetometer; no GX2
-  // source seen states a unit).
+  // Field offsets in floats, from the byte tables of docs/microstrain-gx2.md §4. Units as sent:
+  // g, rad/s, rad; the magnetometer in Gauss is unconfirmed (docs/microstrain-gx2.md §2.5)
+  // (MicroStrain's later 3DM-GX5 protocol manual states Gauss for its scaled magnetometer;
+  // no GX2 source seen states a unit).
   Eigen::Vector3d accel_g = Eigen::Vector3d::Zero(), rate_rps = Eigen::Vector3d::Zero();
   Eigen::Vector3d mag_gauss = Eigen::Vector3d::Zero(), euler_rad = Eigen::Vector3d::Zero();
   Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
@@ -334,7 +334,7 @@ void Gx2Parser::emit_imu(TimeNs t_valid_ns, TimeNs t_receive_ns, const Eigen::Ve
   if (mag_gauss) s.mag_b_gauss = *mag_gauss;
   if (mounted_) rotate_into_body(s, C_bs_);
   if (M) {
-    // C_nb = C_tn_mn · C_mn_s · C_sb with C_mn_s = Mᵀ (protocols.md §B: ROS imu_node
+    // C_nb = C_tn_mn · C_mn_s · C_sb with C_mn_s = Mᵀ (docs/microstrain-gx2.md §5.2: ROS imu_node
     // builds its quaternion from Mᵀ), composed as quaternions: cheaper than two
     // matrix products.
     const Eigen::Quaterniond q_mn_s(M->transpose());
@@ -346,8 +346,8 @@ void Gx2Parser::emit_imu(TimeNs t_valid_ns, TimeNs t_receive_ns, const Eigen::Ve
 
 void Gx2Parser::emit_attitude(TimeNs t_valid_ns, TimeNs t_receive_ns,
                               const Eigen::Vector3d& euler_rad, SensorContext& context) const {
-  // The device's Euler angles are Z-Y-X of C_mn_s (protocols.md §B: pitch = asin(−M13),
-  // roll = atan2(M23, M33), yaw = atan2(M12, M11) with M = C_mn_sᵀ).
+  // The device's Euler angles are Z-Y-X of C_mn_s (docs/microstrain-gx2.md §4.1:
+  // pitch = asin(−M13), roll = atan2(M23, M33), yaw = atan2(M12, M11) with M = C_mn_sᵀ).
   Eigen::Vector3d rpy_rad;
   if (!mounted_ && std::abs(euler_rad.y()) <= kPi / 2) {
     // Sensor axes are body axes: Rz(declination) only adds to the yaw. Exact, and it

@@ -1,6 +1,6 @@
 #pragma once
 // MicroStrain 3DM-GX2 single-byte binary replies → IMU samples and attitudes
-// (protocols.md §B). Pure: bytes and receive times in, measurements and error
+// (docs/microstrain-gx2.md). Pure: bytes and receive times in, measurements and error
 // reports out through the SensorContext; no I/O, no system clock, no heap
 // allocation per frame.
 //
@@ -34,7 +34,7 @@ struct Gx2Config {
   Mounting mounting;
 };
 
-/// Protocol constants (protocols.md §B): the streamable replies, the 0xC4
+/// Protocol constants (docs/microstrain-gx2.md §3, §4, §2.6): the streamable replies, the 0xC4
 /// set-continuous acknowledgement, the stop command and the timer rate.
 namespace gx2 {
 inline constexpr std::uint8_t kAccelRate = 0xC2;

@@ -1,6 +1,6 @@
 #pragma once
 // The MicroStrain 3DM-GX2 sensor plugin: YAML parameters → parser, plus the
-// commands that start and stop the unit's continuous mode (protocols.md §B.2).
+// commands that start and stop the unit's continuous mode (docs/microstrain-gx2.md §3).
 //
 // Lifecycle (sensor_plugin.hpp): constructed while the vessel file is validated
 // (parameters are checked here, no I/O); start() writes "set continuous mode";
@@ -35,7 +35,7 @@ class MicrostrainGx2Plugin : public SensorPlugin {
   void on_reconnect(SensorContext& context) override;
   void stop(SensorContext& context) override;
 
-  /// C4 C1 29 <command>: C1 29 confirm intent (protocols.md §B.2; ROS setContinuous).
+  /// C4 C1 29 <command>: C1 29 confirm intent (docs/microstrain-gx2.md §3.1; ROS setContinuous).
   std::array<std::uint8_t, 4> start_command() const;
 
  private:

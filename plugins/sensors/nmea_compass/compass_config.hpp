@@ -12,7 +12,7 @@
 
 namespace sf {
 
-/// The sentence types that carry a heading (protocols.md §A.3, §C.2, §C.3).
+/// The sentence types that carry a heading (docs/compass.md §3, §4.2, §5).
 enum class HeadingSource : std::uint8_t { hdg, hdt, hdm, ptnthpr, os5000 };
 
 /// "HDG", "HDT", "HDM", "PTNTHPR", "OS5000": the spelling of `heading_from`.

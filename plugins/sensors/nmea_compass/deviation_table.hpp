@@ -15,7 +15,7 @@ class DeviationTable {
   struct Entry {
     double magnetic_heading_deg;  ///< [0, 360)
     /// Added to the compass's heading to get the magnetic heading (east positive,
-    /// the sign of HDG's deviation field, protocols.md §A.3).
+    /// the sign of HDG's deviation field, docs/compass.md §3.1).
     double correction_deg;
   };
 

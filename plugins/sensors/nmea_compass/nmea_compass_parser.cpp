@@ -8,7 +8,7 @@ namespace sf {
 namespace {
 
 // Plausibility limits that catch garbage, not physics: some sensors report pitch
-// over ±180°, and the XDR example in protocols.md §A.3 has PITCH 171.
+// over ±180°, and the XDR example in docs/compass.md §3.3 has PITCH 171.
 constexpr double kMaxHeadingDeg = 360.0;  // 360.0 itself is a rounded 359.95…; wrapped to 0
 constexpr double kMaxTiltDeg = 180.0;
 constexpr double kMaxVariationDeg = 180.0;
@@ -19,7 +19,7 @@ bool is_upper(char c) { return c >= 'A' && c <= 'Z'; }
 bool is_lower(char c) { return c >= 'a' && c <= 'z'; }
 bool starts_number(char c) { return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.'; }
 
-// Empty fields mean "no data" (protocols.md §A.1): `out` stays empty and the field
+// Empty fields mean "no data" (docs/compass.md §2): `out` stays empty and the field
 // counts as good. A field that is present must be a number in [lo, hi].
 bool read_number(std::string_view field, double lo, double hi, std::optional<double>& out) {
   out.reset();
@@ -30,8 +30,8 @@ bool read_number(std::string_view field, double lo, double hi, std::optional<dou
   return true;
 }
 
-// A magnitude and its E/W letter (HDG deviation and variation, §A.3): east positive.
-// A negative magnitude is refused: its intended side cannot be told.
+// A magnitude and its E/W letter (HDG deviation and variation, docs/compass.md §3.1): east
+// positive. A negative magnitude is refused: its intended side cannot be told.
 bool read_east_west(std::string_view value, std::string_view letter, std::optional<double>& out) {
   if (!read_number(value, 0.0, kMaxVariationDeg, out)) return false;
   if (!out) return true;
@@ -43,7 +43,7 @@ bool read_east_west(std::string_view value, std::string_view letter, std::option
   return false;
 }
 
-// HMR3000 status letters (protocols.md §C.2; HMR3000 manual, HPR sentence): L low alarm,
+// HMR3000 status letters (docs/compass.md §4.2; HMR3000 manual, HPR sentence): L low alarm,
 // M low warning, N normal, O high warning, P high alarm, C tuning.
 bool is_status(std::string_view s) {
   return s.size() == 1 && std::string_view("LMNOPC").find(s[0]) != std::string_view::npos;
@@ -51,7 +51,7 @@ bool is_status(std::string_view s) {
 bool is_alarm(std::string_view s) { return s == "L" || s == "P"; }
 
 // The OS5000 "$C" line has no commas and starts with the heading tag followed by a
-// number (protocols.md §C.3), which no NMEA tag does.
+// number (docs/compass.md §5), which no NMEA tag does.
 bool is_os5000_line(std::string_view body) {
   return body.size() >= 2 && body[0] == 'C' && starts_number(body[1]) &&
          body.find(',') == std::string_view::npos;
@@ -86,7 +86,7 @@ void NmeaCompassParser::on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns
   // Other proprietary sentences ($PTNTCCD, $PTNTRCD, $OHPR…) and short tags carry
   // nothing used here.
   if (s.proprietary() || s.tag.size() != 5) return;
-  // Any talker (HC, HE, TI, SD, GP…): match on the type (protocols.md §A.2).
+  // Any talker (HC, HE, TI, SD, GP…): match on the type (docs/nmea-gps.md#talker-ids).
   const std::string_view type = s.type();
   if (type == "HDG") return on_hdg(s, t_receive_ns, context);
   if (type == "HDT") return on_hdt_or_hdm(s, HeadingSource::hdt, t_receive_ns, context);
@@ -96,7 +96,7 @@ void NmeaCompassParser::on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns
 
 void NmeaCompassParser::on_hdg(const nmea::Sentence& s, TimeNs t_receive_ns,
                                SensorContext& context) {
-  // 1 sensor heading · 2–3 deviation,E/W · 4–5 variation,E/W (§A.3).
+  // 1 sensor heading · 2–3 deviation,E/W · 4–5 variation,E/W (docs/compass.md §3.1).
   nmea::split_fields(s.body, fields_);
   if (fields_.size() < 6) return context.parse_error("HDG with too few fields", text(s.body));
   std::optional<double> sensor_deg, deviation_deg, variation_deg;
@@ -111,7 +111,7 @@ void NmeaCompassParser::on_hdg(const nmea::Sentence& s, TimeNs t_receive_ns,
 
 void NmeaCompassParser::on_hdt_or_hdm(const nmea::Sentence& s, HeadingSource source,
                                       TimeNs t_receive_ns, SensorContext& context) {
-  // `$--HDT,x.x,T` / `$--HDM,x.x,M` (§A.3).
+  // `$--HDT,x.x,T` / `$--HDM,x.x,M` (docs/compass.md §3.2).
   const bool is_hdt = source == HeadingSource::hdt;
   const std::string type(s.type());
   nmea::split_fields(s.body, fields_);
@@ -122,15 +122,15 @@ void NmeaCompassParser::on_hdt_or_hdm(const nmea::Sentence& s, HeadingSource sou
       !(unit.empty() || unit == (is_hdt ? "T" : "M")))
     return context.parse_error(type + " with a malformed field", text(s.body));
   // The HMR3000 sends HDT with a null heading while no variation is programmed
-  // (§C.2): no data, not an error.
+  // (docs/compass.md §4.1): no data, not an error.
   if (!heading_deg) return;
   on_heading({source, *heading_deg, {}, {}, {}, {}}, t_receive_ns, context);
 }
 
 void NmeaCompassParser::on_xdr(const nmea::Sentence& s, TimeNs t_receive_ns,
                                SensorContext& context) {
-  // Repeated (type, value, unit, name) quadruplets (§A.3); only angles named PITCH and
-  // ROLL are used, the HMR3000's MAGX… and any other transducer are skipped.
+  // Repeated (type, value, unit, name) quadruplets (docs/compass.md §3.3); only angles named
+  // PITCH and ROLL are used, the HMR3000's MAGX… and any other transducer are skipped.
   nmea::split_fields(s.body, fields_);
   if (fields_.size() < 5 || (fields_.size() - 1) % 4 != 0)
     return context.parse_error("XDR with an incomplete quadruplet", text(s.body));
@@ -153,7 +153,7 @@ void NmeaCompassParser::on_xdr(const nmea::Sentence& s, TimeNs t_receive_ns,
 
 void NmeaCompassParser::on_ptnthpr(const nmea::Sentence& s, TimeNs t_receive_ns,
                                    SensorContext& context) {
-  // heading, magnetic status, pitch, pitch status, roll, roll status (§C.2).
+  // heading, magnetic status, pitch, pitch status, roll, roll status (docs/compass.md §4.2).
   nmea::split_fields(s.body, fields_);
   if (fields_.size() < 7) return context.parse_error("PTNTHPR with too few fields", text(s.body));
   const std::string_view status[3] = {fields_[2], fields_[4], fields_[6]};
@@ -193,7 +193,7 @@ void NmeaCompassParser::on_ptnthpr(const nmea::Sentence& s, TimeNs t_receive_ns,
 
 void NmeaCompassParser::on_os5000(const nmea::Sentence& s, TimeNs t_receive_ns,
                                   SensorContext& context) {
-  // `C<hdg>P<pitch>R<roll>T<temp>[D…][M…Mx…My…Mz…][A…Ax…Ay…Az…]` (§C.3): read by tag,
+  // `C<hdg>P<pitch>R<roll>T<temp>[D…][M…Mx…My…Mz…][A…Ax…Ay…Az…]` (docs/compass.md §5): read by tag,
   // since the fields present depend on the compass's configuration. A tag is an
   // upper-case letter and optional lower-case axis letters; its value runs to the
   // next letter.
@@ -259,8 +259,8 @@ void NmeaCompassParser::on_heading(const HeadingReading& reading, TimeNs t_recei
 
 double NmeaCompassParser::heading_true_deg(const HeadingReading& reading, SensorContext& context) {
   if (reading.source == HeadingSource::hdt) return wrap_360_deg(reading.heading_deg);
-  // magnetic = compass + deviation; true = magnetic + variation, east positive (§A.3).
-  // HDG's own deviation field wins over the configured table.
+  // magnetic = compass + deviation; true = magnetic + variation, east positive
+  // (docs/compass.md §8). HDG's own deviation field wins over the configured table.
   const double deviation_deg = reading.deviation_deg
                                    ? *reading.deviation_deg
                                    : config_.deviation_table.correction_deg(reading.heading_deg);

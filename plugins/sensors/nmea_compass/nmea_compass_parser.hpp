@@ -1,5 +1,5 @@
 #pragma once
-// Digital-compass sentences → sf::Attitude (protocols.md §A.3, §C). Pure: bytes and
+// Digital-compass sentences → sf::Attitude (docs/compass.md). Pure: bytes and
 // receive times in, measurements and error reports out through the SensorContext;
 // no I/O, no clock.
 //

@@ -1,5 +1,5 @@
 // The digital-compass sensor plugin (generic NMEA heading, Honeywell HMR3000,
-// OceanServer OS5000; protocols.md §C): YAML parameters → parser.
+// OceanServer OS5000; docs/compass.md): YAML parameters → parser.
 
 #include "compass_config.hpp"
 #include "nmea_compass_parser.hpp"

@@ -40,7 +40,7 @@ void NmeaGpsParser::feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_n
 }
 
 void NmeaGpsParser::on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
-  if (s.proprietary()) return;  // e.g. Topcon $PTPS…: no public description (protocols.md §A.4)
+  if (s.proprietary()) return;  // e.g. Topcon $PTPS…: no public description (docs/nmea-gps.md#proprietary-sentences)
   const std::string_view type = s.type();
   if (type == "GGA" || type == "GNS" || type == "GLL") {
     nmea::split_fields(s.body, fields_);
@@ -264,7 +264,7 @@ void NmeaGpsParser::on_gsa(const nmea::Sentence& s) {
 void NmeaGpsParser::on_vtg(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
   nmea::split_fields(s.body, fields_);
   // NMEA 3.01+: cog,T,cog_mag,M,sog_kn,N,sog_kmh,K[,mode]; older: cog,cog_mag,sog_kn,sog_kmh
-  // (told apart by field 2 being 'T', protocols.md §A.3). A receiver without a
+  // (told apart by field 2 being 'T', docs/nmea-gps.md#field-layouts). A receiver without a
   // fix sends the fields empty (the unit letters too) and mode N: no data.
   if (fields_.size() < 5) return context.parse_error("VTG with too few fields", text(s.body));
   const bool modern = fields_.size() >= 9 && (fields_[2] == "T" || fields_[6] == "K" || fields_[4] == "N");

@@ -1,6 +1,6 @@
 #pragma once
 // NMEA 0183 GPS sentences → GNSS fixes, velocities and dual-antenna headings
-// (protocols.md §A). Pure: bytes and receive times in, measurements and error
+// (docs/nmea-gps.md). Pure: bytes and receive times in, measurements and error
 // reports out through the SensorContext; no I/O, no clock.
 //
 // Fixes are assembled per epoch: every sentence of one time of day, from any

@@ -1,5 +1,5 @@
 #pragma once
-// NMEA 0183 position sentences, field by field (protocols.md §A): GGA, GNS,
+// NMEA 0183 position sentences, field by field (docs/nmea-gps.md#field-layouts): GGA, GNS,
 // RMC and GLL decoded into one report type, with "no data" (a receiver without
 // a fix fills its fields with nothing, by design) kept apart from an error (a
 // field that is there and wrong). Pure functions on split fields.

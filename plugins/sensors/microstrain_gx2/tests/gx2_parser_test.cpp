@@ -1,5 +1,5 @@
 // The GX2 parser and plugin against frames built here by hand from the byte
-// tables of protocols.md §B.2 (not with sim::gx2_writer, so the two check each
+// tables of docs/microstrain-gx2.md §4 (not with sim::gx2_writer, so the two check each
 // other; the last tests compare them).
 
 #include "gx2_parser.hpp"
@@ -41,7 +41,7 @@ double f32_tol(double x) { return std::abs(x) * 0x1p-23 + 1e-12; }
 // Time on the wire of an n-byte reply at 115200 baud, 10 bits a byte (8N1).
 TimeNs wire_ns(std::size_t n) { return seconds_to_ns(static_cast<double>(n) * 10.0 / 115200.0); }
 
-// Big-endian packer following protocols.md §B.1: float32 and uint32 MSB first,
+// Big-endian packer following docs/microstrain-gx2.md §2: float32 and uint32 MSB first,
 // then a uint16 sum of every byte before it.
 class Frame {
  public:
@@ -126,7 +126,7 @@ Eigen::Matrix3d heading30_M() {
 Bytes c2(std::uint32_t timer) { return Frame(0xC2).v3(kAccel_g).v3(kRate_rps).u32(timer).done(); }
 
 // ---------------------------------------------------------------------------
-// The test vectors of protocols.md §B.
+// The test vectors of docs/microstrain-gx2.md §9.
 
 TEST(Gx2Parser, DocumentCeVectorDecodes) {
   Gx2Parser parser{Gx2Config{}};

@@ -1,4 +1,4 @@
-// The compass parser against hand-checked lines (protocols.md §A.3 and §C examples;
+// The compass parser against hand-checked lines (docs/compass.md §3–§5 examples;
 // the HMR3000 manual's §3.12 examples for the status letters).
 
 #include <gtest/gtest.h>

@@ -31,7 +31,7 @@ std::vector<Attitude> parse(const std::string& yaml, const std::vector<std::stri
 }
 
 TEST(CompassWriter, WritesTheDocumentedExampleLines) {
-  // protocols.md §A.3, §C.2, §C.3.
+  // docs/compass.md §3, §4, §5.
   EXPECT_EQ(sim::hdg_sentence(271.1, 10.7, -12.2), "$HCHDG,271.1,10.7,E,12.2,W*52\r\n");
   EXPECT_EQ(sim::hdg_sentence(234.6, std::nullopt, 1.3, "SD"), "$SDHDG,234.6,,,1.3,E*34\r\n");
   EXPECT_EQ(sim::hdt_sentence(86.2), "$HCHDT,86.2,T*15\r\n");
