@@ -28,6 +28,7 @@ set_target_properties(seafuse_sdk PROPERTIES
 add_library(seafuse_runtime STATIC
   src/cli/bus_tools.cpp
   src/cli/decode.cpp
+  src/cli/feed_file.cpp
   src/cli/import_sonde.cpp
   src/cli/echo.cpp
   src/cli/evaluate.cpp

@@ -50,6 +50,11 @@ cat first.txt
 grep -q "text read as UTF-16LE" first.log || fail "the KorEXO file was not read as UTF-16LE"
 python3 "$here/import_sonde_check.py" out/live.gpkg out/imported.gpkg sim/sonde_truth.csv
 
+# 1b. The capture of its RS-232 output reads the same: as many samples.
+import sim/sonde.sfcap --survey out/from_capture.gpkg >capture.txt 2>/dev/null
+grep -q "^read: $(sed -n 's/^read: \([0-9]*\) samples.*/\1/p' first.txt) samples (0 lines rejected)" capture.txt ||
+  { cat capture.txt; fail "the .sfcap capture gave other samples than its KorEXO export"; }
+
 # 2. Again: nothing twice.
 import korexo.csv --survey out/imported.gpkg >again.txt 2>/dev/null
 grep -q "^written: 0 samples" again.txt || { cat again.txt; fail "a second import wrote samples again"; }

@@ -1,15 +1,14 @@
 #include "cli/decode.hpp"
 
-#include <fstream>
 #include <map>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "cli/feed_file.hpp"
 #include "json/json_conversion.hpp"
 #include "plugins/plugin_loader.hpp"
 #include "runtime/plugin_log_sink.hpp"
-#include "transport/transport.hpp"
 
 namespace sf {
 
@@ -65,18 +64,9 @@ DecodeResult decode_capture(const DecodeOptions& options, std::FILE* out) {
   SensorSetup setup{"decode", Mounting{}, YamlNode{params, "--params", ""}};
   auto plugin = library->descriptor().make_sensor(setup);
 
-  std::ifstream in(options.capture, std::ios::binary);
-  if (!in) throw std::runtime_error(options.capture.string() + ": cannot open");
   PrintingContext context("decode", out);
   plugin->start(context);
-  std::vector<std::uint8_t> buffer(65536);
-  while (in) {
-    in.read(reinterpret_cast<char*>(buffer.data()), static_cast<std::streamsize>(buffer.size()));
-    const auto n = static_cast<std::size_t>(in.gcount());
-    if (n == 0) break;
-    context.result.bytes += n;
-    plugin->on_bytes(std::span<const std::uint8_t>(buffer.data(), n), host_now_ns(), context);
-  }
+  context.result.bytes = feed_file(options.capture, *plugin, context);
   plugin->stop(context);
   plugin.reset();
   spdlog::info("{}: {} bytes, {} measurements, {} parse errors", options.capture.string(),

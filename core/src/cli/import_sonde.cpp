@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "cli/feed_file.hpp"
 #include "config/vessel_config.hpp"
 #include "json/json_conversion.hpp"
 #include "plugins/plugin_loader.hpp"
@@ -98,17 +99,9 @@ std::vector<Measurement> read_sonde_log(const SensorConfig& sonde, const ImportS
                     YamlNode{file_params(sonde, options), sonde.params.file, sonde.params.path}};
   auto plugin = library->descriptor().make_sensor(setup);
 
-  std::ifstream in(options.file, std::ios::binary);
-  if (!in) throw std::runtime_error(options.file.string() + ": cannot open");
   CollectingContext context(sonde.name);
   plugin->start(context);
-  std::vector<std::uint8_t> buffer(1 << 16);
-  while (in) {
-    in.read(reinterpret_cast<char*>(buffer.data()), static_cast<std::streamsize>(buffer.size()));
-    const auto n = static_cast<std::size_t>(in.gcount());
-    if (n == 0) break;
-    plugin->on_bytes(std::span<const std::uint8_t>(buffer.data(), n), 0, context);
-  }
+  feed_file(options.file, *plugin, context);
   plugin->stop(context);
   plugin.reset();
   result.parse_errors = context.parse_errors;
