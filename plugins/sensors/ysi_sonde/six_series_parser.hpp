@@ -44,6 +44,10 @@ class SixSeriesParser {
   explicit SixSeriesParser(const YsiConfig& config);
 
   void on_line(std::string_view line, TimeNs t_receive_ns, SensorContext& context);
+  /// A line the framer cut off as too long (`start`: its first characters).
+  void on_overlong_line(std::string_view start, SensorContext& context) {
+    reject("line too long", start, context);
+  }
   /// After a reconnect: forgets a names line waiting for its units line. The column
   /// map stays: the sonde prints its header only when a run starts.
   void reset() { pending_names_.reset(); }

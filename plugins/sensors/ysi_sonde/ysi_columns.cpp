@@ -1,6 +1,8 @@
 #include "ysi_columns.hpp"
 
 #include <initializer_list>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "ysi_text.hpp"
 
@@ -135,6 +137,38 @@ const std::vector<Row>& rows() {
   return table;
 }
 
+std::string name_key(std::string_view name);
+std::string unit_key(std::string_view unit);
+
+// The table keyed for lookups: a header is matched field by field, cut by cut
+// (split_name_and_unit), and a fuzzed or garbled stream sends many such lines.
+struct Index {
+  std::unordered_map<std::string, const Row*> by_name_unit;    // "name\x1Funit"
+  std::unordered_map<std::string, const Row*> by_output;       // normalised name and unit
+  std::unordered_set<std::string> names;                       // every name key, either form
+};
+
+std::string pair_key(std::string_view name, std::string_view unit) {
+  std::string key(name);
+  key += '\x1F';
+  key += unit;
+  return key;
+}
+
+const Index& index() {
+  static const Index idx = [] {
+    Index i;
+    for (const Row& r : rows()) {
+      i.by_name_unit.emplace(pair_key(r.name, r.unit), &r);
+      i.by_output.emplace(pair_key(name_key(r.out_name), unit_key(r.out_unit)), &r);
+      i.names.insert(std::string(r.name));
+      i.names.insert(name_key(r.out_name));
+    }
+    return i;
+  }();
+  return idx;
+}
+
 // Lower case without blanks and '_', so that "ODO sat", "odosat" and "ODO_sat" meet.
 std::string folded(std::string_view text, std::string_view also_dropped) {
   std::string key;
@@ -246,24 +280,22 @@ ColumnMapping map_column(const ColumnSpec& column) {
   if (is_text_name(name)) return special(ColumnRole::text, name);
   if (is_date_name(name) || order) return special(ColumnRole::date, "date");
   if (is_time_name(name) || unit == "hh:mm:ss") return special(ColumnRole::time, "time");
-  for (const auto& r : rows()) {
-    if (r.name == name && r.unit == unit) {
-      m.name = r.out_name;
-      m.unit = r.out_unit;
-      m.scale = r.scale;
-      m.offset = r.offset;
-      m.known = true;
-      return m;
-    }
+  const std::string key = pair_key(name, unit);
+  if (const auto it = index().by_name_unit.find(key); it != index().by_name_unit.end()) {
+    const Row& r = *it->second;
+    m.name = r.out_name;
+    m.unit = r.out_unit;
+    m.scale = r.scale;
+    m.offset = r.offset;
+    m.known = true;
+    return m;
   }
   // A normalised name with its normalised unit ("do_local", "%") is taken as it is.
-  for (const auto& r : rows()) {
-    if (name_key(r.out_name) == name && unit_key(r.out_unit) == unit) {
-      m.name = r.out_name;
-      m.unit = r.out_unit;
-      m.known = true;
-      return m;
-    }
+  if (const auto it = index().by_output.find(key); it != index().by_output.end()) {
+    m.name = it->second->out_name;
+    m.unit = it->second->out_unit;
+    m.known = true;
+    return m;
   }
   for (char c : ysi::to_lower(ysi::trim(column.name))) m.name += c == ' ' ? '_' : c;
   m.unit = std::string(ysi::trim(column.unit));
@@ -274,9 +306,7 @@ bool is_known_column_name(std::string_view name) {
   const std::string key = name_key(name);
   if (is_date_name(key) || is_time_name(key) || is_datetime_name(key) || is_text_name(key))
     return true;
-  for (const auto& r : rows())
-    if (r.name == key || name_key(r.out_name) == key) return true;
-  return false;
+  return index().names.count(key) > 0;
 }
 
 const std::vector<std::string>& normalised_parameter_names() {

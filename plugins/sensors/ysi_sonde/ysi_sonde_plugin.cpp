@@ -50,7 +50,11 @@ void YsiSondePlugin::on_text(std::string_view text, TimeNs t_receive_ns, SensorC
         }
       },
       [&](std::string_view start) {
-        context.parse_error("line too long", start.substr(0, kDetailChars));
+        if (six_series_) {
+          six_series_->on_overlong_line(start.substr(0, kDetailChars), context);
+        } else {
+          context.parse_error("line too long", start.substr(0, kDetailChars));
+        }
       });
 }
 

@@ -271,6 +271,14 @@ TEST(YsiFiles, AFileThatGivesNothingSaysWhy) {
   EXPECT_EQ(good.log_lines_containing("no line looked like"), 0);
 }
 
+TEST(YsiFiles, AnOverlongLineIsCountedInTheTally) {
+  Sonde run;
+  run.feed(file_bytes("ecowatch_survey.csv") + std::string(3000, '7') + "\r\n");
+  run.plugin.stop(run.ctx);
+  EXPECT_EQ(run.ctx.errors["line too long"], 1);
+  EXPECT_EQ(run.log_lines_containing("7 lines: 4 samples, 2 header; rejected: 1 line too long"), 1);
+}
+
 TEST(YsiFiles, BomLessUtf16IsRecognisedAndALastLineWithoutLineEndIsRead) {
   Sonde run;
   run.feed(utf16("Date,Time,Temp\r\nm/d/y,hh:mm:ss,C\r\n06/14/21,09:15:00,18.42", true, false));
