@@ -36,7 +36,9 @@ constexpr double kStateHistoryS = 60.0;
 
 class CollectingContext : public SensorContext {
  public:
-  explicit CollectingContext(std::string sensor) : sensor_(std::move(sensor)), log_(sensor_) {}
+  /// `sensor` is viewed by every measurement's header: it must outlive them (the
+  /// vessel configuration's name does).
+  explicit CollectingContext(const std::string& sensor) : sensor_(sensor), log_(sensor) {}
   void emit(Measurement m) override {
     if (!m.get_if<WaterQualitySample>()) return;
     m.header.sensor = sensor_;
@@ -55,7 +57,7 @@ class CollectingContext : public SensorContext {
 
  private:
   static constexpr std::uint64_t kLoggedErrors = 10;
-  std::string sensor_;
+  std::string_view sensor_;
   PluginLogSink log_;
 };
 
