@@ -12,7 +12,7 @@ foreach(idl IN LISTS idl_files)
   add_custom_command(
     OUTPUT ${outputs}
     COMMAND ${CMAKE_COMMAND} -E make_directory "${gen_dir}"
-    # No -typeobject: Cyclone DDS rejects Fast DDS's type objects (docs/dds.md).
+    # No -typeobject: Cyclone DDS rejects Fast DDS's type objects (docs/dds-interoperability.md).
     # -cs: ROS-style member names may equal type names ignoring case.
     COMMAND ${FASTDDSGEN} -replace -cs -d "${gen_dir}" "${CMAKE_CURRENT_SOURCE_DIR}/${idl}"
     DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${idl}"

@@ -13,11 +13,12 @@ inline constexpr double kFlattening = 1.0 / 298.257223563;
 inline constexpr double kEccentricitySq = kFlattening * (2.0 - kFlattening);
 inline constexpr double kEarthRate_rps = 7.292115e-5;
 
-/// Meridian radius of curvature R_φ (seed-model.md §3).
+/// Meridian radius of curvature R_φ (docs/gps_ins_ekf.md, "Earth model").
 double meridian_radius_m(double lat_rad);
-/// Prime-vertical radius of curvature R_N (seed-model.md §3).
+/// Prime-vertical radius of curvature R_N (docs/gps_ins_ekf.md, "Earth model").
 double prime_vertical_radius_m(double lat_rad);
-/// Normal gravity magnitude at latitude and ellipsoidal height (seed-model.md §3).
+/// Normal gravity magnitude at latitude and ellipsoidal height (docs/gps_ins_ekf.md,
+/// "Earth model").
 double normal_gravity_mps2(double lat_rad, double height_m);
 
 /// Geodetic (lat, lon, h) → Earth-centred Earth-fixed, metres.

@@ -1,6 +1,6 @@
 #pragma once
 // The errors of a MicroStrain 3DM-GX2-class MEMS IMU, applied to ideal readings
-// with the sensor model of seed-model.md §3:
+// with the sensor model of docs/gps_ins_ekf.md, "IMU error model":
 //   ω̃ = (I + K_g) ω + β_g + η_gv,  ã = (I + K_a) a + β_a + η_av,  β̇ = η_u.
 // Defaults (documented here, from the GX2 data sheet's orders of magnitude):
 // gyro angle random walk 3.5 °/√h (1.0e-3 rad/s/√Hz), turn-on bias σ 0.2 °/s,

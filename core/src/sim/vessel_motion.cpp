@@ -61,7 +61,8 @@ void VesselMotion::evaluate(double t) {
                       -pitch_rate * sr + yaw_rate * cr * cp};
 
   // Earth and transport rates, and the specific force from the navigation equation
-  // v̇ = C_nb f + g − (2ω_ie + ω_en) × v (the form seed-model.md §3 writes out).
+  // v̇ = C_nb f + g − (2ω_ie + ω_en) × v (the vector form of the velocity equations in
+  // docs/gps_ins_ekf.md, "Propagation").
   const double M = wgs84::meridian_radius_m(lat_) + h_m_;
   const double N = wgs84::prime_vertical_radius_m(lat_) + h_m_;
   const Eigen::Vector3d& v = s.v_ned_mps;

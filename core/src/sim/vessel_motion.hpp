@@ -2,8 +2,8 @@
 // The true motion of a survey boat on the WGS-84 ellipsoid: a lawnmower track
 // (its velocity integrated in latitude and longitude, not in a flat plane) with
 // wave-induced roll and pitch, and the exact angular rate and specific force an
-// ideal IMU on it would read. Exact in the sense of seed-model.md §3: the same
-// gravity model, Earth rate and transport rate the filter uses.
+// ideal IMU on it would read. Exact in the sense of docs/gps_ins_ekf.md, "Propagation"
+// and "Earth model": the same gravity model, Earth rate and transport rate the filter uses.
 
 #include <Eigen/Core>
 

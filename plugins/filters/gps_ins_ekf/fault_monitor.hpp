@@ -1,6 +1,6 @@
 #pragma once
-// Identifies a faulty sensor among several of one kind (seed-model.md §1: the
-// source's "competitive" sensors).
+// Identifies a faulty sensor among several of one kind (the source's "competitive"
+// sensors: docs/gps_ins_ekf.md, "Sensors and their roles").
 //
 // Method:
 // - Aiding sensors (each GPS receiver, each compass): the normalised innovation

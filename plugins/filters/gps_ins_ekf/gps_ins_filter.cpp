@@ -18,7 +18,8 @@ double gate(double probability, int dof) {
 
 double wrap_pi(double a) { return std::remainder(a, 2.0 * kPi); }
 
-// NED metres → (φ, λ, h) for a covariance: R_llh = T R_ned Tᵀ (seed-model.md §3).
+// NED metres → (φ, λ, h) for a covariance: R_llh = T R_ned Tᵀ (docs/gps_ins_ekf.md,
+// "GPS update").
 Matrix3 covariance_to_llh(const Matrix3& cov_ned, const Vector3& p_llh) {
   const Matrix3 T = metres_to_llh(p_llh);
   return T * cov_ned * T.transpose();

@@ -1,5 +1,6 @@
 #pragma once
-// The GPS/INS EKF's state, inputs and noise model (seed-model.md §3).
+// The GPS/INS EKF's state, inputs and noise model (docs/gps_ins_ekf.md, "The source
+// model").
 //
 // Conventions (one place, used by every file of this filter):
 // - q_nb: attitude quaternion, body FRD → NED (Hamilton, Eigen). The seed's A(q)
@@ -46,7 +47,8 @@ struct ImuInput {
   Vector3 f_b_mps2 = Vector3::Zero();
 };
 
-/// Spectral densities of the sensor noises (seed-model.md §3: σ_gv, σ_gu, σ_av, σ_au).
+/// Spectral densities of the sensor noises (σ_gv, σ_gu, σ_av, σ_au of docs/gps_ins_ekf.md,
+/// "IMU error model").
 struct ImuNoise {
   double gyro_noise_rps_rthz = 1.0e-3;           ///< σ_gv: angle random walk, rad/s/√Hz
   double gyro_bias_walk_rps2_rthz = 1.0e-5;      ///< σ_gu: rad/s²/√Hz

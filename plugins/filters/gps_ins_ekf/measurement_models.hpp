@@ -14,7 +14,7 @@ struct Linearised {
 };
 
 /// Converts NED metres into (φ, λ, h) increments at a position:
-/// T = diag(1/(R_φ+h), 1/((R_N+h) cos φ), −1) (seed-model.md §3, GPS update).
+/// T = diag(1/(R_φ+h), 1/((R_N+h) cos φ), −1) (docs/gps_ins_ekf.md, "GPS update").
 Matrix3 metres_to_llh(const Vector3& p_llh);
 
 /// The antenna position (φ, λ, h) of a GPS whose antenna sits at lever_b_m in the body

@@ -8,7 +8,7 @@ namespace sf::ins {
 
 namespace {
 
-// Normal gravity (seed-model.md §3) and its partial derivatives.
+// Normal gravity (docs/gps_ins_ekf.md, "Earth model") and its partial derivatives.
 constexpr double kG0 = 9.780327, kG1 = 5.3024e-3, kG2 = 5.8e-6;
 constexpr double kH1 = 3.0877e-6, kH2 = 4.4e-9, kH3 = 7.2e-14;
 
@@ -57,7 +57,7 @@ void navigation_rate_partials(const EarthTerms& e, const Vector3& v, Matrix3& dw
 }
 
 CorrectedImu correct(const NavState& x, const ImuInput& u) {
-  // (I + K)⁻¹ ≈ I − K for the small scale factors of seed-model.md §3.
+  // (I + K)⁻¹ ≈ I − K for the small scale factors (docs/gps_ins_ekf.md, "IMU error model").
   return {(Vector3::Ones() - x.scale_gyro).cwiseProduct(u.omega_b_rps - x.bias_gyro_rps),
           (Vector3::Ones() - x.scale_accel).cwiseProduct(u.f_b_mps2 - x.bias_accel_mps2)};
 }
@@ -138,7 +138,7 @@ void error_dynamics(const NavState& x, const ImuInput& u, ErrorMatrix& F,
   F.block<3, 3>(kVel, kBa) = -C_nb * (Vector3::Ones() - x.scale_accel).asDiagonal();
   F.block<3, 3>(kVel, kKa) = -C_nb * (u.f_b_mps2 - x.bias_accel_mps2).asDiagonal();
 
-  // Noise inputs (seed-model.md §3).
+  // Noise inputs (docs/gps_ins_ekf.md, "Error dynamics").
   G.block<3, 3>(kAtt, 0) = -(Vector3::Ones() - x.scale_gyro).asDiagonal().toDenseMatrix();
   G.block<3, 3>(kBg, 3).setIdentity();
   G.block<3, 3>(kVel, 6) = -C_nb * (Vector3::Ones() - x.scale_accel).asDiagonal();

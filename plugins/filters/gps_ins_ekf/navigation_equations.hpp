@@ -1,6 +1,7 @@
 #pragma once
-// The continuous-time navigation equations of seed-model.md §3 and their exact
-// linearisation: ẋ = f(x, u) for the full state and Δẋ = F Δx + G w for the error.
+// The continuous-time navigation equations of docs/gps_ins_ekf.md ("Propagation",
+// "Error dynamics") and their exact linearisation: ẋ = f(x, u) for the full state and
+// Δẋ = F Δx + G w for the error.
 
 #include "ins_types.hpp"
 
@@ -14,7 +15,7 @@ struct EarthTerms {
   double gravity_mps2, dg_dlat, dg_dh;
   Vector3 omega_ie_n;   ///< Earth rate in NED
   Vector3 omega_en_n;   ///< transport rate in NED
-  Vector3 omega_in_n;   ///< ω_N/I = ω_ie + ω_en (seed-model.md §3)
+  Vector3 omega_in_n;   ///< ω_N/I = ω_ie + ω_en (docs/gps_ins_ekf.md, "Propagation")
 
   EarthTerms(const Vector3& p_llh, const Vector3& v_ned_mps);
 };

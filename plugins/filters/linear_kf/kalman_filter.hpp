@@ -1,5 +1,6 @@
 #pragma once
-// A generic linear Kalman filter over a fixed-size state (seed-model.md §2):
+// A generic linear Kalman filter over a fixed-size state (docs/gps_ins_ekf.md,
+// "The linear Kalman filter"):
 // predict with a transition matrix and process noise, update with any
 // measurement model, covariance in Joseph form so it stays symmetric and
 // positive semi-definite whatever rounding does.

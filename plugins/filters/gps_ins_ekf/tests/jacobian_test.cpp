@@ -1,6 +1,6 @@
 // Every analytic Jacobian of the GPS/INS EKF against central differences of the
-// nonlinear model, block by block, at random states (seed-model.md, "How to
-// check the model": relative error < 1e-6 per block).
+// nonlinear model, block by block, at random states (docs/gps_ins_ekf.md, "How it
+// is checked": relative error < 1e-6 per block).
 
 #include <gtest/gtest.h>
 
