@@ -56,6 +56,11 @@ if(BUILD_TESTING)
 endif()
 add_subdirectory(plugins)
 add_subdirectory(apps)
+# What a user runs — the program and every in-tree plugin, no test, no benchmark:
+# scripts/demo builds only this.
+get_property(seafuse_plugins GLOBAL PROPERTY SEAFUSE_PLUGINS)
+add_custom_target(programs)
+add_dependencies(programs seafuse ${seafuse_plugins})
 add_subdirectory(bench)
 if(BUILD_TESTING)
   add_subdirectory(tests)

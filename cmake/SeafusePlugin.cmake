@@ -11,6 +11,8 @@ function(seafuse_add_plugin name)
     message(FATAL_ERROR "seafuse_add_plugin(${name}): SOURCES is required")
   endif()
   add_library(${name} MODULE ${arg_SOURCES})
+  # The list of plugins a project builds (in tree: the `programs` target's).
+  set_property(GLOBAL APPEND PROPERTY SEAFUSE_PLUGINS ${name})
   target_link_libraries(${name} PRIVATE seafuse::sdk ${arg_LINK})
   set_target_properties(${name} PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
                                            VISIBILITY_INLINES_HIDDEN ON)
