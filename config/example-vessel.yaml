@@ -164,8 +164,8 @@ filters:                      # optional
       vertical_accel_noise_mps2: 0.02
       initial_velocity_sigma_mps: 2.0
       # origin: {lat_deg: 46.49, lon_deg: 6.62, height_m: 421.5}  # tangent plane; default: first fix
-      gate_probability: 0.9999  # innovation gate (chi-square); 0 turns it off
-      reset_after_s: 10.0     # every fix rejected this long: restart from GPS (a bad gate cannot lock out)
+      gates: {gps_position: 0.9999, gps_velocity: 0.9999, heading: 0.9999}  # innovation gates (chi-square); 0: none
+      gps_reset_after_s: 10.0 # every fix rejected this long: restart from GPS (a bad gate cannot lock out)
       use_velocity: true      # fuse RMC/VTG velocity too
       dead_reckoning_after_s: 5.0      # states say "dead reckoning" after this long without a fix
       heading:                # optional: heading and gyro z bias from the compass and a gyro
@@ -174,7 +174,6 @@ filters:                      # optional
         gyro_bias_walk_rps2_rthz: 1.0e-5
         initial_gyro_bias_sigma_dps: 0.57
         yaw_rate_noise_rps_rthz: 0.1   # without a gyro: how fast the heading may wander
-        gate_probability: 0.9999
 
 outputs:                      # optional
   dds:                        # DDS publishing: a list of links, one DDS participant each

@@ -12,6 +12,7 @@ add_library(seafuse_sdk SHARED
   src/sdk/nmea.cpp
   src/sdk/params.cpp
   src/sdk/time.cpp
+  src/sdk/validate.cpp
 )
 add_library(seafuse::sdk ALIAS seafuse_sdk)
 target_include_directories(seafuse_sdk PUBLIC

@@ -2,8 +2,9 @@
 # tests/support/CMakeLists.txt, set up before the plugins so their folders can
 # hold their own tests.
 
-# Plugins that are wrong on purpose, for the loader's error paths.
-foreach(fixture abi_mismatch_plugin not_a_plugin)
+# Plugins that are wrong on purpose, for the loader's error paths and the
+# runtime's guards against a plugin that throws or breaks the measurement contract.
+foreach(fixture abi_mismatch_plugin not_a_plugin misbehaving_gnss)
   add_library(${fixture} MODULE support/${fixture}.cpp)
   target_link_libraries(${fixture} PRIVATE seafuse::sdk)
   set_target_properties(${fixture} PROPERTIES PREFIX ""
@@ -35,8 +36,10 @@ sf_test(test_transports core/serial_transport_test.cpp core/udp_transport_test.c
 sf_test(test_dds core/dds_round_trip_test.cpp core/dds_water_quality_test.cpp LINK seafuse_runtime)
 
 sf_test(test_runtime core/runtime_replay_test.cpp core/navigation_scenarios_test.cpp
-        core/survey_test.cpp core/diagnostics_test.cpp LINK seafuse_runtime seafuse_sim)
-add_dependencies(test_runtime topcon_gps linear_kf microstrain_gx2 nmea_compass gps_ins_ekf ysi_sonde)
+        core/survey_test.cpp core/diagnostics_test.cpp core/plugin_contract_test.cpp
+        LINK seafuse_runtime seafuse_sim)
+add_dependencies(test_runtime topcon_gps linear_kf microstrain_gx2 nmea_compass gps_ins_ekf ysi_sonde
+                 misbehaving_gnss)
 
 add_subdirectory(interop)
 add_subdirectory(links)

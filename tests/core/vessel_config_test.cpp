@@ -155,6 +155,26 @@ TEST_F(VesselConfigTest, StateFileSelectionAppliesToStatesAndNamesAFilter) {
   EXPECT_EQ(error_of(head + "    - {type: jsonl, content: states, filter: kf, rate_hz: 10, path: s.jsonl}\n"), "");
 }
 
+TEST_F(VesselConfigTest, TheLinearKfsOldGateKeysNameTheirNewSpelling) {
+  const std::string head = R"(vessel: b
+sensors:
+  - {name: gps, plugin: topcon_gps, transport: {type: replay, file: gps.nmea}}
+filters:
+  - name: kf
+    plugin: linear_kf
+    inputs: [gps]
+    params:
+)";
+  EXPECT_EQ(error_of(head + "      gate_probability: 0.99\n"),
+            "9:25: filters[0].params.gate_probability: renamed: `gates: {gps_position: …, "
+            "gps_velocity: …, heading: …}`, as the GPS/INS EKF's");
+  EXPECT_EQ(error_of(head + "      reset_after_s: 5\n"),
+            "9:22: filters[0].params.reset_after_s: renamed: `gps_reset_after_s`");
+  EXPECT_EQ(error_of(head + "      gates: {gps_position: 0.99, gps_velocity: 0, heading: 0.999}\n"
+                            "      gps_reset_after_s: 5\n"),
+            "");
+}
+
 TEST_F(VesselConfigTest, MissingReplayFile) {
   EXPECT_EQ(error_of(R"(vessel: b
 sensors:

@@ -17,6 +17,7 @@
 #include <string_view>
 
 #include "sf/sensor_plugin.hpp"
+#include "sf/validate.hpp"
 
 namespace sf::fuzz {
 
@@ -70,48 +71,10 @@ class CountingContext : public SensorContext, public PluginLog {
     for (char c : s) sum = sum + static_cast<unsigned char>(c);
   }
 
-  static bool finite(double v) { return std::isfinite(v); }
-  template <class Derived>
-  static bool finite(const Eigen::MatrixBase<Derived>& m) {
-    return m.allFinite();
-  }
-  // A covariance's diagonal holds variances: finite and not negative.
-  static bool variances(const Eigen::Matrix3d& cov) {
-    return cov.allFinite() && (cov.diagonal().array() >= 0.0).all();
-  }
-  static bool heading(double deg) { return deg >= 0.0 && deg < 360.0; }
-
-  // The contract of measurement.hpp: every number finite, headings and courses in
-  // [0, 360), positions on the globe, quaternions normalised.
+  // The SDK's contract (sf/validate.hpp): the one definition the runtime applies too.
   static void check(const Measurement& m) {
-    if (const auto* f = m.get_if<GnssFix>()) {
-      require(f->lat_deg >= -90 && f->lat_deg <= 90 && f->lon_deg >= -180 && f->lon_deg <= 180,
-              "GnssFix position off the globe");
-      require(finite(f->height_m) && finite(f->height_msl_m) && finite(f->hdop),
-              "GnssFix with a non-finite height or HDOP");
-      require(variances(f->cov_ned_m2), "GnssFix with a bad covariance");
-    } else if (const auto* v = m.get_if<GnssVelocity>()) {
-      require(finite(v->v_ned_mps) && finite(v->speed_mps), "GnssVelocity not finite");
-      require(heading(v->course_deg), "GnssVelocity course outside [0, 360)");
-      require(variances(v->cov_ned_m2ps2), "GnssVelocity with a bad covariance");
-    } else if (const auto* s = m.get_if<ImuSample>()) {
-      require(finite(s->f_b_mps2) && finite(s->omega_b_rps), "ImuSample not finite");
-      require(!s->mag_b_gauss || finite(*s->mag_b_gauss), "ImuSample magnetometer not finite");
-      require(!s->q_nb || (finite(s->q_nb->coeffs()) && std::abs(s->q_nb->norm() - 1.0) < 1e-6),
-              "ImuSample orientation not a unit quaternion");
-    } else if (const auto* a = m.get_if<Attitude>()) {
-      require(heading(a->heading_true_deg), "Attitude heading outside [0, 360)");
-      require(!a->roll_deg || finite(*a->roll_deg), "Attitude roll not finite");
-      require(!a->pitch_deg || finite(*a->pitch_deg), "Attitude pitch not finite");
-      require(finite(a->sigma_heading_deg) && finite(a->sigma_roll_pitch_deg),
-              "Attitude sigma not finite");
-    } else if (const auto* w = m.get_if<WaterQualitySample>()) {
-      require(!w->parameters.empty(), "WaterQualitySample without parameters");
-      for (const auto& p : w->parameters) {
-        require(!p.name.empty(), "water-quality parameter without a name");
-        require(finite(p.value), "water-quality value not finite: " + p.name);
-      }
-    }
+    const auto why = contract_violation(m);
+    require(!why, why.value_or(""));
   }
 };
 

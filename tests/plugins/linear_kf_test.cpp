@@ -87,12 +87,12 @@ TEST(LinearKf, AHundredMetreJumpIsRejectedThenAccepted) {
   const LocalTangentPlane plane(46.49, 6.62, 420.0);
   LinearKfConfig config;
   config.origin_lla_deg = Eigen::Vector3d(46.49, 6.62, 420.0);
-  config.reset_after_s = 0.8;  // four fix intervals
+  config.gps_reset_after_s = 0.8;  // four fix intervals
   LinearKf kf(config);
   TimeNs t = 0;
   for (int i = 0; i < 50; ++i, t += 200'000'000) fix_at(kf, t, plane, {0, 0, 0}, 2.5);
   // Given a settled filter, when the GPS jumps 100 m east, then the jumped fixes
-  // are rejected for reset_after_s (four of them) and the fifth, 0.8 s after the
+  // are rejected for gps_reset_after_s (four of them) and the fifth, 0.8 s after the
   // first, restarts the position from the fix.
   for (int i = 0; i < 4; ++i, t += 200'000'000)
     EXPECT_EQ(fix_at(kf, t, plane, {0, 100, 0}, 2.5), LinearKf::Outcome::rejected);

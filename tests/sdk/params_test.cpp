@@ -27,6 +27,31 @@ TEST(Params, ReadsValuesAndDefaults) {
   EXPECT_NO_THROW(p.finish());
 }
 
+TEST(Params, RangeOneOfAndDelayChecksNameTheRule) {
+  const auto error = [](const std::string& yaml, auto read) {
+    return error_of([&] {
+      Params p(parse(yaml));
+      read(p);
+    });
+  };
+  EXPECT_EQ(error("h: 15", [](Params& p) { p.get("h", 0.0, in_range(-14, 14, "hours")); }),
+            "p.yaml:1:4: params: h: must be within [-14, 14] hours (got 15)");
+  EXPECT_EQ(error("h: .nan", [](Params& p) { p.get("h", 0.0, in_range(-14, 14)); }),
+            "p.yaml:1:4: params: h: must be within [-14, 14] (got nan)");
+  EXPECT_EQ(error("h: -14", [](Params& p) { p.get("h", 0.0, in_range(-14, 14)); }), "");
+  EXPECT_EQ(error("v: VGT", [](Params& p) { p.get<std::string>("v", "", one_of({"auto", "RMC", "VTG", "none"})); }),
+            "p.yaml:1:4: params: v: must be auto, RMC, VTG or none (got 'VGT'; did you mean 'VTG'?)");
+  EXPECT_EQ(error("v: x", [](Params& p) { p.get<std::string>("v", "", one_of({"a", "b"})); }),
+            "p.yaml:1:4: params: v: must be a or b (got 'x')");
+  EXPECT_EQ(error("d: -1", [](Params& p) { p.get("d", 0.0, delay_ms); }),
+            "p.yaml:1:4: params: d: must not be negative");
+  EXPECT_EQ(error("d: 86400000", [](Params& p) { p.get("d", 0.0, delay_ms); }),
+            "p.yaml:1:4: params: d: must be less than a day (86400000 ms)");
+  EXPECT_EQ(error("d: .nan", [](Params& p) { p.get("d", 0.0, delay_s); }),
+            "p.yaml:1:4: params: d: must not be negative");
+  EXPECT_EQ(error("d: 86399.9", [](Params& p) { p.get("d", 0.0, delay_s); }), "");
+}
+
 TEST(Params, UnknownKeyNamesLineColumnAndSuggests) {
   const std::string e = error_of([] {
     Params p(parse("sigma_m: 2.5\n  # comment\nsigam_m: 3\n"));

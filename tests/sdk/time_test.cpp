@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "sf/time.hpp"
 
 namespace sf {
@@ -10,6 +12,16 @@ TEST(Time, DaysFromCivilMatchesKnownEpochs) {
   EXPECT_EQ(days_from_civil(2000, 1, 1), 10957);  // 946684800 s / 86400
   EXPECT_EQ(days_from_civil(2000, 3, 1), 11017);  // 2000 is a leap year: Feb has 29 days
   EXPECT_EQ(days_from_civil(1969, 12, 31), -1);
+}
+
+TEST(Time, SecondsToNsRoundsAndIsDefinedForEveryDouble) {
+  EXPECT_EQ(seconds_to_ns(1.5), 1'500'000'000);
+  EXPECT_EQ(seconds_to_ns(-0.0000000014), -1);  // to the nearest nanosecond
+  EXPECT_EQ(seconds_to_ns(1e300), static_cast<TimeNs>(9.2e18));
+  EXPECT_EQ(seconds_to_ns(-1e300), -static_cast<TimeNs>(9.2e18));
+  EXPECT_EQ(seconds_to_ns(std::numeric_limits<double>::infinity()), static_cast<TimeNs>(9.2e18));
+  EXPECT_EQ(seconds_to_ns(std::numeric_limits<double>::quiet_NaN()), 0);
+  static_assert(seconds_to_ns(2.0) == 2 * kNsPerSecond);
 }
 
 TEST(Time, RejectsImpossibleDates) {

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -140,5 +141,22 @@ struct Measurement {
     return std::get_if<T>(&data);
   }
 };
+
+// kind() is the variant's index: the enum and the variant must list the same types in
+// the same order, and a type added to one without the other must not compile.
+namespace detail {
+template <MeasurementKind K, class T>
+inline constexpr bool kind_is =
+    std::is_same_v<std::variant_alternative_t<static_cast<std::size_t>(K), decltype(Measurement::data)>, T>;
+}  // namespace detail
+static_assert(std::variant_size_v<decltype(Measurement::data)> ==
+                  static_cast<std::size_t>(MeasurementKind::water_quality) + 1,
+              "MeasurementKind and Measurement::data differ in length");
+static_assert(detail::kind_is<MeasurementKind::gnss_fix, GnssFix> &&
+                  detail::kind_is<MeasurementKind::gnss_velocity, GnssVelocity> &&
+                  detail::kind_is<MeasurementKind::imu, ImuSample> &&
+                  detail::kind_is<MeasurementKind::attitude, Attitude> &&
+                  detail::kind_is<MeasurementKind::water_quality, WaterQualitySample>,
+              "MeasurementKind and Measurement::data list the types in another order");
 
 }  // namespace sf

@@ -49,6 +49,19 @@ using Check = std::function<std::string(const T&)>;
 std::string positive(const double& v);
 std::string non_negative(const double& v);
 std::string probability(const double& v);  ///< in (0, 1)
+/// An innovation gate's probability: 0 (no gate) or in (0, 1).
+std::string gate_probability(const double& v);
+
+/// Finite and within [lo, hi]: "must be within [lo, hi] <unit> (got v)".
+Check<double> in_range(double lo, double hi, std::string unit = "");
+/// Exactly one of `choices`: "must be a, b or c (got 'x')", with a "did you mean"
+/// when `x` looks like a typo of one.
+Check<std::string> one_of(std::vector<std::string> choices);
+/// A sensor's delay (a latency, a response lag), in milliseconds or seconds: not
+/// negative and less than a day. A day or more is no sensor delay but a mistake, and
+/// refusing it keeps seconds_to_ns() and t_receive − delay far from overflow.
+std::string delay_ms(const double& v);
+std::string delay_s(const double& v);
 
 class Params {
  public:

@@ -16,8 +16,16 @@ inline constexpr TimeNs kNsPerSecond = 1'000'000'000;
 inline constexpr TimeNs kNsPerDay = 86'400 * kNsPerSecond;
 
 /// Seconds (floating point) to nanoseconds, rounded to the nearest nanosecond.
+/// Defined for every double: beyond ±292 years (int64's range) it saturates, and NaN
+/// gives 0 — a converted double out of range would be undefined behaviour. Values from
+/// a vessel file are range-checked before (sf::delay_ms, sf::in_range).
 constexpr TimeNs seconds_to_ns(double seconds) {
-  return static_cast<TimeNs>(seconds * 1e9 + (seconds >= 0 ? 0.5 : -0.5));
+  constexpr double kLimitNs = 9.2e18;  // just inside ±2^63 ≈ ±9.223e18
+  const double ns = seconds * 1e9 + (seconds >= 0 ? 0.5 : -0.5);
+  if (ns != ns) return 0;  // NaN (std::isnan is not constexpr in C++20)
+  if (ns >= kLimitNs) return static_cast<TimeNs>(kLimitNs);
+  if (ns <= -kLimitNs) return -static_cast<TimeNs>(kLimitNs);
+  return static_cast<TimeNs>(ns);
 }
 
 constexpr double ns_to_seconds(TimeNs t_ns) { return static_cast<double>(t_ns) * 1e-9; }

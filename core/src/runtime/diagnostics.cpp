@@ -14,7 +14,7 @@ SensorHealth assess_sensor(const std::string& sensor, const SensorCounters& now,
   h.counters = now;
   h.rate_hz = interval_s > 0 ? static_cast<double>(now.messages - before.messages) / interval_s : 0;
   if (now.last_message_host_ns != 0) h.age_s = ns_to_seconds(now_ns - now.last_message_host_ns);
-  if (isolated) {
+  if (isolated || now.plugin_disabled) {
     h.state = "faulty";
   } else if (disconnected) {
     h.state = "disconnected";

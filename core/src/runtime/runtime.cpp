@@ -435,9 +435,15 @@ void log_summary(const RunSummary& s) {
     std::string reasons;
     for (const auto& [why, n] : c.errors_by_reason) reasons += fmt::format("{}{}: {}", reasons.empty() ? " (" : "; ", why, n);
     if (!reasons.empty()) reasons += ")";
-    spdlog::info("  sensor {}: {} bytes, {} measurements, {} parse errors{}, {} dropped, {} reconnects",
+    spdlog::info("  sensor {}: {} bytes, {} measurements, {} parse errors{}, {} dropped, {} reconnects{}{}",
                  sensor.name, c.bytes, c.messages, c.parse_errors, reasons,
-                 c.dropped_late + c.dropped_overflow, c.reconnects);
+                 c.dropped_late + c.dropped_overflow, c.reconnects,
+                 c.invalid_measurements ? fmt::format(", {} measurements breaking the SDK contract (not fused)",
+                                                      c.invalid_measurements)
+                                        : "",
+                 c.plugin_errors ? fmt::format(", {} plugin exceptions{}", c.plugin_errors,
+                                               c.plugin_disabled ? " (plugin disabled: sensor faulty)" : "")
+                                 : "");
   }
   for (const auto& f : s.filters) {
     std::string gates;

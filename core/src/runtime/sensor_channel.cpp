@@ -4,6 +4,8 @@
 
 #include <limits>
 
+#include "sf/validate.hpp"
+
 namespace sf {
 
 namespace {
@@ -59,16 +61,43 @@ void SensorChannel::start() {
                     [this](bool first) { on_link(first); });
 }
 
+template <class Call>
+void SensorChannel::guarded(const char* call, Call&& f) {
+  if (disabled_) return;
+  try {
+    f();
+  } catch (const std::exception& e) {
+    plugin_failed(call, e.what());
+  } catch (...) {
+    plugin_failed(call, "an exception not derived from std::exception");
+  }
+}
+
+void SensorChannel::plugin_failed(const char* call, const char* what) {
+  std::lock_guard lock(counters_mutex_);
+  const std::uint64_t n = ++counters_.plugin_errors;
+  ++counters_.errors_by_reason["plugin threw an exception"];
+  if (n <= kLoggedErrorsPerReason || n % kErrorLogInterval == 0)
+    spdlog::error("{}: plugin threw in {}(): {} ({} so far)", name_, call, what, n);
+  if (n >= kMaxPluginErrors) {
+    disabled_ = true;
+    counters_.plugin_disabled = true;
+    spdlog::error("{}: plugin threw {} times: it is no longer called and the sensor is reported "
+                  "faulty; the other sensors and the filters go on",
+                  name_, n);
+  }
+}
+
 void SensorChannel::on_link(bool first) {
   if (first || !started_) {
     started_ = true;
-    plugin_->start(*this);
+    guarded("start", [&] { plugin_->start(*this); });
   } else {
     {
       std::lock_guard lock(counters_mutex_);
       ++counters_.reconnects;
     }
-    plugin_->on_reconnect(*this);
+    guarded("on_reconnect", [&] { plugin_->on_reconnect(*this); });
   }
 }
 
@@ -77,13 +106,13 @@ void SensorChannel::on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_recei
     std::lock_guard lock(counters_mutex_);
     counters_.bytes += bytes.size();
   }
-  plugin_->on_bytes(bytes, t_receive_ns, *this);
+  guarded("on_bytes", [&] { plugin_->on_bytes(bytes, t_receive_ns, *this); });
 }
 
 void SensorChannel::stop() {
   if (!transport_ || stopped_) return;
   stopped_ = true;
-  if (started_) plugin_->stop(*this);
+  if (started_) guarded("stop", [&] { plugin_->stop(*this); });
   transport_->stop();
 }
 
@@ -127,6 +156,13 @@ bool SensorChannel::plausible_time(const Measurement& m) {
 }
 
 void SensorChannel::emit(Measurement measurement) {
+  if (const auto why = contract_violation(measurement)) {
+    {
+      std::lock_guard lock(counters_mutex_);
+      ++counters_.invalid_measurements;
+    }
+    return parse_error("measurement breaks the SDK contract (not fused)", *why);
+  }
   if (!plausible_time(measurement)) return;
   measurement.header.sensor = name_;
   measurement.header.seq = next_seq_++;

@@ -24,6 +24,13 @@ struct SensorCounters {
   std::uint64_t dropped_late = 0;
   std::uint64_t dropped_overflow = 0;
   std::uint64_t reconnects = 0;
+  /// Exceptions the plugin threw (each call is guarded; the runtime goes on).
+  std::uint64_t plugin_errors = 0;
+  /// Measurements that broke the SDK contract (sf/validate.hpp): counted, not fused.
+  std::uint64_t invalid_measurements = 0;
+  /// The plugin threw kMaxPluginErrors times and is no longer called: the sensor
+  /// is reported faulty.
+  bool plugin_disabled = false;
   /// Host clock when the last message was emitted (a replay's recorded receive
   /// times are in the past: age is measured on this clock). 0: none yet.
   TimeNs last_message_host_ns = 0;
@@ -32,6 +39,11 @@ struct SensorCounters {
 
 class SensorChannel : public SensorContext {
  public:
+  /// After this many exceptions a plugin is no longer called (docs/writing-a-plugin.md,
+  /// "When a plugin fails"): a plugin that throws on every line would otherwise fill
+  /// the log and cost every byte a stack unwinding.
+  static constexpr std::uint64_t kMaxPluginErrors = 100;
+
   /// `max_time_ahead_ns`: how far after its receive time a measurement may be
   /// dated (see QueueConfig::max_time_ahead_s).
   SensorChannel(std::string name, std::shared_ptr<PluginLibrary> library,
@@ -66,6 +78,10 @@ class SensorChannel : public SensorContext {
 
  private:
   void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns);
+  /// Calls into the plugin, catching what it throws (`call` names the entry point).
+  template <class Call>
+  void guarded(const char* call, Call&& f);
+  void plugin_failed(const char* call, const char* what);
   void on_link(bool first);
   /// Rejects (counting the reason) a time of validity that cannot be true.
   bool plausible_time(const Measurement& m);
@@ -84,6 +100,7 @@ class SensorChannel : public SensorContext {
   bool started_ = false;
   bool stopped_ = false;
   bool finished_ = false;
+  bool disabled_ = false;  // the plugin's thread only
   mutable std::mutex counters_mutex_;
   SensorCounters counters_;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace sf {
 
@@ -26,6 +27,48 @@ std::string positive(const double& v) { return v > 0 ? "" : "must be greater tha
 std::string non_negative(const double& v) { return v >= 0 ? "" : "must not be negative"; }
 std::string probability(const double& v) {
   return v > 0 && v < 1 ? "" : "must be a probability strictly between 0 and 1";
+}
+
+std::string gate_probability(const double& v) {
+  return v == 0 || (v > 0 && v < 1) ? "" : "must be 0 (no gate) or a probability in (0, 1)";
+}
+
+namespace {
+std::string number_text(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+}  // namespace
+
+Check<double> in_range(double lo, double hi, std::string unit) {
+  return [lo, hi, unit = std::move(unit)](const double& v) -> std::string {
+    if (std::isfinite(v) && v >= lo && v <= hi) return "";
+    return "must be within [" + number_text(lo) + ", " + number_text(hi) + "]" +
+           (unit.empty() ? "" : " " + unit) + " (got " + number_text(v) + ")";
+  };
+}
+
+Check<std::string> one_of(std::vector<std::string> choices) {
+  return [choices = std::move(choices)](const std::string& v) -> std::string {
+    for (const auto& c : choices)
+      if (v == c) return "";
+    std::string list;
+    for (std::size_t i = 0; i < choices.size(); ++i)
+      list += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
+    const std::string hint = closest_match(v, choices);
+    return "must be " + list + " (got '" + v + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?") + ")";
+  };
+}
+
+std::string delay_ms(const double& v) {
+  if (!(v >= 0)) return non_negative(v);
+  return v < 86'400'000.0 ? "" : "must be less than a day (86400000 ms)";
+}
+
+std::string delay_s(const double& v) {
+  if (!(v >= 0)) return non_negative(v);
+  return v < 86'400.0 ? "" : "must be less than a day (86400 s)";
 }
 
 Params::Params(YamlNode section) : section_(std::move(section)) {

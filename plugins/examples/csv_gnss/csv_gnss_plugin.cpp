@@ -7,6 +7,7 @@
 // input split anywhere, measurements with their time of validity, and counted
 // errors instead of exceptions.
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -50,15 +51,22 @@ class CsvGnssPlugin : public sf::SensorPlugin {
     std::getline(in, sigma, ',');
     const auto t = sf::parse_iso8601(time);
     sf::GnssFix fix;
+    double s = default_sigma_m_;
     try {
       fix.lat_deg = std::stod(lat);
       fix.lon_deg = std::stod(lon);
       fix.height_m = std::stod(height);
-    } catch (const std::exception&) {
+      if (!sigma.empty()) s = std::stod(sigma);
+    } catch (const std::exception&) {  // std::stod throws on text that is no number
       return context.parse_error("malformed line", line_);
     }
     if (!t) return context.parse_error("malformed time", line_);
-    const double s = sigma.empty() ? default_sigma_m_ : std::stod(sigma);
+    // std::stod reads "nan" and "inf": not positions. (The runtime would drop such a
+    // fix anyway, sf/validate.hpp, but the reason is clearer here.)
+    if (!std::isfinite(fix.lat_deg) || !std::isfinite(fix.lon_deg) || !std::isfinite(fix.height_m) ||
+        std::abs(fix.lat_deg) > 90 || std::abs(fix.lon_deg) > 180)
+      return context.parse_error("position not on the globe", line_);
+    if (!std::isfinite(s) || s <= 0) return context.parse_error("sigma not a positive number", line_);
     fix.height_msl_m = fix.height_m;
     fix.fix = sf::FixType::gps;
     fix.cov_ned_m2 = Eigen::Vector3d(s * s, s * s, vertical_factor_ * vertical_factor_ * s * s).asDiagonal();

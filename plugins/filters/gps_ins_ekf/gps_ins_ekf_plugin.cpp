@@ -9,10 +9,6 @@ namespace sf {
 
 namespace {
 
-std::string gate_check(const double& v) {
-  return v == 0 || (v > 0 && v < 1) ? "" : "must be 0 (no gate) or a probability in (0, 1)";
-}
-
 ins::GpsInsConfig config_from_yaml(const YamlNode& node) {
   ins::GpsInsConfig c;
   Params p(node);
@@ -48,10 +44,10 @@ ins::GpsInsConfig config_from_yaml(const YamlNode& node) {
   c.sigma_gps_course_deg = p.get("sigma_gps_course_deg", c.sigma_gps_course_deg, positive);
   {
     Params g(p.at("gates"));
-    c.gate_gps_position = g.get("gps_position", c.gate_gps_position, gate_check);
-    c.gate_gps_velocity = g.get("gps_velocity", c.gate_gps_velocity, gate_check);
-    c.gate_heading = g.get("heading", c.gate_heading, gate_check);
-    c.gate_magnetometer = g.get("magnetometer", c.gate_magnetometer, gate_check);
+    c.gate_gps_position = g.get("gps_position", c.gate_gps_position, gate_probability);
+    c.gate_gps_velocity = g.get("gps_velocity", c.gate_gps_velocity, gate_probability);
+    c.gate_heading = g.get("heading", c.gate_heading, gate_probability);
+    c.gate_magnetometer = g.get("magnetometer", c.gate_magnetometer, gate_probability);
     g.finish();
   }
   c.gps_reset_after_s = p.get("gps_reset_after_s", c.gps_reset_after_s, positive);

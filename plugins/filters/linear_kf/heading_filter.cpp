@@ -19,7 +19,7 @@ void model(double dt, double qg, double qb, Eigen::Matrix2d& Phi, Eigen::Matrix2
 }  // namespace
 
 HeadingFilter::HeadingFilter(HeadingFilterConfig config) : config_(config) {
-  if (config_.gate_probability > 0) gate_ = chi_square_quantile(config_.gate_probability, 1);
+  if (config_.gate_heading > 0) gate_ = chi_square_quantile(config_.gate_heading, 1);
 }
 
 void HeadingFilter::predict_to(TimeNs t_ns) {

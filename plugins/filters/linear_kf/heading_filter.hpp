@@ -22,7 +22,7 @@ struct HeadingFilterConfig {
   double initial_gyro_bias_sigma_rps = 0.01;
   /// Heading random walk when no gyro feeds the filter (turning of the boat).
   double yaw_rate_noise_rps_rthz = 0.1;
-  double gate_probability = 0.9999;  ///< 0: no gate
+  double gate_heading = 0.9999;  ///< vessel file `gates: {heading: …}`; 0: no gate
 };
 
 class HeadingFilter {

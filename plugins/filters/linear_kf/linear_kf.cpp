@@ -7,10 +7,10 @@
 namespace sf {
 
 LinearKf::LinearKf(LinearKfConfig config) : config_(config) {
-  if (config_.gate_probability > 0) {
-    gate_position_ = chi_square_quantile(config_.gate_probability, 3);
-    gate_velocity_ = chi_square_quantile(config_.gate_probability, 2);
-    gate_velocity_3d_ = gate_position_;
+  if (config_.gate_gps_position > 0) gate_position_ = chi_square_quantile(config_.gate_gps_position, 3);
+  if (config_.gate_gps_velocity > 0) {
+    gate_velocity_ = chi_square_quantile(config_.gate_gps_velocity, 2);
+    gate_velocity_3d_ = chi_square_quantile(config_.gate_gps_velocity, 3);
   }
   if (config_.origin_lla_deg) {
     const auto& o = *config_.origin_lla_deg;
@@ -55,7 +55,7 @@ LinearKf::Outcome LinearKf::update_position(TimeNs t_ns, const Eigen::Vector3d& 
   if (!pass) {
     ++rejected_;
     if (!rejecting_since_ns_) rejecting_since_ns_ = t_ns;
-    if (ns_to_seconds(t_ns - *rejecting_since_ns_) < config_.reset_after_s) return Outcome::rejected;
+    if (ns_to_seconds(t_ns - *rejecting_since_ns_) < config_.gps_reset_after_s) return Outcome::rejected;
     // The filter, not the GPS, is probably wrong: restart the position from the fix.
     cv::Vector6 x = kf_.x();
     cv::Matrix6 P = kf_.P();

@@ -1,8 +1,8 @@
 #pragma once
-// The linear Kalman filter of seed-model.md §2 applied to GPS: a constant-velocity
-// model in a local NED tangent plane (origin from the vessel file or the first
-// fix), position updates from fixes, optional horizontal velocity updates from
-// RMC/VTG, and a chi-square innovation gate. No I/O.
+// The linear Kalman filter of docs/gps_ins_ekf.md, "The linear Kalman filter", applied
+// to GPS: a constant-velocity model in a local NED tangent plane (origin from the
+// vessel file or the first fix), position updates from fixes, optional horizontal
+// velocity updates from RMC/VTG, and a chi-square innovation gate. No I/O.
 
 #include <cstdint>
 #include <optional>
@@ -23,11 +23,13 @@ struct LinearKfConfig {
   double initial_velocity_sigma_mps = 2.0;
   /// Tangent-plane origin (lat °, lon °, h m); the first fix when absent.
   std::optional<Eigen::Vector3d> origin_lla_deg;
-  /// Innovation gate probability; 0 turns the gate off.
-  double gate_probability = 0.9999;
+  /// Innovation gate probabilities (vessel file `gates:`, as the GPS/INS EKF's); 0
+  /// turns a gate off.
+  double gate_gps_position = 0.9999;
+  double gate_gps_velocity = 0.9999;
   /// After this long with every fix rejected the filter restarts from a fix, so a
-  /// wrong gate can never lock it out for good (the GPS/INS EKF's rule too).
-  double reset_after_s = 10.0;
+  /// wrong gate can never lock it out for good (the GPS/INS EKF's rule and key too).
+  double gps_reset_after_s = 10.0;
   bool use_velocity = true;
   /// With no position update for this long, states carry kDeadReckoning.
   double dead_reckoning_after_s = 5.0;

@@ -30,9 +30,8 @@ PluginConfig config_from_yaml(const YamlNode& node) {
       hc.initial_gyro_bias_sigma_rps =
           deg_to_rad(hp.get("initial_gyro_bias_sigma_dps", rad_to_deg(hc.initial_gyro_bias_sigma_rps), positive));
       hc.yaw_rate_noise_rps_rthz = hp.get("yaw_rate_noise_rps_rthz", hc.yaw_rate_noise_rps_rthz, positive);
-      hc.gate_probability = hp.get("gate_probability", hc.gate_probability, [](const double& v) {
-        return v == 0 || (v > 0 && v < 1) ? "" : "must be 0 (no gate) or a probability in (0, 1)";
-      });
+      if (YamlNode old = hp.at("gate_probability"); old.defined())
+        old.fail("renamed: the heading gate is `gates: {heading: …}` beside the other gates");
       out.heading = hc;
     }
     hp.finish();
@@ -48,10 +47,19 @@ PluginConfig config_from_yaml(const YamlNode& node) {
         o.get("height_m", 0.0));
     o.finish();
   }
-  c.gate_probability = p.get("gate_probability", c.gate_probability, [](const double& v) {
-    return v == 0 || (v > 0 && v < 1) ? "" : "must be 0 (no gate) or a probability in (0, 1)";
-  });
-  c.reset_after_s = p.get("reset_after_s", c.reset_after_s, positive);
+  // The GPS/INS EKF's keys for the same ideas; the old spellings name the new ones.
+  if (YamlNode old = p.at("gate_probability"); old.defined())
+    old.fail("renamed: `gates: {gps_position: …, gps_velocity: …, heading: …}`, as the GPS/INS EKF's");
+  if (YamlNode old = p.at("reset_after_s"); old.defined()) old.fail("renamed: `gps_reset_after_s`");
+  if (YamlNode g = p.at("gates"); g.defined()) {
+    Params gp(g);
+    c.gate_gps_position = gp.get("gps_position", c.gate_gps_position, gate_probability);
+    c.gate_gps_velocity = gp.get("gps_velocity", c.gate_gps_velocity, gate_probability);
+    const double heading_gate = gp.get("heading", HeadingFilterConfig{}.gate_heading, gate_probability);
+    if (out.heading) out.heading->gate_heading = heading_gate;
+    gp.finish();
+  }
+  c.gps_reset_after_s = p.get("gps_reset_after_s", c.gps_reset_after_s, positive);
   c.use_velocity = p.get("use_velocity", c.use_velocity);
   c.dead_reckoning_after_s = p.get("dead_reckoning_after_s", c.dead_reckoning_after_s, positive);
   p.finish();

@@ -12,14 +12,6 @@ std::string within_180(const double& v) {
   return std::abs(v) <= 180.0 ? "" : "must be between -180 and 180 degrees";
 }
 
-// A delay of a day or more is no sensor latency but a mistake; refusing it also keeps
-// seconds_to_ns() in range (1e300 made Gx2Parser::latency_ns() undefined behaviour on
-// every reply) and t_receive − latency far from overflow.
-std::string latency_within_a_day(const double& v) {
-  if (v < 0) return non_negative(v);
-  return v < 86'400'000.0 ? "" : "must be less than a day (86400000 ms)";
-}
-
 // `command` as written: 204, 0xCC or "0xCC". The scalar's text is parsed (decimal, or
 // hex after 0x), so quoting makes no difference.
 std::uint8_t command_from_yaml(const YamlNode& node, std::uint8_t fallback) {
@@ -57,7 +49,7 @@ Gx2PluginConfig gx2_plugin_config_from_yaml(const YamlNode& params, const Mounti
   Gx2Config& g = c.parser;
   g.gravity_mps2 = p.get("gravity_mps2", g.gravity_mps2, positive);
   g.declination_deg = p.get("declination_deg", g.declination_deg, within_180);
-  g.latency_ms = p.optional<double>("latency_ms", latency_within_a_day);
+  g.latency_ms = p.optional<double>("latency_ms", delay_ms);
   g.sigma_roll_pitch_deg = p.get("sigma_roll_pitch_deg", g.sigma_roll_pitch_deg, positive);
   g.sigma_heading_deg = p.get("sigma_heading_deg", g.sigma_heading_deg, positive);
   g.mounting = mounting;

@@ -16,14 +16,6 @@ std::string one_of_heading_sources(const std::string& value) {
   return "must be one of auto, HDG, HDT, HDM, PTNTHPR, OS5000 (got '" + value + "')";
 }
 
-// A delay of a day or more is no sensor latency but a mistake; refusing it also keeps
-// seconds_to_ns() in range (1e300 was undefined behaviour: a double far beyond int64
-// cast to TimeNs) and t_receive − latency far from overflow.
-std::string latency_within_a_day(const double& v) {
-  if (v < 0) return non_negative(v);
-  return v < 86'400'000.0 ? "" : "must be less than a day (86400000 ms)";
-}
-
 std::string within_180(const double& v) {
   return std::abs(v) <= 180.0 ? "" : "must be within [-180, 180] degrees (east positive)";
 }
@@ -74,7 +66,7 @@ CompassConfig compass_config_from_yaml(const YamlNode& params) {
   c.deviation_table = deviation_table_from_yaml(p.at("deviation_table"));
   c.sigma_heading_deg = p.get("sigma_heading_deg", c.sigma_heading_deg, positive);
   c.sigma_roll_pitch_deg = p.get("sigma_roll_pitch_deg", c.sigma_roll_pitch_deg, positive);
-  c.latency_ns = seconds_to_ns(p.get("latency_ms", 0.0, latency_within_a_day) / 1000.0);
+  c.latency_ns = seconds_to_ns(p.get("latency_ms", 0.0, delay_ms) / 1000.0);
   c.require_checksum = p.get("require_checksum", c.require_checksum);
   p.finish();
   return c;

@@ -36,10 +36,8 @@ PluginConfig config_from_yaml(const YamlNode& node) {
   c.geoid_separation_m = p.optional<double>("geoid_separation_m");
   c.accept_simulation = p.get("accept_simulation", c.accept_simulation);
   c.require_checksum = p.get("require_checksum", c.require_checksum);
-  c.velocity_from = p.get<std::string>("velocity_from", c.velocity_from, [](const std::string& v) {
-    return v == "auto" || v == "RMC" || v == "VTG" || v == "none" ? ""
-                                                                  : "must be auto, RMC, VTG or none";
-  });
+  c.velocity_from =
+      p.get<std::string>("velocity_from", c.velocity_from, one_of({"auto", "RMC", "VTG", "none"}));
   c.sigma_heading_deg = p.get("sigma_heading_deg", c.sigma_heading_deg, positive);
   out.geoid_model = p.get<std::string>("geoid_model", GeoidGrid::kEgm96Path);
   p.finish();

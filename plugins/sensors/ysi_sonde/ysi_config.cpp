@@ -12,14 +12,6 @@ constexpr std::size_t kMaxSdi12Values = 9;
 // The widest offset of any time zone (UTC+14, Line Islands; UTC−12).
 constexpr double kMaxUtcOffsetH = 14.0;
 
-std::string one_of_formats(const std::string& v) {
-  return v == "six_series" || v == "sdi12" ? "" : "must be six_series or sdi12 (got '" + v + "')";
-}
-
-std::string one_of_time_sources(const std::string& v) {
-  return v == "receive" || v == "sonde" ? "" : "must be receive or sonde (got '" + v + "')";
-}
-
 std::string one_of_date_orders(const std::string& v) {
   return v == "auto" || date_order_from_text(v)
              ? ""
@@ -33,22 +25,6 @@ std::string sdi12_address(const std::string& v) {
   const bool ok =
       v.size() == 1 && ((a >= '0' && a <= '9') || (a >= 'A' && a <= 'Z') || (a >= 'a' && a <= 'z'));
   return ok ? "" : "must be one character 0-9, A-Z or a-z (got '" + v + "')";
-}
-
-std::string utc_offset(const double& v) {
-  return std::abs(v) <= kMaxUtcOffsetH ? "" : "must be within [-14, 14] hours";
-}
-
-// A latency or response lag of a day or more is no sensor delay but a mistake; refusing
-// it also keeps seconds_to_ns() in range (a lag of 1e300 s was undefined behaviour,
-// found with the vessel_config fuzz target) and the time arithmetic far from overflow.
-std::string latency_within_a_day(const double& v) {
-  if (v < 0) return non_negative(v);
-  return v < 86'400'000.0 ? "" : "must be less than a day (86400000 ms)";
-}
-std::string lag_within_a_day(const double& v) {
-  if (v < 0) return non_negative(v);
-  return v < 86'400.0 ? "" : "must be less than a day (86400 s)";
 }
 
 YamlNode element(const YamlNode& list, std::size_t i) {
@@ -95,7 +71,7 @@ std::map<std::string, TimeNs, std::less<>> lags_from_yaml(const YamlNode& node,
           (hint.empty() ? " (use the normalised names, e.g. do_concentration)"
                         : " (did you mean '" + hint + "'?)"));
     }
-    lags[key] = seconds_to_ns(p.require<double>(key, lag_within_a_day));
+    lags[key] = seconds_to_ns(p.require<double>(key, delay_s));
   }
   p.finish();
   return lags;
@@ -106,7 +82,7 @@ std::map<std::string, TimeNs, std::less<>> lags_from_yaml(const YamlNode& node,
 YsiConfig ysi_config_from_yaml(const YamlNode& params) {
   YsiConfig c;
   Params p(params);
-  const bool sdi12 = p.get<std::string>("format", "six_series", one_of_formats) == "sdi12";
+  const bool sdi12 = p.get<std::string>("format", "six_series", one_of({"six_series", "sdi12"})) == "sdi12";
   c.format = sdi12 ? YsiFormat::sdi12 : YsiFormat::six_series;
 
   const YamlNode address = p.at("address");
@@ -141,7 +117,7 @@ YsiConfig ysi_config_from_yaml(const YamlNode& params) {
 
   const YamlNode time_source = p.at("time_source");
   const bool sonde_time =
-      p.get<std::string>("time_source", "receive", one_of_time_sources) == "sonde";
+      p.get<std::string>("time_source", "receive", one_of({"receive", "sonde"})) == "sonde";
   if (sonde_time && sdi12) time_source.fail("sonde time needs Date/Time columns: six_series only");
   c.time_source = sonde_time ? TimeSource::sonde : TimeSource::receive;
   if (sonde_time && !c.columns.empty() && !(has_date && has_time))
@@ -149,12 +125,12 @@ YsiConfig ysi_config_from_yaml(const YamlNode& params) {
 
   const YamlNode offset = p.at("utc_offset_h");
   if (offset.defined() && !sonde_time) offset.fail("applies to time_source: sonde only");
-  c.utc_offset_ns = seconds_to_ns(p.get("utc_offset_h", 0.0, utc_offset) * 3600.0);
+  c.utc_offset_ns = seconds_to_ns(p.get("utc_offset_h", 0.0, in_range(-kMaxUtcOffsetH, kMaxUtcOffsetH, "hours")) * 3600.0);
 
   // The sonde's own time stamps the sample itself: no output delay to take off.
   const YamlNode latency = p.at("latency_ms");
   if (latency.defined() && sonde_time) latency.fail("applies to time_source: receive only");
-  c.latency_ns = seconds_to_ns(p.get("latency_ms", 0.0, latency_within_a_day) / 1000.0);
+  c.latency_ns = seconds_to_ns(p.get("latency_ms", 0.0, delay_ms) / 1000.0);
   c.lag_ns = lags_from_yaml(p.at("lag_s"), c.columns);
   p.finish();
   return c;

@@ -89,8 +89,8 @@ filters:
       accel_noise_mps2: 0.1
       vertical_accel_noise_mps2: 0.02
       initial_velocity_sigma_mps: 2.0
-      gate_probability: 0.9999
-      reset_after_s: 10.0
+      gates: {gps_position: 0.9999, gps_velocity: 0.9999, heading: 0.9999}
+      gps_reset_after_s: 10.0
       use_velocity: true
       dead_reckoning_after_s: 5.0
       heading:
@@ -99,7 +99,6 @@ filters:
         gyro_bias_walk_rps2_rthz: 1.0e-5
         initial_gyro_bias_sigma_dps: 0.57
         yaw_rate_noise_rps_rthz: 0.1
-        gate_probability: 0.9999
 outputs:
   dds:
     - name: boat
