@@ -63,6 +63,23 @@ TEST(SampleGeoreferencer, APositionIsInterpolatedBetweenTheStatesAroundTheSample
   EXPECT_EQ(f.out[0].parameters.at(0).value, 18.0);
 }
 
+TEST(SampleGeoreferencer, ASampleBeforeTheFirstStateIsCarriedBackAtItsVelocityOrHasNoFix) {
+  Fixture f;
+  f.g.on_sample(sample(7'000'000'000));  // 3 s before the first state
+  f.g.on_sample(sample(2'000'000'000));  // 8 s before: beyond max_wait (5 s)
+  f.g.on_state(state(10'000'000'000, 20.0, 0));
+  f.g.on_sample(sample(9'000'000'000));  // 1 s before, arriving after it
+  ASSERT_EQ(f.out.size(), 3u);
+  // 2 m/s north for 3 s back: 6 m south of the state; σ² = 0.25 + 3²·0.01 m².
+  EXPECT_NEAR(ned_of(f.out[0]).x(), 20.0 - 6.0, 1e-6);
+  EXPECT_NEAR(f.out[0].sigma_north_m, std::sqrt(0.25 + 9 * 0.01), 1e-9);
+  EXPECT_EQ(f.out[0].flags, static_cast<std::uint32_t>(kSampleExtrapolated | kSampleStateGap));
+  EXPECT_TRUE(f.out[1].has(kSampleNoFix));
+  EXPECT_TRUE(std::isnan(f.out[1].lat_deg));
+  EXPECT_NEAR(ned_of(f.out[2]).x(), 18.0, 1e-6);
+  EXPECT_EQ(f.out[2].flags, static_cast<std::uint32_t>(kSampleExtrapolated));
+}
+
 TEST(SampleGeoreferencer, TheProbeLeverArmTurnsWithTheHeadingAndAddsAttitudeUncertainty) {
   Fixture f;
   f.lever = {1.0, 0.0, 0.6};  // 1 m forward, 0.6 m down

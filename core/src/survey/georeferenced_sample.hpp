@@ -12,7 +12,7 @@ namespace sf {
 /// Quality flags of a georeferenced sample (a bit set: 0 is a clean sample).
 enum SampleFlag : std::uint32_t {
   kSampleNoFix = 1u << 0,          ///< no valid position existed: position fields are NaN
-  kSampleExtrapolated = 1u << 1,   ///< no state after the sample came in time: predicted forward
+  kSampleExtrapolated = 1u << 1,   ///< no state after (or before) it: predicted forward (or carried back)
   kSampleDeadReckoning = 1u << 2,  ///< the filter was dead reckoning (no recent GPS)
   kSampleNoAttitude = 1u << 3,     ///< the lever arm could not be rotated: its horizontal part
                                    ///< is counted as uncertainty instead

@@ -46,6 +46,23 @@ FusedState interpolate_states(const FusedState& a, const FusedState& b, TimeNs t
   return s;
 }
 
+FusedState carried_back(const FusedState& s, TimeNs t_ns) {
+  const double dt = ns_to_seconds(s.t_ns - t_ns);  // ≥ 0: back in time
+  FusedState out = s;
+  out.t_ns = t_ns;
+  const Eigen::Vector3d back_ned = -s.v_ned_mps * dt;
+  const double lat = deg_to_rad(s.lat_deg);
+  out.lat_deg += rad_to_deg(back_ned.x() / (wgs84::meridian_radius_m(lat) + s.height_m));
+  out.lon_deg += rad_to_deg(back_ned.y() / ((wgs84::prime_vertical_radius_m(lat) + s.height_m) * std::cos(lat)));
+  out.height_m -= back_ned.z();
+  // p(t) = p(t1) − v·dt: the covariance through J = [I, −dt·I, 0; 0, I, 0; 0, 0, I]
+  // (constant velocity; the acceleration over dt is not modelled).
+  Eigen::Matrix<double, 9, 9> J = Eigen::Matrix<double, 9, 9>::Identity();
+  J.block<3, 3>(0, 3) = -dt * Eigen::Matrix3d::Identity();
+  out.cov = J * s.cov * J.transpose();
+  return out;
+}
+
 SampleGeoreferencer::SampleGeoreferencer(std::string filter, double max_wait_s, double history_s,
                                          std::function<Eigen::Vector3d(std::string_view)> lever_arm,
                                          Predictor predict, Sink sink)
@@ -122,8 +139,12 @@ void SampleGeoreferencer::place(const Measurement& m, const FusedState* before, 
     state = interpolate_states(*before, *after, t);
     if (after->t_ns - before->t_ns > kGapNs) flags |= kSampleStateGap;
   } else if (after) {
-    // The sample precedes every state kept: the first state is the nearest.
-    state = *after;
+    // The sample precedes every state kept (it came before the filter's first
+    // state): carried back from the first state at its velocity, with the
+    // velocity's uncertainty, if it is within max_wait of it; else it has no place.
+    if (after->t_ns - t > max_wait_ns_) return emit(m, std::nullopt, 0);
+    state = carried_back(*after, t);
+    flags |= kSampleExtrapolated;
     if (after->t_ns - t > kGapNs) flags |= kSampleStateGap;
   } else if (before && extrapolate) {
     state = predict_ ? predict_(t) : std::nullopt;

@@ -4,7 +4,9 @@
 // the probe's lever arm rotated by the fused attitude, with the uncertainty of
 // both. A sample waits until a state after it exists; if none comes within
 // `max_wait_s` of data time, it is placed with the filter's prediction and
-// flagged extrapolated; without any valid state it is kept and flagged no-fix.
+// flagged extrapolated; without any valid state it is kept and flagged no-fix. A
+// sample before the first state is carried back from it at its velocity (flagged
+// extrapolated) when within `max_wait_s` of it, else kept and flagged no-fix.
 // Runs on the fusion thread (it may ask the filter for a prediction).
 
 #include <deque>
@@ -65,5 +67,9 @@ class SampleGeoreferencer {
 /// Interpolates two states at t (t0 ≤ t ≤ t1): position and velocity linearly,
 /// attitude by slerp, covariance linearly; status the union of both.
 FusedState interpolate_states(const FusedState& a, const FusedState& b, TimeNs t_ns);
+
+/// `s` carried back to t ≤ s.t_ns at its own velocity, the position covariance grown
+/// by the velocity's (J P Jᵀ with ∂p/∂v = −dt).
+FusedState carried_back(const FusedState& s, TimeNs t_ns);
 
 }  // namespace sf
