@@ -7,6 +7,16 @@ add_library(sf_reference_ekf STATIC reference_ekf.cpp)
 target_include_directories(sf_reference_ekf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_reference_ekf PUBLIC sf_gps_ins_math)
 
+if(BUILD_TESTING)
+  sf_test(test_reference_ekf reference_ekf_test.cpp LINK sf_reference_ekf)
+endif()
+
+# Timings under the sanitizers mean nothing (scripts/bench builds in Release): the
+# sanitized test build (scripts/test, CI) leaves the benchmark programs out.
+if(SEAFUSE_SANITIZE)
+  return()
+endif()
+
 add_executable(ekf_bench ekf_bench.cpp reference_ekf_bench.cpp)
 target_link_libraries(ekf_bench PRIVATE sf_reference_ekf benchmark::benchmark)
 
@@ -20,10 +30,6 @@ target_link_libraries(queue_bench PRIVATE seafuse_runtime benchmark::benchmark)
 add_executable(parser_bench parser_bench.cpp)
 target_link_libraries(parser_bench PRIVATE
   sf_nmea_gps_parser sf_compass_parser sf_gx2_parser sf_ysi_parser seafuse_sim benchmark::benchmark)
-
-if(BUILD_TESTING)
-  sf_test(test_reference_ekf reference_ekf_test.cpp LINK sf_reference_ekf)
-endif()
 
 # DDS latency and rate of the fused state (scripts/bench prints its table). The
 # Cyclone DDS receiver is built when Cyclone is installed (scripts/setup-deps).
