@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <unordered_map>
@@ -207,6 +208,38 @@ void tally(const GeoreferencedSample& g, ImportSondeResult& r, std::vector<doubl
   if (g.has(kSampleStateGap)) ++r.state_gap;
 }
 
+// States and samples to the georeferencer in time order, as the runtime hands them
+// over (each sample right after the first state at or past it); samples more than
+// max_wait outside the recorded states have no position. `track(state)` gets one
+// valid state per second, for the track.
+void feed_in_time_order(const std::vector<FusedState>& states, const std::vector<Measurement>& logged,
+                        const std::string& filter, TimeNs max_wait_ns, SampleGeoreferencer& georeferencer,
+                        const std::function<void(const FusedState&)>& track) {
+  const TimeNs first_ns = states.front().t_ns - max_wait_ns;
+  const TimeNs last_ns = states.back().t_ns + max_wait_ns;
+  const auto hand_over = [&](const Measurement& m) {
+    const TimeNs t = m.header.t_valid_ns;
+    if (t < first_ns || t > last_ns) {
+      georeferencer.place_without_fix(m);
+    } else {
+      georeferencer.on_sample(m);
+    }
+  };
+  std::size_t next = 0;
+  TimeNs next_track_ns = std::numeric_limits<TimeNs>::min();
+  for (const FusedState& s : states) {
+    FusedState named = s;
+    named.filter = filter;
+    georeferencer.on_state(named);
+    if (s.has(kPositionValid) && s.t_ns >= next_track_ns) {
+      track(s);
+      next_track_ns = s.t_ns + seconds_to_ns(1.0 / kTrackRateHz);
+    }
+    for (; next < logged.size() && logged[next].header.t_valid_ns <= s.t_ns; ++next) hand_over(logged[next]);
+  }
+  for (; next < logged.size(); ++next) hand_over(logged[next]);
+}
+
 }  // namespace
 
 ImportSondeResult import_sonde(const ImportSondeOptions& options) {
@@ -244,35 +277,10 @@ ImportSondeResult import_sonde(const ImportSondeOptions& options) {
         if (result.written % kSamplesPerCommit == 0) db.commit();
       });
 
-  // States and samples in time order, as the runtime hands them over; samples far
-  // outside the recorded track have no position.
-  const TimeNs max_wait_ns = seconds_to_ns(options.max_wait_s);
-  const TimeNs first_ns = states.front().t_ns - max_wait_ns, last_ns = states.back().t_ns + max_wait_ns;
-  std::size_t next = 0;
-  TimeNs next_track_ns = std::numeric_limits<TimeNs>::min();
-  for (const FusedState& s : states) {
-    FusedState named = s;
-    named.filter = filter;
-    georeferencer.on_state(named);
-    if (new_survey && s.has(kPositionValid) && s.t_ns >= next_track_ns) {
-      db.add_track_point(s.t_ns, s.lat_deg, s.lon_deg);
-      next_track_ns = s.t_ns + seconds_to_ns(1.0 / kTrackRateHz);
-    }
-    for (; next < logged.size() && logged[next].header.t_valid_ns <= s.t_ns; ++next) {
-      if (logged[next].header.t_valid_ns < first_ns) {
-        georeferencer.place_without_fix(logged[next]);
-      } else {
-        georeferencer.on_sample(logged[next]);
-      }
-    }
-  }
-  for (; next < logged.size(); ++next) {
-    if (logged[next].header.t_valid_ns > last_ns) {
-      georeferencer.place_without_fix(logged[next]);
-    } else {
-      georeferencer.on_sample(logged[next]);
-    }
-  }
+  feed_in_time_order(states, logged, filter, seconds_to_ns(options.max_wait_s), georeferencer,
+                     [&](const FusedState& s) {
+                       if (new_survey) db.add_track_point(s.t_ns, s.lat_deg, s.lon_deg);
+                     });
   georeferencer.flush();
   db.commit();
 
