@@ -9,6 +9,9 @@
 namespace sf {
 
 /// Bump whenever a type or virtual interface in core/include/sf/ changes layout.
-inline constexpr std::uint32_t kAbiVersion = 3;  // 2: FilterPlugin::health(); 3: resets, NIS mean, GnssFix 2-D/geoid/sources
+// 2: FilterPlugin::health(); 3: resets, NIS mean, GnssFix 2-D/geoid/sources;
+// 4: Measurement gained DepthSounding, WaterSpeed, WaterCurrent and Quantity (the
+//    variant's size and alternatives changed: every plugin must be rebuilt).
+inline constexpr std::uint32_t kAbiVersion = 4;
 
 }  // namespace sf

@@ -5,6 +5,7 @@
 /// frame (north, east, down), `_b` body frame FRD (bow, starboard, down);
 /// heights are above the WGS-84 ellipsoid unless the name says `msl`.
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -120,20 +121,74 @@ struct WaterQualitySample {
   std::vector<WaterQualityParameter> parameters;
 };
 
+/// An echo sounder's depth. The beam is taken along the body's down axis, so a
+/// rolled or pitched boat sounds a point beside it (the survey georeferencer
+/// places it there).
+struct DepthSounding {
+  double depth_m = 0;  ///< from the transducer to the bottom, along the beam
+  double sigma_m = 0;  ///< 1σ of depth_m (resolution, sound-speed error, bottom roughness)
+  /// The transducer's depth below the waterline, when the plugin knows it (the
+  /// vessel file's draft, a DPT's positive offset or DBS − DBT).
+  std::optional<double> draft_m;
+};
+
+/// A speed log's speed through the water, in the body frame.
+struct WaterSpeed {
+  double forward_mps = 0;                ///< along the bow, + ahead
+  std::optional<double> starboard_mps;   ///< across, + to starboard (a dual-axis log)
+  double sigma_mps = 0;                  ///< 1σ of each component
+  std::optional<double> heading_true_deg;  ///< the heading the log sent with it (VHW), [0, 360)
+};
+
+/// The water's velocity over ground (a current meter, an ADCP's bin, a model).
+struct WaterCurrent {
+  Eigen::Vector3d v_ned_mps = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d cov_ned_m2ps2 = Eigen::Matrix3d::Identity();
+  std::optional<double> depth_m;  ///< below the surface, where it was measured
+};
+
+/// Any other measured quantity, without an SDK change: a name, a unit and one or
+/// a few values (a vector's components), each with an optional 1σ. It reaches the
+/// survey database (a column per name and unit), DDS and decode like the others;
+/// no filter fuses it.
+struct Quantity {
+  std::string name;  ///< e.g. "turbidity_backscatter"; [a-z0-9_], starting with a letter
+  std::string unit;  ///< e.g. "NTU", "m/s"; may be empty for a ratio
+  std::vector<double> values;  ///< at least one, at most kMaxQuantityValues
+  std::vector<double> sigmas;  ///< empty, or one 1σ per value
+};
+inline constexpr std::size_t kMaxQuantityValues = 16;
+
 enum class MeasurementKind : std::uint8_t {
   gnss_fix,
   gnss_velocity,
   imu,
   attitude,
   water_quality,
+  depth,
+  water_speed,
+  water_current,
+  quantity,
 };
+inline constexpr std::size_t kMeasurementKindCount = static_cast<std::size_t>(MeasurementKind::quantity) + 1;
 
 std::string_view to_string(MeasurementKind kind);
+
+/// A survey record rather than navigation: placed by the georeferencer at its time
+/// of validity whenever it arrives, so it may arrive after later measurements (a
+/// sonde's lagged sensors) and is never dropped as late. Navigation kinds reach the
+/// filters in time order.
+constexpr bool is_survey_record(MeasurementKind kind) {
+  return kind == MeasurementKind::water_quality || kind == MeasurementKind::depth ||
+         kind == MeasurementKind::water_current || kind == MeasurementKind::quantity;
+}
 
 /// One measurement: the common header and one of the typed payloads.
 struct Measurement {
   MeasurementHeader header;
-  std::variant<GnssFix, GnssVelocity, ImuSample, Attitude, WaterQualitySample> data;
+  std::variant<GnssFix, GnssVelocity, ImuSample, Attitude, WaterQualitySample, DepthSounding, WaterSpeed,
+               WaterCurrent, Quantity>
+      data;
 
   MeasurementKind kind() const { return static_cast<MeasurementKind>(data.index()); }
   template <class T>
@@ -149,14 +204,17 @@ template <MeasurementKind K, class T>
 inline constexpr bool kind_is =
     std::is_same_v<std::variant_alternative_t<static_cast<std::size_t>(K), decltype(Measurement::data)>, T>;
 }  // namespace detail
-static_assert(std::variant_size_v<decltype(Measurement::data)> ==
-                  static_cast<std::size_t>(MeasurementKind::water_quality) + 1,
+static_assert(std::variant_size_v<decltype(Measurement::data)> == kMeasurementKindCount,
               "MeasurementKind and Measurement::data differ in length");
 static_assert(detail::kind_is<MeasurementKind::gnss_fix, GnssFix> &&
                   detail::kind_is<MeasurementKind::gnss_velocity, GnssVelocity> &&
                   detail::kind_is<MeasurementKind::imu, ImuSample> &&
                   detail::kind_is<MeasurementKind::attitude, Attitude> &&
-                  detail::kind_is<MeasurementKind::water_quality, WaterQualitySample>,
+                  detail::kind_is<MeasurementKind::water_quality, WaterQualitySample> &&
+                  detail::kind_is<MeasurementKind::depth, DepthSounding> &&
+                  detail::kind_is<MeasurementKind::water_speed, WaterSpeed> &&
+                  detail::kind_is<MeasurementKind::water_current, WaterCurrent> &&
+                  detail::kind_is<MeasurementKind::quantity, Quantity>,
               "MeasurementKind and Measurement::data list the types in another order");
 
 }  // namespace sf

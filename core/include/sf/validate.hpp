@@ -20,7 +20,10 @@ namespace sf {
 ///  - headings and courses in [0, 360); 1σ values positive;
 ///  - covariances with finite entries and a non-negative diagonal;
 ///  - orientations unit quaternions (to 1e-6);
-///  - a water-quality sample with at least one parameter, each named, each value finite.
+///  - a water-quality sample with at least one parameter, each named, each value finite;
+///  - depths not negative;
+///  - a Quantity named in [a-z0-9_] (a letter first, at most 64), a unit of at most 32
+///    characters, 1 to kMaxQuantityValues values and no sigma or one per value.
 std::optional<std::string> contract_violation(const Measurement& m);
 
 }  // namespace sf

@@ -68,6 +68,31 @@ json payload(const WaterQualitySample& w) {
   return {{"parameters", params}};
 }
 
+json payload(const DepthSounding& d) {
+  json j = {{"depth_m", d.depth_m}, {"sigma_m", d.sigma_m}};
+  if (d.draft_m) j["draft_m"] = *d.draft_m;
+  return j;
+}
+
+json payload(const WaterSpeed& w) {
+  json j = {{"forward_mps", w.forward_mps}, {"sigma_mps", w.sigma_mps}};
+  if (w.starboard_mps) j["starboard_mps"] = *w.starboard_mps;
+  if (w.heading_true_deg) j["heading_true_deg"] = *w.heading_true_deg;
+  return j;
+}
+
+json payload(const WaterCurrent& c) {
+  json j = {{"v_ned_mps", vec(c.v_ned_mps)}, {"cov_ned_m2ps2", matrix_rows<3>(c.cov_ned_m2ps2)}};
+  if (c.depth_m) j["depth_m"] = *c.depth_m;
+  return j;
+}
+
+json payload(const Quantity& q) {
+  json j = {{"name", q.name}, {"unit", q.unit}, {"values", q.values}};
+  if (!q.sigmas.empty()) j["sigmas"] = q.sigmas;
+  return j;
+}
+
 }  // namespace
 
 json to_json(const Measurement& m) {

@@ -19,7 +19,7 @@ MeasurementQueue::PushResult MeasurementQueue::push(SourceId source, Measurement
     std::lock_guard lock(mutex_);
     Source& s = sources_.at(source);
     s.watermark = std::max(s.watermark, t);
-    if (t < last_released_ns_ && measurement.kind() != MeasurementKind::water_quality) {
+    if (t < last_released_ns_ && !is_survey_record(measurement.kind())) {
       ++stats_.late;
       ready_.notify_one();  // the watermark moved
       return PushResult::late;

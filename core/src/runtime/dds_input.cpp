@@ -50,7 +50,7 @@ std::unique_ptr<SensorPlugin> make_dds_input(const TransportConfig& t, Participa
       return std::make_unique<DdsInput<msg::GnssVelocity, GnssVelocityReader>>(t, participants);
     case MeasurementKind::imu: return std::make_unique<DdsInput<msg::Imu, ImuReader>>(t, participants);
     case MeasurementKind::attitude: return std::make_unique<DdsInput<msg::Attitude, AttitudeReader>>(t, participants);
-    case MeasurementKind::water_quality: break;
+    default: break;  // the vessel file accepts only the kinds above
   }
   throw std::logic_error("no DDS input for this measurement kind");
 }

@@ -136,9 +136,9 @@ bool SensorChannel::plausible_time(const Measurement& m) {
                 fmt::format("{:.3f} s ahead", static_cast<double>(t - m.header.t_receive_ns) * 1e-9));
     return false;
   }
-  // A water-quality reading's lag groups go back in time on purpose; the queue
-  // takes them late.
-  if (m.kind() == MeasurementKind::water_quality) return true;
+  // A survey record (a sonde's lag groups) may go back in time on purpose; the
+  // queue takes it late, and the georeferencer places it by its own time.
+  if (is_survey_record(m.kind())) return true;
   TimeNs& last = last_valid_ns_[static_cast<std::size_t>(m.kind())];
   if (t <= last) {
     // The same fix twice would be fused twice (its information counted double);

@@ -96,7 +96,7 @@ class SensorChannel : public SensorContext {
   std::uint64_t next_seq_ = 0;
   TimeNs max_time_ahead_ns_;
   /// Per measurement kind, the last time of validity handed on (emit's thread only).
-  std::array<TimeNs, 8> last_valid_ns_;
+  std::array<TimeNs, kMeasurementKindCount> last_valid_ns_;
   bool started_ = false;
   bool stopped_ = false;
   bool finished_ = false;

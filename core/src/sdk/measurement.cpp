@@ -33,6 +33,10 @@ std::string_view to_string(MeasurementKind kind) {
     case MeasurementKind::imu: return "imu";
     case MeasurementKind::attitude: return "attitude";
     case MeasurementKind::water_quality: return "water_quality";
+    case MeasurementKind::depth: return "depth";
+    case MeasurementKind::water_speed: return "water_speed";
+    case MeasurementKind::water_current: return "water_current";
+    case MeasurementKind::quantity: return "quantity";
   }
   return "unknown";
 }

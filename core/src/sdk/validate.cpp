@@ -64,6 +64,52 @@ std::optional<std::string> check(const WaterQualitySample& w) {
   return std::nullopt;
 }
 
+std::optional<std::string> check(const DepthSounding& d) {
+  if (!finite(d.depth_m) || d.depth_m < 0.0) return "DepthSounding depth not finite or negative";
+  if (!sigma(d.sigma_m)) return "DepthSounding sigma not finite and positive";
+  if (d.draft_m && !finite(*d.draft_m)) return "DepthSounding draft not finite";
+  return std::nullopt;
+}
+
+std::optional<std::string> check(const WaterSpeed& w) {
+  if (!finite(w.forward_mps) || (w.starboard_mps && !finite(*w.starboard_mps)))
+    return "WaterSpeed not finite";
+  if (!sigma(w.sigma_mps)) return "WaterSpeed sigma not finite and positive";
+  if (w.heading_true_deg && !heading(*w.heading_true_deg)) return "WaterSpeed heading not in [0, 360)";
+  return std::nullopt;
+}
+
+std::optional<std::string> check(const WaterCurrent& c) {
+  if (!finite(c.v_ned_mps)) return "WaterCurrent velocity not finite";
+  if (!covariance(c.cov_ned_m2ps2)) return "WaterCurrent covariance not finite or with a negative variance";
+  if (c.depth_m && (!finite(*c.depth_m) || *c.depth_m < 0.0)) return "WaterCurrent depth not finite or negative";
+  return std::nullopt;
+}
+
+bool quantity_name(const std::string& name) {
+  if (name.empty() || name.size() > 64 || name[0] < 'a' || name[0] > 'z') return false;
+  for (const char c : name)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  return true;
+}
+
+std::optional<std::string> check(const Quantity& q) {
+  if (!quantity_name(q.name))
+    return "Quantity name '" + q.name.substr(0, 64) + "' is not 1-64 of [a-z0-9_] starting with a letter";
+  if (q.unit.size() > 32) return "Quantity " + q.name + " unit longer than 32 characters";
+  if (q.values.empty() || q.values.size() > kMaxQuantityValues)
+    return "Quantity " + q.name + " has " + std::to_string(q.values.size()) + " values, not 1 to " +
+           std::to_string(kMaxQuantityValues);
+  for (const double v : q.values)
+    if (!finite(v)) return "Quantity " + q.name + " value not finite";
+  if (!q.sigmas.empty() && q.sigmas.size() != q.values.size())
+    return "Quantity " + q.name + " has " + std::to_string(q.sigmas.size()) + " sigmas for " +
+           std::to_string(q.values.size()) + " values";
+  for (const double s : q.sigmas)
+    if (!sigma(s)) return "Quantity " + q.name + " sigma not finite and positive";
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<std::string> contract_violation(const Measurement& m) {
