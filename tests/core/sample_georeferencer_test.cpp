@@ -1,4 +1,5 @@
-// Placing water-quality samples: interpolation, lever arm, flags.
+// Placing survey records: interpolation, lever arm, flags; soundings at the
+// bottom point their beam reaches; quantities as columns.
 
 #include <gtest/gtest.h>
 
@@ -145,6 +146,102 @@ TEST(SampleGeoreferencer, StatesOfOtherFiltersAreIgnoredAndDeadReckoningIsFlagge
   ASSERT_EQ(f.out.size(), 1u);
   EXPECT_NEAR(ned_of(f.out[0]).x(), 1.0, 1e-6);
   EXPECT_TRUE(f.out[0].has(kSampleDeadReckoning));
+}
+
+Measurement sounding(TimeNs t, double depth_m, double sigma_m, std::optional<double> draft_m) {
+  Measurement m;
+  m.header.sensor = "sounder";
+  m.header.t_valid_ns = t;
+  m.data = DepthSounding{depth_m, sigma_m, draft_m};
+  return m;
+}
+
+double value_of(const GeoreferencedSample& g, std::string_view name) {
+  for (const auto& p : g.parameters)
+    if (p.name == name) return p.value;
+  ADD_FAILURE() << "no parameter " << name;
+  return std::nan("");
+}
+
+TEST(SampleGeoreferencer, ASoundingOfALevelBoatIsTheBottomBelowTheTransducer) {
+  Fixture f;
+  f.lever = {1.0, 0.0, 0.5};  // transducer 1 m forward of the reference, 0.5 m down
+  f.g.on_state(state(0, 0.0, 0));
+  f.g.on_state(state(1'000'000'000, 0.0, 0));
+  f.g.on_sample(sounding(500'000'000, 20.0, 0.1, 0.5));
+  ASSERT_EQ(f.out.size(), 1u);
+  const GeoreferencedSample& g = f.out[0];
+  EXPECT_EQ(g.record, SurveyRecord::sounding);
+  const Eigen::Vector3d p = ned_of(g);
+  EXPECT_NEAR(p.x(), 1.0, 1e-6);
+  EXPECT_NEAR(p.y(), 0.0, 1e-6);
+  EXPECT_NEAR(p.z(), 20.5, 1e-6);  // the bottom: 0.5 m arm + 20 m of beam below the reference
+  EXPECT_NEAR(value_of(g, "depth"), 20.5, 1e-12);  // draft + depth below the transducer
+  EXPECT_NEAR(value_of(g, "depth_below_transducer"), 20.0, 1e-12);
+  // Level: the beam is vertical, so its σ adds to the position's down σ; a 1°
+  // tilt σ moves a point 1 m forward by 1 m × σ vertically, and a point 20.5 m
+  // down by 20.5 m × σ sideways (roll), plus 1 m × σ from the yaw.
+  const double a = deg_to_rad(1.0);
+  EXPECT_NEAR(g.sigma_down_m * g.sigma_down_m, 0.25 + 0.01 + 1.0 * a * a, 1e-9);
+  EXPECT_NEAR(g.sigma_east_m * g.sigma_east_m, 0.25 + (20.5 * 20.5 + 1.0) * a * a, 1e-9);
+  EXPECT_NEAR(g.sigma_north_m * g.sigma_north_m, 0.25 + 20.5 * 20.5 * a * a, 1e-9);
+  EXPECT_NEAR(value_of(g, "sigma_depth"), 0.1, 1e-12);  // level: a tilt changes depth to second order
+  EXPECT_EQ(g.flags, 0u);
+}
+
+TEST(SampleGeoreferencer, ARolledBoatSoundsAPointBesideIt) {
+  Fixture f;
+  f.lever = {1.0, 0.0, 0.5};
+  const double roll = deg_to_rad(10.0);
+  FusedState s0 = state(0, 0.0, 0), s1 = state(1'000'000'000, 0.0, 0);
+  for (FusedState* s : {&s0, &s1}) {
+    s->q_nb = Eigen::Quaterniond(Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));  // starboard down
+    s->rpy_deg = {10.0, 0.0, 0.0};
+  }
+  f.g.on_state(s0);
+  f.g.on_state(s1);
+  f.g.on_sample(sounding(500'000'000, 20.0, 0.1, 0.5));
+  ASSERT_EQ(f.out.size(), 1u);
+  const GeoreferencedSample& g = f.out[0];
+  // The body's down axis leans to port: (0, −sin φ, cos φ) in NED. (ned_of's
+  // tangent plane leaves the ellipsoid by y²/2R ≈ 1 µm 3.6 m out: 10 µm tolerance.)
+  const Eigen::Vector3d p = ned_of(g);
+  constexpr double kPlaneTol = 1e-5;
+  EXPECT_NEAR(p.x(), 1.0, kPlaneTol);
+  EXPECT_NEAR(p.y(), -20.5 * std::sin(roll), kPlaneTol);
+  EXPECT_NEAR(p.z(), 20.5 * std::cos(roll), kPlaneTol);
+  EXPECT_NEAR(value_of(g, "depth"), 0.5 + 20.0 * std::cos(roll), 1e-12);
+  // d(depth)/d(roll) = −d sin φ; the sounder's σ projects by cos φ.
+  const double a = deg_to_rad(1.0);
+  const double depth_var = 0.01 * std::cos(roll) * std::cos(roll) + std::pow(20.0 * std::sin(roll) * a, 2);
+  EXPECT_NEAR(value_of(g, "sigma_depth"), std::sqrt(depth_var), 1e-9);
+}
+
+TEST(SampleGeoreferencer, ASoundingWithoutDraftHasTheBottomHeightButNoDepthBelowTheSurface) {
+  Fixture f;
+  f.g.on_state(state(0, 0.0, 0));
+  f.g.on_state(state(1'000'000'000, 0.0, 0));
+  f.g.on_sample(sounding(500'000'000, 12.0, 0.05, std::nullopt));
+  ASSERT_EQ(f.out.size(), 1u);
+  EXPECT_NEAR(ned_of(f.out[0]).z(), 12.0, 1e-6);
+  for (const auto& p : f.out[0].parameters) EXPECT_NE(p.name, "depth");
+}
+
+TEST(SampleGeoreferencer, AQuantityBecomesAColumnPerValueAndSigma) {
+  Fixture f;
+  f.g.on_state(state(0, 0.0, 0));
+  f.g.on_state(state(1'000'000'000, 0.0, 0));
+  Measurement m;
+  m.header.sensor = "adcp";
+  m.header.t_valid_ns = 500'000'000;
+  m.data = Quantity{"current_ne", "m/s", {0.3, -0.1}, {0.02, 0.03}};
+  f.g.on_sample(m);
+  ASSERT_EQ(f.out.size(), 1u);
+  EXPECT_EQ(f.out[0].record, SurveyRecord::quantity);
+  EXPECT_EQ(value_of(f.out[0], "current_ne_0"), 0.3);
+  EXPECT_EQ(value_of(f.out[0], "current_ne_1"), -0.1);
+  EXPECT_EQ(value_of(f.out[0], "current_ne_1_sigma"), 0.03);
+  EXPECT_NEAR(ned_of(f.out[0]).x(), 0.0, 1e-6);
 }
 
 }  // namespace

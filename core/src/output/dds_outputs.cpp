@@ -39,7 +39,11 @@ class WaterQualityTopic : public Output {
  public:
   WaterQualityTopic(DomainParticipant& p, const DdsTopicConfig& t, std::string vessel)
       : writer_(p, t.name, t.qos), config_(t), vessel_(std::move(vessel)) {}
-  void on_sample(const GeoreferencedSample& s) override { writer_.write(to_message(s, vessel_)); }
+  void on_sample(const GeoreferencedSample& s) override {
+    // Soundings and other quantities are not water-quality samples: this topic's
+    // subscribers read every record on it as one.
+    if (s.record == SurveyRecord::water_quality) writer_.write(to_message(s, vessel_));
+  }
   bool wants_samples() const override { return true; }
   std::string describe() const override { return sf::describe(config_); }
 

@@ -75,7 +75,7 @@ struct Runtime::Impl {
   std::vector<std::vector<FilterChannel*>> routes;  // by queue SourceId
   std::optional<TruthEvaluator> evaluator;
   std::optional<SampleGeoreferencer> georeferencer;
-  RunSummary::Samples samples;
+  RunSummary::Samples samples, soundings, quantities;
   std::vector<std::unique_ptr<AsyncOutput>> outputs;
 
   std::mutex mutex;
@@ -104,10 +104,13 @@ struct Runtime::Impl {
   }
 
   void on_sample(const GeoreferencedSample& g) {
-    ++samples.placed;
-    if (g.has(kSampleNoFix)) ++samples.no_fix;
-    if (g.has(kSampleExtrapolated)) ++samples.extrapolated;
-    if (g.has(kSampleDeadReckoning)) ++samples.dead_reckoning;
+    RunSummary::Samples& count = g.record == SurveyRecord::sounding   ? soundings
+                                 : g.record == SurveyRecord::quantity ? quantities
+                                                                      : samples;
+    ++count.placed;
+    if (g.has(kSampleNoFix)) ++count.no_fix;
+    if (g.has(kSampleExtrapolated)) ++count.extrapolated;
+    if (g.has(kSampleDeadReckoning)) ++count.dead_reckoning;
     for (auto& o : outputs) o->on_sample(g);
   }
 
@@ -408,6 +411,8 @@ RunSummary Runtime::run(bool handle_signals) {
   summary.states_out = impl.states_out;
   summary.fusion_busy_s = impl.fusion_busy_s;
   summary.samples = impl.samples;
+  summary.soundings = impl.soundings;
+  summary.quantities = impl.quantities;
   summary.queue = impl.queue.stats();
   for (const auto& c : impl.sensors) summary.sensors.push_back({c->name(), c->counters()});
   // Fusion has ended: reading the filters from this thread is safe.
@@ -452,10 +457,13 @@ void log_summary(const RunSummary& s) {
     if (!gates.empty()) gates += ")";
     spdlog::info("  filter {}: {} states out, {} failures{}", f.name, f.states_out, f.failures, gates);
   }
-  if (s.samples.placed > 0)
-    spdlog::info("  survey: {} water-quality samples georeferenced ({} without a fix, {} extrapolated, "
-                 "{} while dead reckoning)",
-                 s.samples.placed, s.samples.no_fix, s.samples.extrapolated, s.samples.dead_reckoning);
+  for (const auto& [count, what] : {std::pair{&s.samples, "water-quality samples"},
+                                     std::pair{&s.soundings, "depth soundings"},
+                                     std::pair{&s.quantities, "other quantities"}}) {
+    if (count->placed == 0) continue;
+    spdlog::info("  survey: {} {} georeferenced ({} without a fix, {} extrapolated, {} while dead reckoning)",
+                 count->placed, what, count->no_fix, count->extrapolated, count->dead_reckoning);
+  }
   if (!s.filter_errors.empty() || !s.sensor_errors.empty()) {
     spdlog::info("accuracy against the truth:");
     for (const auto& line : accuracy_table(s.filter_errors, s.sensor_errors)) spdlog::info("  {}", line);

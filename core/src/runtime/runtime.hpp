@@ -40,7 +40,10 @@ struct RunSummary {
   std::vector<Filter> filters;
   struct Samples {
     std::uint64_t placed = 0, no_fix = 0, extrapolated = 0, dead_reckoning = 0;
-  } samples;  ///< water-quality samples georeferenced (outputs.survey)
+  };
+  Samples samples;     ///< water-quality samples georeferenced (outputs.survey)
+  Samples soundings;   ///< depth soundings georeferenced
+  Samples quantities;  ///< other quantities (sf::Quantity) georeferenced
   std::map<std::string, ErrorStats, std::less<>> filter_errors;  ///< with outputs.truth
   std::map<std::string, ErrorStats, std::less<>> sensor_errors;
   double measurements_per_s() const { return wall_s > 0 ? measurements_in / wall_s : 0; }

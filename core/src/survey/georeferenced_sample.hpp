@@ -1,5 +1,6 @@
 #pragma once
-// A water-quality sample tied to where and when it was taken.
+// A survey record — a water-quality sample, a depth sounding or any other
+// quantity — tied to where and when it was taken.
 
 #include <cstdint>
 #include <string>
@@ -19,12 +20,27 @@ enum SampleFlag : std::uint32_t {
   kSampleStateGap = 1u << 4,       ///< the bracketing states were more than 2 s apart
 };
 
+/// What a georeferenced record holds; each has a layer of its own in the survey
+/// database ("samples", "soundings", "quantities").
+enum class SurveyRecord : std::uint8_t { water_quality, sounding, quantity };
+
+std::string_view layer_name(SurveyRecord record);
+
 struct GeoreferencedSample {
+  SurveyRecord record = SurveyRecord::water_quality;
   std::string sensor;
   std::uint64_t seq = 0;
   TimeNs t_ns = 0;                 ///< time of validity (after the sensor's lag)
+  /// Its values, a column each. A sounding's: depth_below_transducer and
+  /// sounder_sigma, and with a known draft depth (below the water surface),
+  /// sigma_depth and draft, all in m. A Quantity's: its name (name_0, name_1, … for
+  /// several values) and name_sigma where given.
   std::vector<WaterQualityParameter> parameters;
-  /// The probe's position (its mounting lever arm applied), WGS-84; NaN without a fix.
+  /// Where it was taken, WGS-84; NaN without a fix: the probe's position (its
+  /// mounting lever arm applied) — for a sounding the sounded point on the bottom
+  /// (the transducer's lever arm plus the depth along the beam), so height_m is
+  /// the bottom's height above the ellipsoid and sigma_down_m/v95_m its vertical
+  /// uncertainty (the position's, the attitude's and the sounder's).
   double lat_deg = 0, lon_deg = 0, height_m = 0;
   double sigma_north_m = 0, sigma_east_m = 0, sigma_down_m = 0;  ///< 1σ
   double h95_m = 0, v95_m = 0;     ///< 95 % horizontal radius and vertical bound

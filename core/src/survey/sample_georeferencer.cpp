@@ -18,7 +18,54 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   return S;
 }
 
+bool georeferenced(const Measurement& m) {
+  return m.get_if<WaterQualitySample>() || m.get_if<DepthSounding>() || m.get_if<Quantity>();
+}
+
+// A record's values as columns, before the placement adds a sounding's derived ones.
+GeoreferencedSample record_of(const Measurement& m) {
+  GeoreferencedSample g;
+  g.sensor = std::string(m.header.sensor);
+  g.seq = m.header.seq;
+  g.t_ns = m.header.t_valid_ns;
+  if (const auto* w = m.get_if<WaterQualitySample>()) {
+    g.parameters = w->parameters;
+  } else if (const auto* d = m.get_if<DepthSounding>()) {
+    g.record = SurveyRecord::sounding;
+    g.parameters = {{"depth_below_transducer", "m", d->depth_m}, {"sounder_sigma", "m", d->sigma_m}};
+  } else if (const auto* q = m.get_if<Quantity>()) {
+    g.record = SurveyRecord::quantity;
+    const bool several = q->values.size() > 1;
+    for (std::size_t i = 0; i < q->values.size(); ++i) {
+      const std::string name = several ? q->name + "_" + std::to_string(i) : q->name;
+      g.parameters.push_back({name, q->unit, q->values[i]});
+      if (i < q->sigmas.size()) g.parameters.push_back({name + "_sigma", q->unit, q->sigmas[i]});
+    }
+  }
+  return g;
+}
+
+// A sounding's depth below the water surface: the draft plus the beam's vertical
+// part (`beam_n`, the depth along the body's down axis rotated to NED), with
+// `variance_down` that part's variance (the sounder's σ and the tilt's).
+void add_depth_below_surface(const DepthSounding& d, const Eigen::Vector3d& beam_n, double variance_down,
+                             GeoreferencedSample& g) {
+  if (!d.draft_m) return;  // unknown: only the bottom's height and the raw depth are known
+  g.parameters.push_back({"depth", "m", *d.draft_m + beam_n.z()});
+  g.parameters.push_back({"sigma_depth", "m", std::sqrt(variance_down)});
+  g.parameters.push_back({"draft", "m", *d.draft_m});
+}
+
 }  // namespace
+
+std::string_view layer_name(SurveyRecord record) {
+  switch (record) {
+    case SurveyRecord::water_quality: return "samples";
+    case SurveyRecord::sounding: return "soundings";
+    case SurveyRecord::quantity: return "quantities";
+  }
+  return "samples";
+}
 
 std::string sample_flags_text(std::uint32_t flags) {
   static constexpr std::pair<SampleFlag, const char*> kNames[] = {
@@ -87,7 +134,7 @@ void SampleGeoreferencer::on_state(const FusedState& state) {
 }
 
 void SampleGeoreferencer::on_sample(const Measurement& m) {
-  if (!m.get_if<WaterQualitySample>()) return;
+  if (!georeferenced(m)) return;
   Measurement copy = m;
   pending_.push_back(std::move(copy));
   release_ready();
@@ -155,32 +202,42 @@ void SampleGeoreferencer::place(const Measurement& m, const FusedState* before, 
 }
 
 void SampleGeoreferencer::emit(const Measurement& m, const std::optional<FusedState>& state, std::uint32_t flags) {
-  GeoreferencedSample g;
-  g.sensor = std::string(m.header.sensor);
-  g.seq = m.header.seq;
-  g.t_ns = m.header.t_valid_ns;
-  g.parameters = std::get<WaterQualitySample>(m.data).parameters;
+  GeoreferencedSample g = record_of(m);
   g.filter = filter_;
+  const DepthSounding* sounding = m.get_if<DepthSounding>();
+  // The point placed: the sensor's lever arm, and for a sounding the depth along
+  // the beam (the body's down axis) beyond it.
+  const Eigen::Vector3d beam_b(0.0, 0.0, sounding ? sounding->depth_m : 0.0);
+  const Eigen::Vector3d l_b = (lever_arm_ ? lever_arm_(m.header.sensor) : Eigen::Vector3d::Zero()) + beam_b;
+  const double sounder_var = sounding ? sounding->sigma_m * sounding->sigma_m : 0.0;
   if (!state) {
     g.flags = flags | kSampleNoFix;
     g.lat_deg = g.lon_deg = g.height_m = kNaN;
     g.sigma_north_m = g.sigma_east_m = g.sigma_down_m = g.h95_m = g.v95_m = kNaN;
+    if (sounding) add_depth_below_surface(*sounding, beam_b, sounder_var, g);  // taken level
     sink_(g);
     return;
   }
   const FusedState& s = *state;
   if (s.has(kDeadReckoning)) flags |= kSampleDeadReckoning;
-  // Probe = reference + C_nb l. With the attitude error ψ (NED), the probe moves by
+  // Point = reference + C_nb l. With the attitude error ψ (NED), the point moves by
   // −[(C l)×] ψ, so its covariance is J P Jᵀ with J = [I, 0, −[(C l)×]].
-  const Eigen::Vector3d l_b = lever_arm_ ? lever_arm_(m.header.sensor) : Eigen::Vector3d::Zero();
   Eigen::Vector3d offset_n;
+  Eigen::Vector3d beam_n = beam_b;  // level unless the attitude says otherwise
   Eigen::Matrix3d cov;
+  double depth_var = sounder_var;
   if (s.has(kAttitudeValid) && s.has(kHeadingValid)) {
-    offset_n = s.q_nb.toRotationMatrix() * l_b;
+    const Eigen::Matrix3d C = s.q_nb.toRotationMatrix();
+    offset_n = C * l_b;
+    beam_n = C * beam_b;
     Eigen::Matrix<double, 3, 9> J = Eigen::Matrix<double, 3, 9>::Zero();
     J.leftCols<3>().setIdentity();
     J.rightCols<3>() = -skew(offset_n);
     cov = J * s.cov * J.transpose();
+    // Depth below the surface moves with the beam's tilt only, not with the position.
+    const Eigen::RowVector3d tilt = -skew(beam_n).row(2);
+    depth_var = sounder_var * (C.col(2).z() * C.col(2).z()) + tilt * s.cov.bottomRightCorner<3, 3>() * tilt.transpose();
+    if (sounding) cov += C.col(2) * C.col(2).transpose() * sounder_var;
   } else if (s.has(kHeadingValid)) {
     // Heading only: the boat taken as level; the yaw uncertainty swings the arm.
     const double yaw = deg_to_rad(s.rpy_deg.z());
@@ -188,6 +245,8 @@ void SampleGeoreferencer::emit(const Measurement& m, const std::optional<FusedSt
     cov = s.cov.topLeftCorner<3, 3>();
     const Eigen::Vector3d swing(-offset_n.y(), offset_n.x(), 0.0);  // ∂offset/∂yaw
     cov += swing * swing.transpose() * s.cov(8, 8);
+    cov(2, 2) += sounder_var;
+    if (sounding) flags |= kSampleNoAttitude;  // the beam's tilt is unknown
   } else {
     // Unknown attitude: only the arm's vertical part can be applied; its horizontal
     // length becomes uncertainty in every direction.
@@ -196,14 +255,18 @@ void SampleGeoreferencer::emit(const Measurement& m, const std::optional<FusedSt
     const double arm2 = l_b.head<2>().squaredNorm();
     cov(0, 0) += arm2;
     cov(1, 1) += arm2;
-    if (arm2 > 0) flags |= kSampleNoAttitude;
+    cov(2, 2) += sounder_var;
+    if (arm2 > 0 || sounding) flags |= kSampleNoAttitude;
   }
+  if (sounding) add_depth_below_surface(*sounding, beam_n, depth_var, g);
+  // The horizontal offset as arcs at the point's own height (a sounding's is tens
+  // of metres below the reference: the reference's radius would be off by d/R).
   const double lat = deg_to_rad(s.lat_deg);
-  const double M = wgs84::meridian_radius_m(lat) + s.height_m;
-  const double N = wgs84::prime_vertical_radius_m(lat) + s.height_m;
+  g.height_m = s.height_m - offset_n.z();
+  const double M = wgs84::meridian_radius_m(lat) + g.height_m;
+  const double N = wgs84::prime_vertical_radius_m(lat) + g.height_m;
   g.lat_deg = s.lat_deg + rad_to_deg(offset_n.x() / M);
   g.lon_deg = s.lon_deg + rad_to_deg(offset_n.y() / (N * std::cos(lat)));
-  g.height_m = s.height_m - offset_n.z();
   g.sigma_north_m = std::sqrt(cov(0, 0));
   g.sigma_east_m = std::sqrt(cov(1, 1));
   g.sigma_down_m = std::sqrt(cov(2, 2));

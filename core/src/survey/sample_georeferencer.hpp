@@ -1,5 +1,5 @@
 #pragma once
-// Ties each water-quality sample to the fused position at its time of validity:
+// Ties each survey record (water-quality sample, depth sounding, Quantity) to the fused position at its time of validity:
 // interpolated between the filter states around it (not the latest state), plus
 // the probe's lever arm rotated by the fused attitude, with the uncertainty of
 // both. A sample waits until a state after it exists; if none comes within
@@ -33,7 +33,7 @@ class SampleGeoreferencer {
 
   /// A state from any filter (others than the chosen one are ignored).
   void on_state(const FusedState& state);
-  /// A water-quality measurement (other kinds are ignored).
+  /// A water-quality sample, depth sounding or Quantity (other kinds are ignored).
   void on_sample(const Measurement& m);
   /// Data time moved on (any measurement's time): releases samples waited on too long.
   void on_time(TimeNs t_ns);

@@ -68,11 +68,8 @@ SurveyDatabase::SurveyDatabase(const std::filesystem::path& file, bool overwrite
     dataset_ = driver->Create(file.c_str(), 0, 0, 0, GDT_Unknown, nullptr);
     if (!dataset_) fail(file, "cannot create the survey database");
   }
-  samples_layer_ = layer("samples", wkbPoint);
+  point_layer(SurveyRecord::water_quality);  // always there, for QGIS and the exports
   track_layer_ = layer("track", wkbLineString);
-  // Parameter columns already present (appending to an existing survey).
-  OGRFeatureDefn* defn = samples_layer_->GetLayerDefn();
-  for (int i = 0; i < defn->GetFieldCount(); ++i) parameter_fields_[defn->GetFieldDefn(i)->GetNameRef()] = i;
   if (dataset_->StartTransaction() != OGRERR_NONE) fail(file, "cannot start a transaction");
   in_transaction_ = true;
 }
@@ -84,7 +81,7 @@ OGRLayer* SurveyDatabase::layer(const char* name, int geometry_type) {
   wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);  // x = longitude
   OGRLayer* l = dataset_->CreateLayer(name, &wgs84, static_cast<OGRwkbGeometryType>(geometry_type), nullptr);
   if (!l) fail(file_, std::string("cannot create layer ") + name);
-  if (std::string(name) == "samples") {
+  if (geometry_type == wkbPoint) {
     for (const Column& c : kSampleColumns) {
       OGRFieldDefn field(c.name, c.type);
       if (l->CreateField(&field) != OGRERR_NONE) fail(file_, std::string("cannot create field ") + c.name);
@@ -98,20 +95,31 @@ OGRLayer* SurveyDatabase::layer(const char* name, int geometry_type) {
   return l;
 }
 
-int SurveyDatabase::parameter_field(const WaterQualityParameter& p) {
+SurveyDatabase::PointLayer& SurveyDatabase::point_layer(SurveyRecord record) {
+  PointLayer& p = points_.at(static_cast<std::size_t>(record));
+  if (p.layer) return p;
+  p.layer = layer(std::string(layer_name(record)).c_str(), wkbPoint);
+  // Columns already present (appending to an existing survey).
+  OGRFeatureDefn* defn = p.layer->GetLayerDefn();
+  for (int i = 0; i < defn->GetFieldCount(); ++i) p.fields[defn->GetFieldDefn(i)->GetNameRef()] = i;
+  return p;
+}
+
+int SurveyDatabase::parameter_field(PointLayer& layer, const WaterQualityParameter& p) {
   const std::string name = column_name(p);
-  if (auto it = parameter_fields_.find(name); it != parameter_fields_.end()) return it->second;
+  if (auto it = layer.fields.find(name); it != layer.fields.end()) return it->second;
   OGRFieldDefn field(name.c_str(), OFTReal);
-  if (samples_layer_->CreateField(&field) != OGRERR_NONE) fail(file_, "cannot add column " + name);
-  const int index = samples_layer_->GetLayerDefn()->GetFieldIndex(name.c_str());
-  parameter_fields_[name] = index;
+  if (layer.layer->CreateField(&field) != OGRERR_NONE) fail(file_, "cannot add column " + name);
+  const int index = layer.layer->GetLayerDefn()->GetFieldIndex(name.c_str());
+  layer.fields[name] = index;
   return index;
 }
 
 void SurveyDatabase::add_sample(const GeoreferencedSample& s) {
+  PointLayer& layer = point_layer(s.record);
   std::vector<std::pair<int, double>> values;
-  for (const auto& p : s.parameters) values.emplace_back(parameter_field(p), p.value);
-  OGRFeature* f = OGRFeature::CreateFeature(samples_layer_->GetLayerDefn());
+  for (const auto& p : s.parameters) values.emplace_back(parameter_field(layer, p), p.value);
+  OGRFeature* f = OGRFeature::CreateFeature(layer.layer->GetLayerDefn());
   f->SetField("time_utc", format_iso8601(s.t_ns).c_str());
   f->SetField("t_ns", static_cast<GIntBig>(s.t_ns));
   f->SetField("sensor", s.sensor.c_str());
@@ -132,10 +140,10 @@ void SurveyDatabase::add_sample(const GeoreferencedSample& s) {
     f->SetGeometry(&point);
   }  // no fix: the sample is kept, with no geometry and null position fields
   for (const auto& [index, value] : values) f->SetField(index, value);
-  const OGRErr err = samples_layer_->CreateFeature(f);
+  const OGRErr err = layer.layer->CreateFeature(f);
   OGRFeature::DestroyFeature(f);
   if (err != OGRERR_NONE) fail(file_, "cannot write a sample");
-  ++samples_;
+  ++layer.written;
 }
 
 void SurveyDatabase::add_track_point(TimeNs t_ns, double lat_deg, double lon_deg) {

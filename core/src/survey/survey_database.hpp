@@ -3,10 +3,13 @@
 // directly, written through GDAL/OGR. Layer "samples": one point per
 // water-quality sample (WGS-84 longitude/latitude), with its time, every
 // parameter (a column "<name>_<unit>" each, added as new parameters appear), its
-// position uncertainty and quality flags. Layer "track": the vessel's fused
+// position uncertainty and quality flags. Layers "soundings" (the sounded bottom
+// points) and "quantities" (sf::Quantity records) the same way, created with their
+// first record. Layer "track": the vessel's fused
 // track as line segments, one per batch. Everything between two commit() calls
 // is one transaction, so a power cut loses at most the last batch.
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -39,7 +42,10 @@ class SurveyDatabase {
   /// Writes the samples layer to GeoJSON and CSV (longitude/latitude columns).
   void export_to(const std::filesystem::path& geojson, const std::filesystem::path& csv);
 
-  std::uint64_t samples_written() const { return samples_; }
+  /// Water-quality samples written (soundings_written(), quantities_written() for the others).
+  std::uint64_t samples_written() const { return points_[0].written; }
+  std::uint64_t soundings_written() const { return points_[1].written; }
+  std::uint64_t quantities_written() const { return points_[2].written; }
   const std::filesystem::path& file() const { return file_; }
 
   /// The column name of a parameter: "<name>_<unit>", the unit's "%" written
@@ -48,20 +54,25 @@ class SurveyDatabase {
   static std::string column_name(const WaterQualityParameter& p);
 
  private:
+  /// A point layer and the columns it has so far.
+  struct PointLayer {
+    OGRLayer* layer = nullptr;
+    std::map<std::string, int> fields;
+    std::uint64_t written = 0;
+  };
   OGRLayer* layer(const char* name, int geometry_type);
-  int parameter_field(const WaterQualityParameter& p);
+  PointLayer& point_layer(SurveyRecord record);
+  int parameter_field(PointLayer& layer, const WaterQualityParameter& p);
 
   std::filesystem::path file_;
   GDALDataset* dataset_ = nullptr;
-  OGRLayer* samples_layer_ = nullptr;
+  std::array<PointLayer, 3> points_;  ///< by SurveyRecord
   OGRLayer* track_layer_ = nullptr;
-  std::map<std::string, int> parameter_fields_;
   struct TrackPoint {
     TimeNs t_ns;
     double lat, lon;
   };
   std::vector<TrackPoint> segment_;
-  std::uint64_t samples_ = 0;
   bool in_transaction_ = false;
 };
 
