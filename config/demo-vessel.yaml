@@ -1,10 +1,10 @@
 # The demo vessel: replays the synthetic survey that `scripts/demo` writes with
 # `seafuse sim` (into build/demo-survey/) — a Topcon GPS (NMEA), a MicroStrain
-# 3DM-GX2 IMU (binary frames), a digital compass (NMEA HDG) and a YSI 6-series
-# water-quality sonde (its RS-232 run output) — through the GPS/INS extended
-# Kalman filter and, side by side, the linear Kalman filter; places every
-# water-quality sample where and when it was taken, in a GeoPackage survey
-# database; publishes states and samples on DDS (loopback only), and prints the
+# 3DM-GX2 IMU (binary frames), a digital compass (NMEA HDG), a YSI 6-series
+# water-quality sonde (its RS-232 run output) and an echo sounder (NMEA DPT, DBT,
+# MTW) — through the GPS/INS extended Kalman filter and, side by side, the linear
+# Kalman filter; places every water-quality sample and every sounding where and
+# when it was taken, in a GeoPackage survey database; publishes states and samples on DDS (loopback only), and prints the
 # filters' accuracy against the simulated truth. Every key is documented in
 # config/example-vessel.yaml.
 vessel: demo-boat
@@ -48,6 +48,16 @@ sensors:
       latency_ms: 100           # a line takes ~0.1 s at 9600 baud
       # The optical DO probe answers slowly: its readings describe the water ~8 s earlier.
       lag_s: {do_saturation: 8, do_concentration: 8}
+
+  - name: sounder
+    plugin: nmea_depth
+    transport: {type: replay, file: ../build/demo-survey/sounder.sfcap, speed: 20}
+    # The transducer, 1 m aft of and 0.5 m below the reference point (the waterline).
+    mounting: {lever_arm_m: [-1.0, 0.0, 0.5]}
+    params:
+      latency_ms: 50
+      sigma_m: 0.03             # one ping's noise, and 0.2 % of the depth for the sound speed
+      sigma_fraction: 0.002
 
 filters:
   - name: ekf

@@ -113,6 +113,19 @@ sensors:                      # required, at least one
       latency_ms: 100         # a line takes ~0.1 s at 9600 baud
       lag_s: {do_concentration: 8, do_saturation: 8}   # response lag per parameter: its time moves back
 
+  - name: sounder
+    plugin: nmea_depth        # a single-beam echo sounder's NMEA output: DPT, DBT, DBS, MTW (docs/nmea-depth.md)
+    transport: {type: serial, device: /dev/ttyUSB4, baud: 4800}
+    mounting: {lever_arm_m: [-1.0, 0.0, 0.5]}  # the transducer; soundings are placed where its beam meets the bottom
+    params:
+      source: auto            # auto (DPT, else DBT, else DBS) | DPT | DBT | DBS: the one sentence that makes soundings
+      draft_m: 0.5            # the transducer below the waterline; unset: from DPT's offset or DBS − DBT
+      sigma_m: 0.05           # 1σ of a sounding: √(sigma_m² + (sigma_fraction · depth)²)
+      sigma_fraction: 0.005   # the sound-speed part (0.5 %: 7.5 m/s in 1500)
+      min_depth_m: 0.3        # shallower is no sounding (blanking distance, lost bottom sent as 0)
+      latency_ms: 0
+      require_checksum: true
+
 filters:                      # optional
   - name: ekf
     plugin: gps_ins_ekf       # the 21-error-state GPS/INS EKF of the source document (docs/gps_ins_ekf.md)
@@ -240,11 +253,11 @@ outputs:                      # optional
     # import-sonde` places a sonde's own log on (docs/ysi-sonde.md), about 90 MB an hour.
     - {type: jsonl, content: states, filter: ekf, rate_hz: 10, path: out/ekf_states.jsonl}
     - {type: jsonl, content: measurements, path: out/measurements.jsonl}  # every raw measurement, in fusion order
-  survey:                     # water-quality samples placed where and when they were taken
+  survey:                     # water-quality samples, soundings and quantities placed where and when they were taken
     filter: ekf               # whose states place them (interpolated between states) and draw the track
     max_wait_s: 5             # a sample waits this long (data time) for a state after it, else is extrapolated
     history_s: 30             # states kept for lagged samples (≥ the longest lag_s)
-    geopackage: out/survey.gpkg    # opens in QGIS: layers "samples" and "track"
+    geopackage: out/survey.gpkg    # opens in QGIS: layers "samples", "soundings", "quantities" and "track"
     overwrite: false          # false: append to an existing survey (a restart mid-survey loses nothing)
     geojson: out/survey.geojson    # exports written at exit
     csv: out/samples.csv

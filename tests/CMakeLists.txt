@@ -29,7 +29,8 @@ sf_test(test_linear_kf plugins/linear_kf_test.cpp
 sf_test(test_core core/vessel_config_test.cpp core/dds_config_test.cpp core/measurement_queue_test.cpp
         core/sample_georeferencer_test.cpp core/clock_offset_test.cpp
         core/plugin_loader_test.cpp LINK seafuse_runtime)
-add_dependencies(test_core abi_mismatch_plugin not_a_plugin topcon_gps linear_kf)
+# The shipped vessel files load every in-tree plugin.
+add_dependencies(test_core abi_mismatch_plugin not_a_plugin programs)
 
 sf_test(test_transports core/serial_transport_test.cpp core/udp_transport_test.cpp
         core/tcp_transport_test.cpp LINK seafuse_runtime util)
@@ -39,8 +40,7 @@ sf_test(test_dds core/dds_round_trip_test.cpp core/dds_water_quality_test.cpp LI
 sf_test(test_runtime core/runtime_replay_test.cpp core/navigation_scenarios_test.cpp
         core/survey_test.cpp core/diagnostics_test.cpp core/plugin_contract_test.cpp
         LINK seafuse_runtime seafuse_sim)
-add_dependencies(test_runtime topcon_gps linear_kf microstrain_gx2 nmea_compass gps_ins_ekf ysi_sonde
-                 misbehaving_gnss)
+add_dependencies(test_runtime programs misbehaving_gnss)
 
 add_subdirectory(interop)
 add_subdirectory(links)

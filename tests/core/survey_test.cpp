@@ -74,6 +74,8 @@ sensors:
                         [180, 0.77], [210, -0.57], [240, -2.04], [270, -2.79], [300, -2.22], [330, -0.63]]
   - {name: sonde, plugin: ysi_sonde, transport: {type: replay, file: sonde.sfcap},
      mounting: {lever_arm_m: [0.5, 0.0, 0.6]}, params: {latency_ms: 100, lag_s: {do_saturation: 8, do_concentration: 8}}}
+  - {name: sounder, plugin: nmea_depth, transport: {type: replay, file: sounder.sfcap},
+     mounting: {lever_arm_m: [-1.0, 0.0, 0.5]}, params: {latency_ms: 50, sigma_m: 0.03, sigma_fraction: 0.002}}
 filters:
   - {name: ekf, plugin: gps_ins_ekf, inputs: [imu, gps, compass], params: {heading_source: compass}}
 outputs:
@@ -128,6 +130,43 @@ TEST_F(SurveyTest, EverySampleLandsInTheGeoPackageWhereItWasTaken) {
   EXPECT_LE(no_fix, 10);      // only the seconds before the EKF aligns
   EXPECT_TRUE(std::filesystem::exists(dir_ / "out/survey.geojson"));
   EXPECT_TRUE(std::filesystem::exists(dir_ / "out/samples.csv"));
+}
+
+TEST_F(SurveyTest, EverySoundingLandsAtTheBottomItSounded) {
+  const RunSummary s = run();
+  EXPECT_EQ(s.soundings.placed, files_.sounder_pings);  // DPT makes them; DBT (the same pings) does not
+  EXPECT_EQ(s.quantities.placed, (files_.sounder_pings + 1) / 2);  // MTW once a second
+  const auto features = ogr_features(dir_ / "out/survey.gpkg", "soundings");
+  ASSERT_EQ(features.size(), files_.sounder_pings) << "ogrinfo read a different number of soundings";
+
+  // The truth: the bottom point each ping's beam reached.
+  const CsvTable truth = CsvTable::load(files_.sounder_truth, {"t_s", "bottom_lat_deg", "bottom_lon_deg", "bottom_h_m"});
+  const int c_t = truth.column("t_s"), c_lat = truth.column("bottom_lat_deg");
+  const int c_lon = truth.column("bottom_lon_deg"), c_h = truth.column("bottom_h_m");
+  const double t0 = truth.at(0, c_t), rate_hz = 2.0;
+  int scored = 0, inside_h = 0, inside_v = 0;
+  double sum_sq_v = 0;
+  for (const auto& f : features) {
+    if (f.at("flags_text").find("no_fix") != std::string::npos) continue;
+    const double t = std::stoll(f.at("t_ns")) * 1e-9;
+    const auto row = static_cast<std::size_t>(std::lround((t - t0) * rate_hz));  // the ping at that time
+    ASSERT_LT(row, truth.rows());
+    ASSERT_NEAR(truth.at(row, c_t), t, 0.01) << "the sounding's time is not its ping's";
+    EXPECT_NEAR(std::stod(f.at("draft_m")), 0.5, 1e-12);  // from DPT's offset
+    const LocalTangentPlane plane(truth.at(row, c_lat), truth.at(row, c_lon), truth.at(row, c_h));
+    const Eigen::Vector3d e =
+        plane.ned_from_lla_deg(std::stod(f.at("lat_deg")), std::stod(f.at("lon_deg")), std::stod(f.at("height_m")));
+    inside_h += e.head<2>().norm() <= std::stod(f.at("h95_m"));
+    inside_v += std::abs(e.z()) <= std::stod(f.at("v95_m"));
+    sum_sq_v += e.z() * e.z();
+    ++scored;
+  }
+  std::printf("soundings: %d scored, bottom height RMS %.3f m, %.1f %% inside their stated 95 %% circle, "
+              "%.1f %% inside their 95 %% vertical bound\n",
+              scored, std::sqrt(sum_sq_v / scored), 100.0 * inside_h / scored, 100.0 * inside_v / scored);
+  EXPECT_GT(scored, 400);
+  EXPECT_GE(static_cast<double>(inside_h) / scored, 0.95);
+  EXPECT_GE(static_cast<double>(inside_v) / scored, 0.95);
 }
 
 TEST_F(SurveyTest, TheTrackLayerHoldsTheFusedTrack) {

@@ -29,5 +29,11 @@ awk -v n="$received" -v s="$states" 'BEGIN { exit !(n >= 0.99 * s && n <= s) }' 
 placed=$(sed -n 's/.*survey: \([0-9]*\) water-quality samples georeferenced.*/\1/p' "$log")
 rows=$(ogrinfo -so "$build/demo-out/survey.gpkg" samples | sed -n 's/^Feature Count: //p')
 [[ -n $placed && $placed -gt 1000 && $rows -eq $placed ]] || fail "survey: $placed placed, $rows in the GeoPackage"
+# Every ping of the simulated sounder a sounding in the GeoPackage.
+pings=$(sed -n 's/.* \([0-9]*\) sounder pings.*/\1/p' "$log")
+soundings=$(sed -n 's/.*survey: \([0-9]*\) depth soundings georeferenced.*/\1/p' "$log")
+sounding_rows=$(ogrinfo -so "$build/demo-out/survey.gpkg" soundings | sed -n 's/^Feature Count: //p')
+[[ -n $pings && $pings -gt 1000 && $soundings -eq $pings && $sounding_rows -eq $pings ]] ||
+  fail "sounder: $pings pings, $soundings placed, $sounding_rows in the GeoPackage"
 grep -q '<svg' "$build/demo-out/survey.svg" || fail "no picture"
-echo "demo: raw GPS $raw m, linear KF $fused m, EKF $ekf m; $received of $states states received over DDS; $rows samples in the survey"
+echo "demo: raw GPS $raw m, linear KF $fused m, EKF $ekf m; $received of $states states received over DDS; $rows samples and $sounding_rows soundings in the survey"

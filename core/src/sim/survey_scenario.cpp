@@ -48,7 +48,25 @@ std::vector<double> water_at(const SondeSimConfig& c, double north, double east,
   return {temp, spcond, do_sat, do_mgl, ph, turbidity, depth, battery};
 }
 
+// Where the beam from the transducer (NED position `p`, from the origin and the
+// mean surface) along `u` meets the bottom: the range r with p_d + r u_d =
+// D(p_n + r u_n, p_e + r u_e), by fixed-point iteration (it contracts while the
+// bottom's slope along the beam is below the beam's steepness, always here).
+double beam_range_m(const Eigen::Vector3d& p, const Eigen::Vector3d& u) {
+  double r = (bottom_depth_m(p.x(), p.y()) - p.z()) / u.z();
+  for (int i = 0; i < 20; ++i) {
+    const double next = (bottom_depth_m(p.x() + r * u.x(), p.y() + r * u.y()) - p.z()) / u.z();
+    if (std::abs(next - r) < 1e-9) return next;
+    r = next;
+  }
+  return r;
+}
+
 }  // namespace
+
+double bottom_depth_m(double north_m, double east_m) {
+  return 15.0 + 5.0 * std::sin(2 * kPi * north_m / 300.0) + 0.03 * east_m;
+}
 
 void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
   const double h = c.water_msl_m + c.geoid_separation_m;
@@ -58,6 +76,9 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
     *noise *= c.noise_scale;
   ImuErrors imu_a(imu_config, c.seed * 7919 + 1), imu_b(imu_config, c.seed * 7919 + 2);
   std::mt19937_64 rng(c.seed);
+  // The sounder draws from a stream of its own, so that adding it left every other
+  // sensor's noise as it was for a seed.
+  std::mt19937_64 sounder_rng(c.seed * 7919 + 3);
   std::normal_distribution<double> gauss(0.0, 1.0);
   const Eigen::Vector3d field_n = earth_field_ned(c);
 
@@ -66,6 +87,7 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
   const long gps_every = std::max(1L, std::lround(c.imu_rate_hz / c.gps.rate_hz));
   const long compass_every = std::max(1L, std::lround(c.imu_rate_hz / c.compass.rate_hz));
   const long sonde_every = std::max(1L, std::lround(c.imu_rate_hz / c.sonde.rate_hz));
+  const long sounder_every = std::max(1L, std::lround(c.imu_rate_hz / c.sounder.rate_hz));
   static const std::vector<double> kSondeNoise{0.01, 0.5, 0.2, 0.02, 0.01, 0.3, 0.005, 0.02};
   std::vector<double> do_lagged;  // the DO probe's first-order response state
   const double lat0 = deg_to_rad(c.origin_lat_deg), lon0 = deg_to_rad(c.origin_lon_deg);
@@ -139,6 +161,32 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
       for (std::size_t i = 0; i < sr.reported.size(); ++i)
         sr.reported[i] += c.noise_scale * kSondeNoise[i] * gauss(rng);
       sink.sonde(sr);
+    }
+
+    if (c.sounder.enabled && k % sounder_every == 0) {
+      const double M = wgs84::meridian_radius_m(s.p_llh.x()) + s.p_llh.z();
+      const double N = wgs84::prime_vertical_radius_m(s.p_llh.x()) + s.p_llh.z();
+      // The transducer in the plane of the origin and the mean surface (down +).
+      const Eigen::Vector3d ref((s.p_llh.x() - lat0) * M, (s.p_llh.y() - lon0) * N * std::cos(s.p_llh.x()),
+                                h - s.p_llh.z());
+      const Eigen::Vector3d transducer = ref + s.C_nb * c.sounder.lever_arm_b_m;
+      const Eigen::Vector3d beam = s.C_nb.col(2);  // the body's down axis
+      SounderReading sr;
+      sr.t_s = t;
+      sr.true_range_m = beam_range_m(transducer, beam);
+      const double sigma = std::hypot(c.sounder.sigma_m, c.sounder.sigma_fraction * sr.true_range_m);
+      sr.range_m = sr.true_range_m + c.noise_scale * sigma * gauss(sounder_rng);
+      const Eigen::Vector3d bottom = transducer + sr.true_range_m * beam;
+      sr.bottom_depth_m = bottom.z();
+      // Back to WGS-84 as an offset from the reference point (tens of metres: the
+      // radii at the bottom's own height leave µm).
+      const Eigen::Vector3d offset = bottom - ref;
+      const double h_bottom = s.p_llh.z() - offset.z();
+      const double Mb = wgs84::meridian_radius_m(s.p_llh.x()) + h_bottom;
+      const double Nb = wgs84::prime_vertical_radius_m(s.p_llh.x()) + h_bottom;
+      sr.bottom_llh = s.p_llh + Eigen::Vector3d(offset.x() / Mb, offset.y() / (Nb * std::cos(s.p_llh.x())), -offset.z());
+      sr.water_temperature_c = water_at(c.sonde, transducer.x(), transducer.y(), t, transducer.z())[0];
+      sink.sounder(sr);
     }
 
     if (k % compass_every == 0) {

@@ -50,6 +50,17 @@ struct SondeSimConfig {
   double latency_s = 0.1;     ///< a 100-byte line at 9600 baud
 };
 
+/// A single-beam echo sounder over a smooth lake bottom (bottom_depth_m()).
+struct SounderSimConfig {
+  bool enabled = true;
+  double rate_hz = 2.0;
+  /// 1 m aft of the reference point (the waterline), 0.5 m below it: the draft.
+  Eigen::Vector3d lever_arm_b_m{-1.0, 0.0, 0.5};
+  double sigma_m = 0.03;          ///< one ping's noise
+  double sigma_fraction = 0.002;  ///< ∝ range: the sound speed known to 3 m/s in 1500
+  double latency_s = 0.05;
+};
+
 struct ScenarioConfig {
   std::uint64_t seed = 1;
   TimeNs start_ns = 0;
@@ -66,6 +77,7 @@ struct ScenarioConfig {
   GpsSimConfig gps;
   CompassSimConfig compass;
   SondeSimConfig sonde;
+  SounderSimConfig sounder;
   /// The Earth's field: inclination (down positive) and strength at the lake.
   double field_inclination_deg = 63.0;
   double field_strength_gauss = 0.47;
@@ -108,6 +120,19 @@ const std::vector<std::pair<std::string, std::string>>& sonde_columns();
 /// Decimals printed per column.
 const std::vector<int>& sonde_decimals();
 
+struct SounderReading {
+  double t_s = 0;
+  double range_m = 0;        ///< measured along the beam, noisy
+  double true_range_m = 0;
+  Eigen::Vector3d bottom_llh;  ///< the bottom point the beam reaches (φ, λ rad, h m)
+  double bottom_depth_m = 0;   ///< that point's depth below the mean water surface
+  double water_temperature_c = 0;  ///< at the transducer
+};
+
+/// The simulated lake's depth below its mean surface at a point of the local
+/// plane around the origin: a 5 m swell every 300 m north, sloping down to the east.
+double bottom_depth_m(double north_m, double east_m);
+
 struct CompassReading {
   double t_s = 0;
   double sensor_heading_deg = 0;  ///< what the compass reports (magnetic, before deviation)
@@ -121,6 +146,7 @@ class ScenarioSink {
   virtual void gps(const GpsReading&) {}
   virtual void compass(const CompassReading&) {}
   virtual void sonde(const SondeReading&) {}
+  virtual void sounder(const SounderReading&) {}
 };
 
 /// The deviation the simulated compass has, degrees (magnetic − sensor), at a

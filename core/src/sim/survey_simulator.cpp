@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "sf/geodesy.hpp"
+#include "sf/nmea.hpp"
 #include "sim/compass_writer.hpp"
 #include "sim/gx2_writer.hpp"
 #include "sim/nmea_writer.hpp"
@@ -54,6 +55,13 @@ class FileSink : public ScenarioSink {
       sonde_truth_ << "t_s,probe_lat_deg,probe_lon_deg,probe_h_m";
       for (const auto& [name, unit] : sonde_columns()) sonde_truth_ << "," << name;
       sonde_truth_ << "\n";
+    }
+    if (c_.sounder.enabled) {
+      files_.sounder = dir / "sounder.sfcap";
+      files_.sounder_truth = dir / "sounder_truth.csv";
+      sounder_.emplace(files_.sounder);
+      sounder_truth_ = create(files_.sounder_truth);
+      sounder_truth_ << "t_s,bottom_lat_deg,bottom_lon_deg,bottom_h_m,bottom_depth_m,range_m\n";
     }
     if (c_.second_imu) {
       files_.imu_b = dir / "imu_b.sfcap";
@@ -167,6 +175,21 @@ class FileSink : public ScenarioSink {
     sonde_truth_ << "\n";
   }
 
+  // DPT (depth below the transducer, the transducer's depth as a positive offset)
+  // and DBT each ping, MTW once a second: what a survey sounder sends by default.
+  void sounder(const SounderReading& r) override {
+    const TimeNs received = c_.start_ns + seconds_to_ns(r.t_s + c_.sounder.latency_s + 2e-3 * uniform_(sounder_rng_));
+    const double range = std::round(r.range_m * 100.0) / 100.0;  // the sounder's 1 cm resolution
+    std::string lines = nmea::with_checksum(fmt::format("SDDPT,{:.2f},{:.2f}", range, c_.sounder.lever_arm_b_m.z()));
+    lines += nmea::with_checksum(fmt::format("SDDBT,{:.1f},f,{:.2f},M,{:.1f},F", range / 0.3048, range, range / 1.8288));
+    if (files_.sounder_pings++ % std::max(1L, std::lround(c_.sounder.rate_hz)) == 0)
+      lines += nmea::with_checksum(fmt::format("SDMTW,{:.1f},C", r.water_temperature_c));
+    sounder_->write(received, bytes_of(lines));
+    sounder_truth_ << fmt::format("{:.6f},{:.10f},{:.10f},{:.4f},{:.4f},{:.4f}\n", utc_s(r.t_s),
+                                  rad_to_deg(r.bottom_llh.x()), rad_to_deg(r.bottom_llh.y()), r.bottom_llh.z(),
+                                  r.bottom_depth_m, r.true_range_m);
+  }
+
   void compass(const CompassReading& r) override {
     const std::string line = hdg_sentence(r.sensor_heading_deg);
     const double latency = c_.compass.latency_s + 5e-3 * uniform_(rng_);
@@ -190,10 +213,10 @@ class FileSink : public ScenarioSink {
   const SurveyConfig& config_;
   const ScenarioConfig& c_;
   SurveyFiles& files_;
-  std::mt19937_64 rng_;
+  std::mt19937_64 rng_, sounder_rng_{c_.seed ^ 0x50d};  // the sounder's: the others' streams stay as they were
   std::uniform_real_distribution<double> uniform_;
-  std::ofstream gps_, truth_, ds_imu_, ds_gps_, ds_mag_, ds_heading_, ds_truth_, sonde_truth_;
-  std::optional<CaptureWriter> imu_, imu_b_, compass_, sonde_;
+  std::ofstream gps_, truth_, ds_imu_, ds_gps_, ds_mag_, ds_heading_, ds_truth_, sonde_truth_, sounder_truth_;
+  std::optional<CaptureWriter> imu_, imu_b_, compass_, sonde_, sounder_;
   long truth_tick_ = 0, mag_tick_ = 0;
 };
 
