@@ -1,4 +1,5 @@
-// A fused state through real Fast DDS participants on loopback, field by field.
+// A fused state, a sounding and keyed quantities through real Fast DDS
+// participants on loopback, field by field.
 
 #include <gtest/gtest.h>
 
@@ -7,6 +8,7 @@
 #include <thread>
 
 #include "dds/fused_state_topic.hpp"
+#include "dds/measurement_topics.hpp"
 #include "dds/participant.hpp"
 #include "temp_dir.hpp"
 
@@ -77,6 +79,78 @@ TEST(DdsRoundTrip, EveryFieldArrivesAsPublished) {
     EXPECT_EQ(m.h95_m(), horizontal_95_m(sent.cov.topLeftCorner<2, 2>()));
     EXPECT_EQ(m.v95_m(), vertical_95_m(sent.cov(2, 2)));
   }
+}
+
+// Waits until `done` holds for `received` (guarded by `mutex`), at most 5 s.
+template <class T, class Done>
+bool wait_for(std::mutex& mutex, std::condition_variable& cv, const std::vector<T>& received, Done done) {
+  std::unique_lock lock(mutex);
+  return cv.wait_for(lock, 5s, [&] { return done(received); });
+}
+
+TEST(DdsRoundTrip, QuantitiesAreInstancesOfTheirOwnPerSensorAndName) {
+  const int domain = test::test_domain();
+  auto pub = make_participant(DdsParticipantOptions::loopback(domain));
+  auto sub = make_participant(DdsParticipantOptions::loopback(domain));
+  // Keep-last 1, transient-local: a late joiner gets the newest sample of each instance.
+  const TopicQos latest{.reliable = true, .history_depth = 1, .transient_local = true};
+  QuantityWriter writer(*pub, "seafuse/test_boat/quantity", latest);
+  for (int i = 0; i < 3; ++i) {
+    Measurement m;
+    m.header.sensor = "sounder";
+    m.header.t_valid_ns = 1'000'000'000LL * i;
+    m.header.seq = static_cast<std::uint64_t>(i);
+    writer.write(to_message(m, Quantity{"water_temperature", "degC", {15.0 + i}, {}}, "test-boat"));
+    writer.write(to_message(m, Quantity{"current_ne", "m/s", {0.1 * i, -0.2}, {0.01, 0.02}}, "test-boat"));
+  }
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::vector<msg::Quantity> received;
+  TopicReader<msg::Quantity, msg::QuantityPubSubType> reader(*sub, "seafuse/test_boat/quantity", latest,
+                                                             [&](const msg::Quantity& q) {
+                                                               std::lock_guard lock(mutex);
+                                                               received.push_back(q);
+                                                               cv.notify_all();
+                                                             });
+  ASSERT_TRUE(wait_for(mutex, cv, received, [](const auto& r) { return r.size() >= 2; }));
+  std::this_thread::sleep_for(300ms);  // nothing more comes: one sample per instance
+  std::lock_guard lock(mutex);
+  ASSERT_EQ(received.size(), 2u) << "a keyless type would keep one sample for the whole topic";
+  for (const auto& q : received) {
+    std::string why;
+    const auto m = from_message(q, why);
+    ASSERT_TRUE(m) << why;
+    const auto& got = std::get<Quantity>(m->data);
+    EXPECT_EQ(q.seq(), 2u);  // the newest of its instance
+    EXPECT_EQ(m->header.t_valid_ns, 2'000'000'000LL);
+    if (got.name == "water_temperature") {
+      EXPECT_EQ(got.values, std::vector<double>{17.0});
+      EXPECT_EQ(got.unit, "degC");
+    } else {
+      EXPECT_EQ(got.name, "current_ne");
+      EXPECT_EQ(got.values, (std::vector<double>{0.2, -0.2}));
+      EXPECT_EQ(got.sigmas, (std::vector<double>{0.01, 0.02}));
+    }
+  }
+}
+
+TEST(DdsRoundTrip, ASoundingArrivesAsPublishedAndABrokenOneIsRefused) {
+  Measurement m;
+  m.header.t_valid_ns = 1781514000000000000;
+  m.header.t_receive_ns = m.header.t_valid_ns + 50'000'000;
+  const msg::DepthSounding sent = to_message(m, DepthSounding{12.6, 0.07, 0.5}, "test-boat");
+  std::string why;
+  const auto back = from_message(sent, why);
+  ASSERT_TRUE(back) << why;
+  const auto& d = std::get<DepthSounding>(back->data);
+  EXPECT_EQ(d.depth_m, 12.6);
+  EXPECT_EQ(d.sigma_m, 0.07);
+  EXPECT_EQ(d.draft_m, 0.5);
+  EXPECT_EQ(back->header.t_receive_ns, m.header.t_receive_ns);
+  msg::DepthSounding broken = sent;
+  broken.depth_m(-3.0);
+  EXPECT_FALSE(from_message(broken, why));
+  EXPECT_NE(why.find("negative"), std::string::npos) << why;
 }
 
 TEST(DdsRoundTrip, ParticipantsOnAnotherDomainSeeNothing) {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# A plugin author's path: install seafuse, build the example plugin out of tree
-# with find_package(seafuse), name it in a vessel file, run the installed runtime.
+# A plugin author's path: install seafuse, build the example plugin and the
+# echo-sounder plugin out of tree with find_package(seafuse), name them in a
+# vessel file, run the installed runtime.
 set -euo pipefail
 build="$1"
 source_dir="$2"
@@ -39,4 +40,25 @@ YAML
 grep -q "logger: csv_gnss via replay" "$tmp/run.log" || fail "the plugin was not loaded"
 grep -q "sensor logger: .* 3 measurements, 1 parse errors" "$tmp/run.log" || { cat "$tmp/run.log"; fail "counts"; }
 [[ $(wc -l <"$tmp/out/state.csv") -eq 4 ]] || fail "expected 3 fused states"
-echo "out-of-tree plugin: ok"
+# The echo-sounder plugin, built from its own folder against the installed SDK
+# only, replaces the installed one (removed, so that only this build can load).
+cmake -S "$source_dir/plugins/sensors/nmea_depth" -B "$tmp/depth-build" -DCMAKE_PREFIX_PATH="$tmp/prefix" \
+  -DBUILD_TESTING=OFF >/dev/null
+cmake --build "$tmp/depth-build" >/dev/null
+[[ -f "$tmp/depth-build/nmea_depth.so" ]] || fail "nmea_depth not built out of tree"
+rm "$tmp/prefix/lib/seafuse/plugins/nmea_depth.so"
+printf '$SDDPT,12.60,0.50*67\r\n$SDDBT,7.8,f,2.4,M,1.3,F*0D\r\n$SDDPT,12.60,0.50*66\r\n$SDMTW,15.5,C*05\r\n' >"$tmp/sounder.nmea"
+cat >"$tmp/sounder.yaml" <<YAML
+vessel: oot-boat
+plugin_path: [depth-build]
+sensors:
+  - {name: sounder, plugin: nmea_depth, transport: {type: replay, file: sounder.nmea}}
+outputs:
+  files: [{type: jsonl, content: measurements, path: out/measurements.jsonl}]
+YAML
+"$tmp/prefix/bin/seafuse" run "$tmp/sounder.yaml" 2>"$tmp/sounder.log" || { cat "$tmp/sounder.log"; fail "sounder run"; }
+# One DPT sounding (the DBT of a DPT stream is not one), one bad checksum, one MTW quantity.
+grep -q "sensor sounder: .* 2 measurements, 1 parse errors" "$tmp/sounder.log" || { cat "$tmp/sounder.log"; fail "sounder counts"; }
+grep '"kind":"depth"' "$tmp/out/measurements.jsonl" | grep -q '"depth_m":12.6' || fail "no sounding in the measurements"
+grep '"kind":"quantity"' "$tmp/out/measurements.jsonl" | grep -q '"name":"water_temperature"' || fail "no MTW quantity"
+echo "out-of-tree plugins: ok"

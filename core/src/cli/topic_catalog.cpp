@@ -94,6 +94,17 @@ json to_json_message(const msg::GnssFix& m) { return raw_measurement(m); }
 json to_json_message(const msg::GnssVelocity& m) { return raw_measurement(m); }
 json to_json_message(const msg::Imu& m) { return raw_measurement(m); }
 json to_json_message(const msg::Attitude& m) { return raw_measurement(m); }
+json to_json_message(const msg::DepthSounding& m) { return raw_measurement(m); }
+json to_json_message(const msg::Quantity& m) {
+  std::string why;
+  auto measurement = from_message(m, why);
+  if (!measurement) return {{"vessel", m.vessel()}, {"sensor", m.sensor()}, {"unusable", why}};
+  measurement->header.sensor = m.sensor();
+  measurement->header.seq = m.seq();
+  json j = to_json(*measurement);
+  j["vessel"] = m.vessel();
+  return j;
+}
 
 json to_json_message(const msg::SensorDiagnostics& m) {
   return {{"vessel", m.vessel()},         {"sensor", m.sensor()},     {"t", format_iso8601(m.t_ns())},
@@ -201,6 +212,8 @@ const std::map<std::string, Factory>& factories() {
       entry<msg::GnssVelocity, msg::GnssVelocityPubSubType>(),
       entry<msg::Imu, msg::ImuPubSubType>(),
       entry<msg::Attitude, msg::AttitudePubSubType>(),
+      entry<msg::DepthSounding, msg::DepthSoundingPubSubType>(),
+      entry<msg::Quantity, msg::QuantityPubSubType>(),
       entry<msg::SensorDiagnostics, msg::SensorDiagnosticsPubSubType>(),
       entry<msg::FilterDiagnostics, msg::FilterDiagnosticsPubSubType>(),
       entry<ros2::OdometryMsg, nav_msgs::msg::dds_::Odometry_PubSubType>(),

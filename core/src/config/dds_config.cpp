@@ -20,6 +20,8 @@ const std::vector<std::pair<std::string, DdsTopicType>> kTopicTypes = {
     {"gnss_velocity", DdsTopicType::gnss_velocity},
     {"imu", DdsTopicType::imu},
     {"attitude", DdsTopicType::attitude},
+    {"depth", DdsTopicType::depth},
+    {"quantity", DdsTopicType::quantity},
     {"diagnostics", DdsTopicType::diagnostics},
     {"ros2_odom", DdsTopicType::ros2_odom},
     {"ros2_fix", DdsTopicType::ros2_fix},
@@ -36,6 +38,10 @@ TopicQos default_qos(DdsTopicType t) {
     case DdsTopicType::water_quality:
       // A late joiner gets the survey so far.
       return TopicQos{.reliable = true, .history_depth = 100000, .transient_local = true};
+    case DdsTopicType::depth:
+    case DdsTopicType::quantity:
+      // Survey data, a few a second: every one delivered, but only from now on.
+      return TopicQos{.reliable = true, .history_depth = 1000, .transient_local = false};
     case DdsTopicType::diagnostics:
       // A late joiner gets the latest health of every sensor and filter.
       return TopicQos{.reliable = true, .history_depth = 1, .transient_local = true};

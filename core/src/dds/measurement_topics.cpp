@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sf/validate.hpp"
+
 namespace sf {
 
 namespace {
@@ -183,6 +185,55 @@ std::optional<Measurement> from_message(const msg::Attitude& in, std::string& wh
   Measurement m = measurement(in.header());
   m.data = a;
   return m;
+}
+
+msg::DepthSounding to_message(const Measurement& m, const DepthSounding& d, const std::string& vessel) {
+  msg::DepthSounding out;
+  out.header(header(m, vessel));
+  out.depth_m(d.depth_m);
+  out.sigma_m(d.sigma_m);
+  out.has_draft(d.draft_m.has_value());
+  out.draft_m(d.draft_m.value_or(0.0));
+  return out;
+}
+
+msg::Quantity to_message(const Measurement& m, const Quantity& q, const std::string& vessel) {
+  msg::Quantity out;
+  out.vessel(vessel);
+  out.sensor(std::string(m.header.sensor));
+  out.name(q.name);
+  out.t_valid_ns(m.header.t_valid_ns);
+  out.t_receive_ns(m.header.t_receive_ns);
+  out.seq(m.header.seq);
+  out.unit(q.unit);
+  out.values(q.values);
+  out.sigmas(q.sigmas);
+  return out;
+}
+
+// The SDK's contract decides (sf/validate.hpp), as for what a plugin emits.
+std::optional<Measurement> checked(Measurement m, std::string& why) {
+  if (auto violation = contract_violation(m)) {
+    why = *violation;
+    return std::nullopt;
+  }
+  return m;
+}
+
+std::optional<Measurement> from_message(const msg::DepthSounding& in, std::string& why) {
+  Measurement m = measurement(in.header());
+  DepthSounding d{in.depth_m(), in.sigma_m(), std::nullopt};
+  if (in.has_draft()) d.draft_m = in.draft_m();
+  m.data = d;
+  return checked(std::move(m), why);
+}
+
+std::optional<Measurement> from_message(const msg::Quantity& in, std::string& why) {
+  Measurement m;
+  m.header.t_valid_ns = in.t_valid_ns();
+  m.header.t_receive_ns = in.t_receive_ns();
+  m.data = Quantity{in.name(), in.unit(), in.values(), in.sigmas()};
+  return checked(std::move(m), why);
 }
 
 }  // namespace sf

@@ -17,6 +17,8 @@ msg::GnssFix to_message(const Measurement& m, const GnssFix& fix, const std::str
 msg::GnssVelocity to_message(const Measurement& m, const GnssVelocity& v, const std::string& vessel);
 msg::Imu to_message(const Measurement& m, const ImuSample& imu, const std::string& vessel);
 msg::Attitude to_message(const Measurement& m, const Attitude& a, const std::string& vessel);
+msg::DepthSounding to_message(const Measurement& m, const DepthSounding& d, const std::string& vessel);
+msg::Quantity to_message(const Measurement& m, const Quantity& q, const std::string& vessel);
 
 /// Back to a measurement: times and payload; the runtime sets sensor and seq.
 /// Nullopt when a field is not a usable value (a NaN position, an unknown fix
@@ -25,11 +27,15 @@ std::optional<Measurement> from_message(const msg::GnssFix& m, std::string& why)
 std::optional<Measurement> from_message(const msg::GnssVelocity& m, std::string& why);
 std::optional<Measurement> from_message(const msg::Imu& m, std::string& why);
 std::optional<Measurement> from_message(const msg::Attitude& m, std::string& why);
+std::optional<Measurement> from_message(const msg::DepthSounding& m, std::string& why);
+std::optional<Measurement> from_message(const msg::Quantity& m, std::string& why);
 
 using GnssFixWriter = TopicWriter<msg::GnssFix, msg::GnssFixPubSubType>;
 using GnssVelocityWriter = TopicWriter<msg::GnssVelocity, msg::GnssVelocityPubSubType>;
 using ImuWriter = TopicWriter<msg::Imu, msg::ImuPubSubType>;
 using AttitudeWriter = TopicWriter<msg::Attitude, msg::AttitudePubSubType>;
+using DepthSoundingWriter = TopicWriter<msg::DepthSounding, msg::DepthSoundingPubSubType>;
+using QuantityWriter = TopicWriter<msg::Quantity, msg::QuantityPubSubType>;
 using GnssFixReader = TopicReader<msg::GnssFix, msg::GnssFixPubSubType>;
 using GnssVelocityReader = TopicReader<msg::GnssVelocity, msg::GnssVelocityPubSubType>;
 using ImuReader = TopicReader<msg::Imu, msg::ImuPubSubType>;

@@ -159,6 +159,12 @@ std::vector<std::unique_ptr<Output>> make_dds_outputs(const DdsLinkConfig& link,
       case DdsTopicType::attitude:
         out.push_back(std::make_unique<MeasurementTopic<Attitude, AttitudeWriter>>(p, t, vessel));
         break;
+      case DdsTopicType::depth:
+        out.push_back(std::make_unique<MeasurementTopic<DepthSounding, DepthSoundingWriter>>(p, t, vessel));
+        break;
+      case DdsTopicType::quantity:
+        out.push_back(std::make_unique<MeasurementTopic<Quantity, QuantityWriter>>(p, t, vessel));
+        break;
       case DdsTopicType::ros2_odom: out.push_back(std::make_unique<Ros2Odometry>(p, t)); break;
       case DdsTopicType::ros2_fix: out.push_back(std::make_unique<Ros2Fix>(p, t)); break;
       case DdsTopicType::ros2_imu: out.push_back(std::make_unique<Ros2Imu>(p, t)); break;

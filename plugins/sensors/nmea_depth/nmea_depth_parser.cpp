@@ -46,7 +46,7 @@ void NmeaDepthParser::on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns, 
   else return;  // another instrument's sentence on a shared bus
   if (!reading) return;
   learn_draft(*reading, t_receive_ns);
-  if (selected(reading->source)) emit_sounding(*reading, t_receive_ns, sink);
+  if (selected(reading->source, t_receive_ns)) emit_sounding(*reading, t_receive_ns, sink);
 }
 
 // $--DPT,depth_m,offset_m[,max_range_m]
@@ -104,7 +104,8 @@ std::optional<NmeaDepthParser::Reading> NmeaDepthParser::read_three_units(DepthS
 
 // $--MTW,temperature,C
 void NmeaDepthParser::on_water_temperature(TimeNs t_receive_ns, MeasurementSink& sink) {
-  const auto t = fields_.size() > 1 ? nmea::parse_double(fields_[1]) : std::nullopt;
+  if (fields_.size() < 2 || fields_[1].empty()) return sink.reject("no water temperature (empty)", "MTW");
+  const auto t = nmea::parse_double(fields_[1]);
   if (!t || fields_.size() < 3 || fields_[2] != "C") {
     sink.reject("malformed MTW (temperature, C)", fields_.size() > 1 ? fields_[1] : "");
     return;
@@ -132,10 +133,17 @@ void NmeaDepthParser::learn_draft(const Reading& r, TimeNs t_receive_ns) {
   }
 }
 
-bool NmeaDepthParser::selected(DepthSource source) {
-  // `auto`: a more preferred type takes over from the moment it appears.
-  if (!config_.source && (!selected_ || source < *selected_)) selected_ = source;
-  return selected_ == source;
+bool NmeaDepthParser::selected(DepthSource source, TimeNs t_receive_ns) {
+  // `auto`: a more preferred type takes over from the moment it appears (a DBT of
+  // the same ping before it is then the one ping counted twice); a silent one gives
+  // way to what still arrives.
+  if (!config_.source) {
+    const bool silent = selected_ && t_receive_ns - selected_seen_ns_ > kSourceSilentNs;
+    if (!selected_ || source < *selected_ || silent) selected_ = source;
+  }
+  if (selected_ != source) return false;
+  selected_seen_ns_ = t_receive_ns;
+  return true;
 }
 
 void NmeaDepthParser::emit_sounding(const Reading& r, TimeNs t_receive_ns, MeasurementSink& sink) {

@@ -27,11 +27,15 @@ class NmeaDepthParser {
   /// A DBS and a DBT received this close together belong to one ping: their
   /// difference is the transducer's draft.
   static constexpr TimeNs kSamePingNs = kNsPerSecond / 2;
+  /// `auto`: a source silent this long (receive time) gives way to the type that
+  /// still arrives, preferred or not.
+  static constexpr TimeNs kSourceSilentNs = 5 * kNsPerSecond;
 
   explicit NmeaDepthParser(DepthConfig config);
 
   void feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, MeasurementSink& sink);
-  /// After a reconnect: drops a partial sentence and the half of a DBS/DBT pair.
+  /// After a reconnect: drops a partial sentence and the half of a DBS/DBT pair
+  /// (the chosen source stays: the same sounder is back).
   void reset();
 
   /// The sentence type producing soundings; nullopt while `auto` has seen none.
@@ -59,13 +63,14 @@ class NmeaDepthParser {
   std::optional<Reading> read_three_units(DepthSource source, MeasurementSink& sink);
   void on_water_temperature(TimeNs t_receive_ns, MeasurementSink& sink);
   void learn_draft(const Reading& reading, TimeNs t_receive_ns);
-  bool selected(DepthSource source);
+  bool selected(DepthSource source, TimeNs t_receive_ns);
   void emit_sounding(const Reading& reading, TimeNs t_receive_ns, MeasurementSink& sink);
 
   DepthConfig config_;
   nmea::Framer framer_;
   std::vector<std::string_view> fields_;
   std::optional<DepthSource> selected_;
+  TimeNs selected_seen_ns_ = 0;  ///< when the selected type last arrived
   std::optional<double> stream_draft_m_;
   std::optional<Timed> last_dbt_, last_dbs_;
 };

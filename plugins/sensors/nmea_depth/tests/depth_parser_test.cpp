@@ -102,7 +102,7 @@ TEST(DepthParser, GpsdDptExampleWithZeroOffset) {
   EXPECT_FALSE(s.sink.soundings()[0].draft_m.has_value());
 }
 
-TEST(DepthParser, AutoPrefersDptThenDbtSoEachPingCountsOnce) {
+TEST(DepthParser, AutoPrefersDptFromItsFirstSentenceOnSoEachPingCountsOnce) {
   Sounder s;
   s.sentence("SDDBT,41.34,f,12.60,M,6.89,F", 0);
   s.sentence("SDDPT,12.60,0.50", 1 * kMs);  // from here on DPT is the source
@@ -111,6 +111,15 @@ TEST(DepthParser, AutoPrefersDptThenDbtSoEachPingCountsOnce) {
   ASSERT_EQ(s.sink.soundings().size(), 3u);  // DBT, DPT, DPT: the second DBT is not a sounding
   EXPECT_EQ(s.parser.source(), DepthSource::dpt);
   EXPECT_NEAR(s.sink.soundings()[2].depth_m, 12.70, kTol);
+}
+
+TEST(DepthParser, AutoFallsBackWhenThePreferredSourceFallsSilent) {
+  Sounder s;
+  s.sentence("SDDPT,12.60,0.50", 0);
+  s.sentence("SDDBT,41.34,f,12.60,M,6.89,F", 1000 * kMs);  // DPT chosen: not a sounding
+  s.sentence("SDDBT,41.34,f,12.60,M,6.89,F", 6001 * kMs);  // DPT silent for 6 s: DBT takes over
+  EXPECT_EQ(s.sink.soundings().size(), 2u);
+  EXPECT_EQ(s.parser.source(), DepthSource::dbt);
 }
 
 TEST(DepthParser, ConfiguredSourceIgnoresTheOthers) {
@@ -162,7 +171,9 @@ TEST(DepthParser, NoBottomAndBlankingAreCountedNeverEmitted) {
   s.sentence("SDDPT,,0.50");
   s.sentence("SDDPT,0.0,0.50");  // many sounders report a lost bottom as 0
   s.sentence("SDDPT,0.2,0.50");  // inside the default 0.3 m blanking distance
-  EXPECT_TRUE(s.sink.soundings().empty());
+  s.sentence("SDMTW,,C");
+  EXPECT_TRUE(s.sink.measurements.empty());
+  EXPECT_EQ(s.sink.rejected["no water temperature (empty)"], 1);
   EXPECT_EQ(s.sink.rejected["no bottom (empty depth)"], 2);
   EXPECT_EQ(s.sink.rejected["shallower than min_depth_m (no bottom lock, or inside the blanking distance)"], 2);
 }
