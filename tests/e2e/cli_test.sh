@@ -75,4 +75,20 @@ kill -TERM $pid
 wait $pid || fail "SIGTERM: exit status $?"
 grep -q "signal 15: stopping" "$tmp/live.log" || fail "SIGTERM not logged"
 [[ $(wc -l <"$tmp/out/state.csv") -eq 6 ]] || { cat "$tmp/live.log"; fail "SIGTERM: expected 5 states flushed"; }
+# decode on a timestamped capture (.sfcap) gives the measurements run gives from
+# the same file: the same plugin, the same receive times, the same checks.
+"$seafuse" sim -o "$tmp/sim" --duration 30 >/dev/null 2>&1 || fail "sim"
+"$seafuse" decode nmea_depth "$tmp/sim/sounder.sfcap" --params '{latency_ms: 50}' >"$tmp/decoded.jsonl" 2>/dev/null
+cat >"$tmp/sounder.yaml" <<YAML
+vessel: decode-check
+sensors:
+  - {name: sounder, plugin: nmea_depth, transport: {type: replay, file: sim/sounder.sfcap}, params: {latency_ms: 50}}
+outputs:
+  files: [{type: jsonl, content: measurements, path: out/sounder.jsonl}]
+YAML
+"$seafuse" run "$tmp/sounder.yaml" 2>"$tmp/sounder-run.log" || { cat "$tmp/sounder-run.log"; fail "sounder run"; }
+without_sensor() { sed 's/"sensor":"[a-z]*",//' "$1"; }
+[[ $(grep -c '"kind":"depth"' "$tmp/decoded.jsonl") -gt 50 ]] || fail "decode: too few soundings"
+diff <(without_sensor "$tmp/decoded.jsonl") <(without_sensor "$tmp/out/sounder.jsonl") >"$tmp/decode.diff" ||
+  { head "$tmp/decode.diff"; fail "decode and run differ on the same .sfcap"; }
 echo "cli edge cases: ok"
