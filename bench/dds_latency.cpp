@@ -71,10 +71,8 @@ DdsParticipantOptions participant_options(int domain, bool shm) {
 
 int receive_main(int argc, char** argv) {
   if (argc != 9) {
-    std::fprintf(
-        stderr,
-        "usage: %s receive <domain> <topic> <reliable> <shm> stamps|count <expect> <timeout_s>\n",
-        argv[0]);
+    std::fprintf(stderr, "usage: %s receive <domain> <topic> <reliable> <shm> stamps|count <expect> <timeout_s>\n",
+                 argv[0]);
     return 2;
   }
   const int domain = std::atoi(argv[2]);
@@ -90,18 +88,15 @@ int receive_main(int argc, char** argv) {
   received.reserve(stamps ? static_cast<std::size_t>(expect) : 0);
   long long count = 0, first_ns = 0, last_ns = 0;
   auto participant = make_participant(participant_options(domain, shm));
-  FusedStateReader reader(*participant, topic, TopicQos{reliable, 100},
-                          [&](const msg::FusedState& m) {
-                            const long long now = monotonic_ns();
-                            std::lock_guard lock(mutex);
-                            if (count++ == 0) first_ns = now;
-                            last_ns = now;
-                            if (stamps && received.size() < received.capacity())
-                              received.emplace_back(m.t_ns(), now);
-                          });
+  FusedStateReader reader(*participant, topic, TopicQos{reliable, 100}, [&](const msg::FusedState& m) {
+    const long long now = monotonic_ns();
+    std::lock_guard lock(mutex);
+    if (count++ == 0) first_ns = now;
+    last_ns = now;
+    if (stamps && received.size() < received.capacity()) received.emplace_back(m.t_ns(), now);
+  });
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (reader.matched() == 0 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(5ms);
+  while (reader.matched() == 0 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(5ms);
   std::printf("%s\n", reader.matched() > 0 ? "matched" : "unmatched");
   std::fflush(stdout);
   // Until all expected samples are in, or 1 s without any once some came.
@@ -133,8 +128,7 @@ class Receiver {
     std::vector<char*> argv;
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    if (posix_spawn(&pid_, args[0].c_str(), &actions, nullptr, argv.data(), environ) != 0)
-      pid_ = -1;
+    if (posix_spawn(&pid_, args[0].c_str(), &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
     posix_spawn_file_actions_destroy(&actions);
     ::close(fds[1]);
     out_ = ::fdopen(fds[0], "r");
@@ -196,13 +190,11 @@ struct Path {
   bool shm = false;
   std::string cyclone_pong;  // empty: the receiver is this program (Fast DDS)
 
-  std::vector<std::string> receiver(int domain, const std::string& topic, bool reliable,
-                                    const std::string& mode, long long expect,
-                                    double timeout_s) const {
+  std::vector<std::string> receiver(int domain, const std::string& topic, bool reliable, const std::string& mode,
+                                    long long expect, double timeout_s) const {
     std::vector<std::string> c;
     if (cyclone_pong.empty())
-      c = {"/proc/self/exe",     "receive",      std::to_string(domain), topic,
-           reliable ? "1" : "0", shm ? "1" : "0"};
+      c = {"/proc/self/exe", "receive", std::to_string(domain), topic, reliable ? "1" : "0", shm ? "1" : "0"};
     else
       c = {cyclone_pong, std::to_string(domain), topic, reliable ? "1" : "0"};
     c.insert(c.end(), {mode, std::to_string(expect), fmt::format("{:.0f}", timeout_s)});
@@ -211,14 +203,12 @@ struct Path {
 };
 
 // Samples at 100 Hz, the first `warmup` not counted (discovery, first allocations).
-Latency measure_latency(const Path& path, int domain, const std::string& topic, int samples,
-                        int warmup) {
+Latency measure_latency(const Path& path, int domain, const std::string& topic, int samples, int warmup) {
   Latency out;
   auto participant = make_participant(participant_options(domain, path.shm));
   // The fused state's default QoS (best effort, depth 1: only fresh data matters).
   FusedStateWriter writer(*participant, topic, TopicQos{false, 1});
-  Receiver receiver(path.receiver(domain, topic, false, "stamps", warmup + samples,
-                                  30 + (warmup + samples) / 100.0));
+  Receiver receiver(path.receiver(domain, topic, false, "stamps", warmup + samples, 30 + (warmup + samples) / 100.0));
   if (!wait_matched(receiver, writer, out.error)) return out;
   std::this_thread::sleep_for(200ms);
 
@@ -237,8 +227,7 @@ Latency measure_latency(const Path& path, int domain, const std::string& topic, 
     long long sent = 0, got = 0;
     if (std::sscanf(line.c_str(), "%lld %lld", &sent, &got) != 2) continue;
     const auto it = index_of_stamp.find(sent);
-    if (it != index_of_stamp.end() && it->second >= warmup)
-      one_way_us.push_back((got - sent) * 1e-3);
+    if (it != index_of_stamp.end() && it->second >= warmup) one_way_us.push_back((got - sent) * 1e-3);
   }
   out.received = static_cast<int>(one_way_us.size());
   if (one_way_us.empty()) {
@@ -254,8 +243,7 @@ Latency measure_latency(const Path& path, int domain, const std::string& topic, 
 
 // Writes as fast as it can for `seconds`; the receiver counts what arrives from
 // its first to its last sample.
-Rate measure_rate(const Path& path, int domain, bool reliable, const std::string& topic,
-                  double seconds) {
+Rate measure_rate(const Path& path, int domain, bool reliable, const std::string& topic, double seconds) {
   Rate out;
   auto participant = make_participant(participant_options(domain, path.shm));
   FusedStateWriter writer(*participant, topic, TopicQos{reliable, 100});
@@ -270,12 +258,10 @@ Rate measure_rate(const Path& path, int domain, bool reliable, const std::string
     m.t_ns(++out.written);
     writer.write(m);
   }
-  out.written_per_s =
-      static_cast<double>(out.written) /
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.written_per_s = static_cast<double>(out.written) /
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   long long first_ns = 0, last_ns = 0;
-  if (std::sscanf(receiver.line().c_str(), "%lld %lld %lld", &out.received, &first_ns, &last_ns) !=
-          3 ||
+  if (std::sscanf(receiver.line().c_str(), "%lld %lld %lld", &out.received, &first_ns, &last_ns) != 3 ||
       out.received < 2) {
     out.error = "nothing received";
     return out;
@@ -309,26 +295,22 @@ int bench_main(int argc, char** argv) {
     }
   }
   const int warmup = 20;
-  std::vector<Path> paths = {{"Fast DDS -> Fast DDS", "SHM+UDP", true, ""},
-                             {"Fast DDS -> Fast DDS", "UDP", false, ""}};
+  std::vector<Path> paths = {{"Fast DDS -> Fast DDS", "SHM+UDP", true, ""}, {"Fast DDS -> Fast DDS", "UDP", false, ""}};
 #ifdef SF_CYCLONE_PONG
   paths.push_back({"Fast DDS -> Cyclone DDS", "UDP", false, SF_CYCLONE_PONG});
 #endif
 
-  fmt::print(
-      "== DDS: fused state ({} B serialized), one host, loopback, receiver in a second process\n",
-      serialized_size(bench_state()));
+  fmt::print("== DDS: fused state ({} B serialized), one host, loopback, receiver in a second process\n",
+             serialized_size(bench_state()));
   fmt::print(
       "one-way latency at 100 Hz, best effort depth 1 (the state's default QoS), {} samples\n"
       "after {} warm-up; CLOCK_MONOTONIC stamped before write() (asynchronous publication)\n"
       "and after take(), one clock for both processes; UDP+SHM: same-host data goes by SHM\n",
       samples, warmup);
-  fmt::print("{:<24} {:<9} {:>10} {:>8} {:>8} {:>8}\n", "path", "transport", "received", "p50 us",
-             "p99 us", "max us");
+  fmt::print("{:<24} {:<9} {:>10} {:>8} {:>8} {:>8}\n", "path", "transport", "received", "p50 us", "p99 us", "max us");
   int n = 0;
   for (const auto& p : paths) {
-    const Latency l =
-        measure_latency(p, domain, fmt::format("seafuse_bench_latency_{}", n++), samples, warmup);
+    const Latency l = measure_latency(p, domain, fmt::format("seafuse_bench_latency_{}", n++), samples, warmup);
     if (!l.error.empty())
       fmt::print("{:<24} {:<9} {}\n", p.name, p.transport, l.error);
     else
@@ -344,20 +326,18 @@ int bench_main(int argc, char** argv) {
       "received/s from the first to the last sample received; not received = overwritten in the\n"
       "writer's history before it was sent, or dropped on the way (best effort)\n",
       seconds);
-  fmt::print("{:<24} {:<9} {:<11} {:>11} {:>11} {:>9}\n", "path", "transport", "QoS", "written/s",
-             "received/s", "not recv");
+  fmt::print("{:<24} {:<9} {:<11} {:>11} {:>11} {:>9}\n", "path", "transport", "QoS", "written/s", "received/s",
+             "not recv");
   for (const auto& p : paths)
     for (const bool reliable : {false, true}) {
-      const Rate r =
-          measure_rate(p, domain, reliable, fmt::format("seafuse_bench_rate_{}", n++), seconds);
+      const Rate r = measure_rate(p, domain, reliable, fmt::format("seafuse_bench_rate_{}", n++), seconds);
       const char* qos = reliable ? "reliable" : "best effort";
       if (!r.error.empty())
         fmt::print("{:<24} {:<9} {:<11} {}\n", p.name, p.transport, qos, r.error);
       else
-        fmt::print(
-            "{:<24} {:<9} {:<11} {:>11.0f} {:>11.0f} {:>8.1f}%\n", p.name, p.transport, qos,
-            r.written_per_s, r.received_per_s,
-            100.0 * static_cast<double>(r.written - r.received) / static_cast<double>(r.written));
+        fmt::print("{:<24} {:<9} {:<11} {:>11.0f} {:>11.0f} {:>8.1f}%\n", p.name, p.transport, qos, r.written_per_s,
+                   r.received_per_s,
+                   100.0 * static_cast<double>(r.written - r.received) / static_cast<double>(r.written));
     }
   return 0;
 }

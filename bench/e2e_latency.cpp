@@ -79,17 +79,14 @@ std::pair<std::string, std::string> epoch_sentences(long long utc_ns, int index)
   const int centis = static_cast<int>(utc_ns / 10'000'000LL % 100);
   tm t{};
   gmtime_r(&seconds, &t);
-  const std::string hhmmss =
-      fmt::format("{:02d}{:02d}{:02d}.{:02d}", t.tm_hour, t.tm_min, t.tm_sec, centis);
+  const std::string hhmmss = fmt::format("{:02d}{:02d}{:02d}.{:02d}", t.tm_hour, t.tm_min, t.tm_sec, centis);
   // A boat drifting north at 0.5 m/s from Lausanne-Ouchy, with a little jitter.
   const double lat = 46.49 + index * 0.1 / 111'132.0 + 2e-6 * std::sin(index * 1.7);
   const double lon = 6.62 + 2e-6 * std::cos(index * 2.3);
   const std::string position = fmt::format("{},N,{},E", nmea_angle(lat, 2), nmea_angle(lon, 3));
-  const std::string rmc =
-      with_checksum(fmt::format("GPRMC,{},A,{},0.97,0.0,{:02d}{:02d}{:02d},,,A", hhmmss, position,
-                                t.tm_mday, t.tm_mon + 1, t.tm_year % 100));
-  const std::string gga =
-      with_checksum(fmt::format("GPGGA,{},{},1,11,0.90,372.000,M,49.500,M,,", hhmmss, position));
+  const std::string rmc = with_checksum(fmt::format("GPRMC,{},A,{},0.97,0.0,{:02d}{:02d}{:02d},,,A", hhmmss, position,
+                                                    t.tm_mday, t.tm_mon + 1, t.tm_year % 100));
+  const std::string gga = with_checksum(fmt::format("GPGGA,{},{},1,11,0.90,372.000,M,49.500,M,,", hhmmss, position));
   return {rmc, gga};
 }
 
@@ -140,9 +137,7 @@ int run(int argc, char** argv) {
     device = name;  // the slave stays open here, so bytes written early are kept
   }
   if (seafuse.empty()) {
-    std::fprintf(stderr,
-                 "usage: %s --seafuse PATH [--seconds S] [--domain D] [--port P] [--work DIR]\n",
-                 argv[0]);
+    std::fprintf(stderr, "usage: %s --seafuse PATH [--seconds S] [--domain D] [--port P] [--work DIR]\n", argv[0]);
     return 2;
   }
   std::filesystem::create_directories(work);
@@ -182,8 +177,7 @@ int run(int argc, char** argv) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   const std::string log = (work / "e2e-latency.log").string();
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   std::vector<std::string> args = {seafuse, "run", vessel.string()};
   std::vector<char*> child_argv;
@@ -216,9 +210,9 @@ int run(int argc, char** argv) {
   auto next = std::chrono::system_clock::now();
   const int epochs = static_cast<int>((warmup_s + seconds) * 5);
   for (int i = 0; i < epochs; ++i) {
-    const long long now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                 std::chrono::system_clock::now().time_since_epoch())
-                                 .count();
+    const long long now_ns =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+            .count();
     const long long epoch_ns = (now_ns / period_ns + 1) * period_ns;
     next = std::chrono::system_clock::time_point(std::chrono::nanoseconds(epoch_ns));
     std::this_thread::sleep_until(next);
@@ -249,8 +243,8 @@ int run(int argc, char** argv) {
     return 1;
   }
   std::sort(latency_us.begin(), latency_us.end());
-  std::printf("p50_us %.0f\np99_us %.0f\nmax_us %.0f\n", percentile(latency_us, 0.5),
-              percentile(latency_us, 0.99), latency_us.back());
+  std::printf("p50_us %.0f\np99_us %.0f\nmax_us %.0f\n", percentile(latency_us, 0.5), percentile(latency_us, 0.99),
+              latency_us.back());
   return 0;
 }
 

@@ -72,8 +72,7 @@ void BM_LinearKfVelocityStep(benchmark::State& state) {
   int i = 0;
   LinearKf kf = settled(track, t_ns, i);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        kf.update_velocity(t_ns, track.v_ned_mps[i % kTrack], kVelocityCov, false));
+    benchmark::DoNotOptimize(kf.update_velocity(t_ns, track.v_ned_mps[i % kTrack], kVelocityCov, false));
     t_ns += kStepNs;
     ++i;
   }

@@ -105,8 +105,7 @@ const Captures& captures() {
     sim::SurveyConfig config;
     config.scenario.path.duration_s = 600;
     config.write_dataset = false;
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("seafuse-parser-bench-" + std::to_string(::getpid()));
+    const auto dir = std::filesystem::temp_directory_path() / ("seafuse-parser-bench-" + std::to_string(::getpid()));
     const sim::SurveyFiles files = sim::write_survey(config, dir);
     Captures c;
     c.gx2 = read_sfcap(files.imu);
@@ -127,15 +126,13 @@ void run(benchmark::State& state, const Capture& capture, Make make, Feed feed) 
   for (auto _ : state) {
     auto parser = make();
     for (const Chunk& c : chunks)
-      feed(*parser, std::span<const std::uint8_t>(capture.bytes.data() + c.offset, c.size),
-           c.t_receive_ns, context);
+      feed(*parser, std::span<const std::uint8_t>(capture.bytes.data() + c.offset, c.size), c.t_receive_ns, context);
   }
   const auto iterations = static_cast<double>(state.iterations());
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * capture.bytes.size()));
   state.counters["measurements"] = static_cast<double>(context.measurements) / iterations;
   state.counters["errors"] = static_cast<double>(context.errors) / iterations;
-  state.counters["chunk_B"] =
-      static_cast<double>(capture.bytes.size()) / static_cast<double>(chunks.size());
+  state.counters["chunk_B"] = static_cast<double>(capture.bytes.size()) / static_cast<double>(chunks.size());
   state.SetLabel(state.range(0) == 0 ? "records" : "4KiB");
 }
 
@@ -176,13 +173,15 @@ Capture korexo_export() {
       "sep=,\r\nKorEXO MEASUREMENT DATA FILE EXPORT\r\n\r\n"
       "Date (MM/DD/YYYY),Time (HH:mm:ss),Time (Fract. Sec),Site Name,Chlorophyll \xB5g/L,"
       "Cond \xB5S/cm,Depth m,fDOM QSU,ODO % sat,ODO mg/L,Pressure psi a,Sal psu,"
-      "SpCond \xB5S/cm,Turbidity FNU,pH,Temp \xB0" "C\r\n";
+      "SpCond \xB5S/cm,Turbidity FNU,pH,Temp \xB0"
+      "C\r\n";
   for (int i = 0; i < 2 * 3600; ++i) {
     const int s = i / 2;
-    text += fmt::format("06/14/2021,{:02}:{:02}:{:02},0.{},,4.25,{:.1f},{:.3f},11.5,97.3,9.17,"
-                        "0.412,0.19,417.2,2.42,7.81,{:.3f}\r\n",
-                        9 + s / 3600, s / 60 % 60, s % 60, (i % 2) * 5, 401.0 + 0.1 * (i % 50),
-                        0.29 + 0.001 * (i % 900), 18.0 + 0.001 * (i % 700));
+    text += fmt::format(
+        "06/14/2021,{:02}:{:02}:{:02},0.{},,4.25,{:.1f},{:.3f},11.5,97.3,9.17,"
+        "0.412,0.19,417.2,2.42,7.81,{:.3f}\r\n",
+        9 + s / 3600, s / 60 % 60, s % 60, (i % 2) * 5, 401.0 + 0.1 * (i % 50), 0.29 + 0.001 * (i % 900),
+        18.0 + 0.001 * (i % 700));
   }
   Capture c;
   c.bytes = {0xFF, 0xFE};

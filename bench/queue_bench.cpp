@@ -39,13 +39,11 @@ void BM_QueuePushPop(benchmark::State& state) {
   for (auto _ : state) {
     MeasurementQueue queue(MeasurementQueue::Options{std::chrono::milliseconds(100), capacity});
     std::vector<SourceId> ids;
-    for (int p = 0; p < producer_count; ++p)
-      ids.push_back(queue.add_source("imu" + std::to_string(p), false));
+    for (int p = 0; p < producer_count; ++p) ids.push_back(queue.add_source("imu" + std::to_string(p), false));
     std::array<std::atomic<std::int64_t>, kMaxProducers> progress{};
     auto slowest = [&] {
       std::int64_t v = progress[0].load(std::memory_order_relaxed);
-      for (int p = 1; p < producer_count; ++p)
-        v = std::min(v, progress[p].load(std::memory_order_relaxed));
+      for (int p = 1; p < producer_count; ++p) v = std::min(v, progress[p].load(std::memory_order_relaxed));
       return v;
     };
     std::vector<std::thread> producers;

@@ -40,8 +40,7 @@ BENCHMARK(BM_ReferencePropagate);
 void BM_ReferenceGpsPositionUpdate(benchmark::State& state) {
   ReferenceEkf kf = settled_reference();
   const Vector3 lever(0, 0, -1.2);
-  const Eigen::MatrixXd R =
-      metres_to_llh(kf.x().p_llh) * Matrix3::Identity() * 6.25 * metres_to_llh(kf.x().p_llh);
+  const Eigen::MatrixXd R = metres_to_llh(kf.x().p_llh) * Matrix3::Identity() * 6.25 * metres_to_llh(kf.x().p_llh);
   const ReferenceEkf start = kf;
   for (auto _ : state) {
     kf = start;  // as in BM_GpsPositionUpdate: same-size copy, no allocation

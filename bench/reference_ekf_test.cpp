@@ -63,9 +63,7 @@ double metric_norm(const MatrixXd& L_inv, const MatrixXd& E_abs) {
   const MatrixXd La = L_inv.cwiseAbs();
   return (La * E_abs * La.transpose()).operatorNorm();
 }
-double metric_norm(const MatrixXd& L_inv, const VectorXd& e_abs) {
-  return (L_inv.cwiseAbs() * e_abs).norm();
-}
+double metric_norm(const MatrixXd& L_inv, const VectorXd& e_abs) { return (L_inv.cwiseAbs() * e_abs).norm(); }
 
 // The size of each error-state component of x, for the rounding of the mean.
 VectorXd state_scale(const NavState& x, const Vector3& omega_dt, const Vector3& v_dot_dt) {
@@ -83,29 +81,29 @@ VectorXd state_scale(const NavState& x, const Vector3& omega_dt, const Vector3& 
 // What one propagation adds, elementwise: each filter's rounding of Φ P Φᵀ + Q_d,
 // and the difference of the two filters' Φ and Q_d (they linearise at their own
 // states: dFdt = |ΔF| dt, dQd = |ΔQ_d|, to first order).
-MatrixXd propagation_error(const MatrixXd& Fdt, const MatrixXd& dFdt, const MatrixXd& Qd,
-                           const MatrixXd& dQd, const MatrixXd& P) {
+MatrixXd propagation_error(const MatrixXd& Fdt, const MatrixXd& dFdt, const MatrixXd& Qd, const MatrixXd& dQd,
+                           const MatrixXd& P) {
   const MatrixXd I = MatrixXd::Identity(n, n);
   const MatrixXd Fa = Fdt.cwiseAbs();
   const MatrixXd Phi_a = I + Fa + 0.5 * Fa * Fa;
   const MatrixXd dPhi = dFdt + 0.5 * (dFdt * Fa + Fa * dFdt);
   const MatrixXd Pa = P.cwiseAbs();
-  return 2 * gamma_k(3 * n + 4) * (Phi_a * Pa * Phi_a.transpose() + Qd.cwiseAbs()) +
-         dPhi * Pa * Phi_a.transpose() + Phi_a * Pa * dPhi.transpose() + dQd;
+  return 2 * gamma_k(3 * n + 4) * (Phi_a * Pa * Phi_a.transpose() + Qd.cwiseAbs()) + dPhi * Pa * Phi_a.transpose() +
+         Phi_a * Pa * dPhi.transpose() + dQd;
 }
 
-void bound_propagation(DifferenceBound& b, const MatrixXd& Fdt, const MatrixXd& dFdt,
-                       const MatrixXd& Qd, const MatrixXd& dQd, const MatrixXd& P_before,
-                       const MatrixXd& P_after, const VectorXd& x_scale) {
+void bound_propagation(DifferenceBound& b, const MatrixXd& Fdt, const MatrixXd& dFdt, const MatrixXd& Qd,
+                       const MatrixXd& dQd, const MatrixXd& P_before, const MatrixXd& P_after,
+                       const VectorXd& x_scale) {
   const MatrixXd L_inv = inverse_factor(P_after);
   b.P += metric_norm(L_inv, propagation_error(Fdt, dFdt, Qd, dQd, P_before));
   b.x += metric_norm(L_inv, VectorXd(2 * kMeanOps * u * x_scale));
 }
 
 // H of one filter, dH = |ΔH| to the other's; ν the innovation.
-void bound_update(DifferenceBound& b, const MatrixXd& P_before, const MatrixXd& P_after,
-                  const MatrixXd& H, const MatrixXd& dH, const MatrixXd& R, const VectorXd& nu,
-                  const VectorXd& z_scale, const VectorXd& x_scale) {
+void bound_update(DifferenceBound& b, const MatrixXd& P_before, const MatrixXd& P_after, const MatrixXd& H,
+                  const MatrixXd& dH, const MatrixXd& R, const VectorXd& nu, const VectorXd& z_scale,
+                  const VectorXd& x_scale) {
   const int m = static_cast<int>(H.rows());
   const MatrixXd I = MatrixXd::Identity(n, n);
   const MatrixXd& P = P_before;
@@ -124,10 +122,9 @@ void bound_update(DifferenceBound& b, const MatrixXd& P_before, const MatrixXd& 
 
   // The gain: through the covariance and H differences, and each filter's rounding
   // of P Hᵀ, S and the Cholesky solve (backward error γ_{3m+1} |L||Lᵀ|).
-  const MatrixXd dK =
-      (dP * Ha.transpose() + Ka * Ha * dP * Ha.transpose()) * Sia +
-      (Pa * dH.transpose() + Ka * (dH * PHa + PHa.transpose() * dH.transpose())) * Sia +
-      2 * gamma_k(n + 3 * m + 2) * (PHa + Ka * (Sa + S_hat)) * Sia;
+  const MatrixXd dK = (dP * Ha.transpose() + Ka * Ha * dP * Ha.transpose()) * Sia +
+                      (Pa * dH.transpose() + Ka * (dH * PHa + PHa.transpose() * dH.transpose())) * Sia +
+                      2 * gamma_k(n + 3 * m + 2) * (PHa + Ka * (Sa + S_hat)) * Sia;
   // Every term of either form (A P Aᵀ + K R Kᵀ; P − K (PHᵀ)ᵀ − (PHᵀ − K(S − R))Kᵀ + K R Kᵀ).
   const MatrixXd terms = Pa + Ka * PHa.transpose() + PHa * Ka.transpose() +
                          Ka * (Sa + S.cwiseAbs() + Ra) * Ka.transpose() + Aa * Pa * Aa.transpose() +
@@ -135,16 +132,16 @@ void bound_update(DifferenceBound& b, const MatrixXd& P_before, const MatrixXd& 
   // P − P Hᵀ S⁻¹ H P moves by −A P δHᵀ Kᵀ − K δH P Aᵀ for a change δH (first order);
   // a gain error alone moves the Joseph form only to second order.
   const MatrixXd through_H = Aa * Pa * dH.transpose() * Ka.transpose();
-  const MatrixXd E = 2 * gamma_k(2 * n + 2 * m + 4) * terms + through_H + through_H.transpose() +
-                     dK * S.cwiseAbs() * dK.transpose();
+  const MatrixXd E =
+      2 * gamma_k(2 * n + 2 * m + 4) * terms + through_H + through_H.transpose() + dK * S.cwiseAbs() * dK.transpose();
   const MatrixXd L_inv = inverse_factor(P_after);
   b.P += metric_norm(L_inv, E);
 
   // x ⊕ K ν with ν = z − h(x) evaluated by each filter at its own state (the −H δx
   // part of ν's difference is in the contraction A δx).
   const VectorXd nu_a = nu.cwiseAbs();
-  const VectorXd e = dK * nu_a + Ka * (2 * kMeanOps * u * z_scale) +
-                     2 * gamma_k(m + 1) * Ka * nu_a + 2 * kMeanOps * u * x_scale;
+  const VectorXd e =
+      dK * nu_a + Ka * (2 * kMeanOps * u * z_scale) + 2 * gamma_k(m + 1) * Ka * nu_a + 2 * kMeanOps * u * x_scale;
   b.x += metric_norm(L_inv, e);
 }
 
@@ -163,9 +160,8 @@ NavState start_state() {
 ErrorMatrix start_covariance(const NavState& x) {
   const Matrix3 T = metres_to_llh(x.p_llh);
   ErrorVector sigma;
-  sigma << Vector3::Constant(0.01), (T * Vector3(3, 3, 3)).cwiseAbs(), Vector3::Constant(0.2),
-      Vector3::Constant(1e-3), Vector3::Constant(0.05), Vector3::Constant(1e-3),
-      Vector3::Constant(1e-3);
+  sigma << Vector3::Constant(0.01), (T * Vector3(3, 3, 3)).cwiseAbs(), Vector3::Constant(0.2), Vector3::Constant(1e-3),
+      Vector3::Constant(0.05), Vector3::Constant(1e-3), Vector3::Constant(1e-3);
   ErrorMatrix P = sigma.cwiseAbs2().asDiagonal();
   // Some correlation, as a running filter has: position with velocity, attitude with gyro bias.
   for (int i = 0; i < 3; ++i) {
@@ -190,8 +186,8 @@ struct FilterPair {
 
 // One update of both filters from the same measurement z, each linearising at its own state.
 template <int M, class Model>
-void update_both(FilterPair& r, const Eigen::Matrix<double, M, 1>& z,
-                 const Eigen::Matrix<double, M, M>& R, Model model) {
+void update_both(FilterPair& r, const Eigen::Matrix<double, M, 1>& z, const Eigen::Matrix<double, M, M>& R,
+                 Model model) {
   const Linearised<M> hf = model(r.fast.x());
   const Linearised<M> hr = model(r.reference.x());
   const Eigen::Matrix<double, M, 1> nu_f = z - hf.predicted, nu_r = z - hr.predicted;
@@ -232,8 +228,8 @@ void run(FilterPair& r, int steps) {
     const MatrixXd P_before = r.reference.P();
     r.fast.propagate(u, dt, noise);
     r.reference.propagate(u, dt, noise);
-    bound_propagation(r.bound, MatrixXd(Fr) * dt, (MatrixXd(Ff) - MatrixXd(Fr)).cwiseAbs() * dt, Qd,
-                      dQd, P_before, r.reference.P(), x_scale);
+    bound_propagation(r.bound, MatrixXd(Fr) * dt, (MatrixXd(Ff) - MatrixXd(Fr)).cwiseAbs() * dt, Qd, dQd, P_before,
+                      r.reference.P(), x_scale);
 
     if (k % 10 == 9) {  // compass, 0.5° 1σ
       const Matrix3 C_bs = Matrix3::Identity();
@@ -249,14 +245,13 @@ void run(FilterPair& r, int steps) {
       const Matrix3 T = metres_to_llh(r.fast.x().p_llh);
       const Vector3 sigma_m(1.5, 1.5, 3.0);
       const Matrix3 R = T * sigma_m.cwiseAbs2().asDiagonal() * T;
-      const Vector3 z = position(r.fast.x()).predicted +
-                        T * Vector3(gauss(rng), gauss(rng), gauss(rng)).cwiseProduct(sigma_m);
+      const Vector3 z =
+          position(r.fast.x()).predicted + T * Vector3(gauss(rng), gauss(rng), gauss(rng)).cwiseProduct(sigma_m);
       update_both<3>(r, z, R, position);
 
       auto velocity = [&](const NavState& x) { return gps_velocity(x, u.omega_b_rps, lever); };
       const Matrix3 Rv = Matrix3::Identity() * 0.05 * 0.05;
-      const Vector3 zv =
-          velocity(r.fast.x()).predicted + 0.05 * Vector3(gauss(rng), gauss(rng), gauss(rng));
+      const Vector3 zv = velocity(r.fast.x()).predicted + 0.05 * Vector3(gauss(rng), gauss(rng), gauss(rng));
       update_both<3>(r, zv, Rv, velocity);
     }
   }
@@ -283,8 +278,7 @@ TEST(ReferenceEkf, FastFilterMatchesTheDenseReferenceToRoundingAfter3000StepsAnd
   const VectorXd sigma = r.reference.P().diagonal().cwiseSqrt();
   const MatrixXd allowed = r.bound.P * sigma * sigma.transpose();
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      EXPECT_LE(std::abs(dP(i, j)), allowed(i, j)) << "P(" << i << "," << j << ")";
+    for (int j = 0; j < n; ++j) EXPECT_LE(std::abs(dP(i, j)), allowed(i, j)) << "P(" << i << "," << j << ")";
   // and so do the states (in error coordinates, Mahalanobis),
   const VectorXd dx = state_difference(r.fast.x(), r.reference.x());
   const double metric_x = (L_inv * dx).norm();
@@ -293,8 +287,8 @@ TEST(ReferenceEkf, FastFilterMatchesTheDenseReferenceToRoundingAfter3000StepsAnd
   // of P and more (next test).
   EXPECT_LT(r.bound.P, 1e-7);
   EXPECT_LT(r.bound.x, 1e-3);
-  std::printf("covariance: difference %.2g, bound %.2g; state: difference %.2g σ, bound %.2g σ\n",
-              metric_P, r.bound.P, metric_x, r.bound.x);
+  std::printf("covariance: difference %.2g, bound %.2g; state: difference %.2g σ, bound %.2g σ\n", metric_P, r.bound.P,
+              metric_x, r.bound.x);
 }
 
 TEST(ReferenceEkf, TheToleranceSeesASecondOrderSlip) {
@@ -310,8 +304,7 @@ TEST(ReferenceEkf, TheToleranceSeesASecondOrderSlip) {
   const MatrixXd Phi = I + Fdt + 0.5 * Fdt * Fdt, Phi1 = I + Fdt;
   const MatrixXd P_after = Phi * P * Phi.transpose();
   const MatrixXd zero = MatrixXd::Zero(n, n);
-  const double bound =
-      metric_norm(inverse_factor(P_after), propagation_error(Fdt, zero, zero, zero, P));
+  const double bound = metric_norm(inverse_factor(P_after), propagation_error(Fdt, zero, zero, zero, P));
   // when Φ drops its ½(F dt)² term (a slip the structured Φ P Φᵀ could make),
   const MatrixXd slip = P_after - Phi1 * P * Phi1.transpose();
   const MatrixXd L_inv = inverse_factor(P_after);

@@ -3,19 +3,19 @@
 #include <cstdio>
 #include <filesystem>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "cli/bus_tools.hpp"
 #include "cli/decode.hpp"
-#include "cli/import_sonde.hpp"
 #include "cli/echo.hpp"
 #include "cli/evaluate.hpp"
+#include "cli/import_sonde.hpp"
 #include "cli/logging.hpp"
-#include "report/survey_report.hpp"
 #include "config/vessel_config.hpp"
 #include "plugins/plugin_loader.hpp"
+#include "report/survey_report.hpp"
 #include "runtime/runtime.hpp"
 #include "sim/survey_simulator.hpp"
 
@@ -60,12 +60,11 @@ int main(int argc, char** argv) {
   sim->add_option("--duration", sc.path.duration_s, "Survey length, s")->capture_default_str();
   sim->add_option("--gps-rate", sc.gps.rate_hz, "GPS fixes per second")->capture_default_str();
   sim->add_option("--noise-scale", sc.noise_scale, "Multiply every sensor noise")->capture_default_str();
-  sim->add_option("--corrupt-fraction", sim_config.corrupt_fraction,
-                  "Fraction of NMEA sentences with a flipped bit")->capture_default_str();
+  sim->add_option("--corrupt-fraction", sim_config.corrupt_fraction, "Fraction of NMEA sentences with a flipped bit")
+      ->capture_default_str();
   sim->add_option("--gps-outage", outage, "GPS outage: START_S DURATION_S")->expected(2);
   sim->add_option("--gps-jump", jump, "GPS position jump: START_S DURATION_S EAST_M")->expected(3);
-  sim->add_option("--faulty-imu", faulty_imu_start,
-                  "Add a second IMU whose gyro z bias ramps from this time (s)");
+  sim->add_option("--faulty-imu", faulty_imu_start, "Add a second IMU whose gyro z bias ramps from this time (s)");
   sim->add_option("--faulty-imu-ramp", faulty_imu_ramp, "Its ramp, °/s per s")->default_val(0.05);
   sim->add_flag("--second-imu", sc.second_imu, "Add a second, healthy IMU (imu_b.sfcap)");
   sim->add_option("--start", sim_start, "UTC start, YYYY-MM-DDThh:mm:ssZ")->capture_default_str();
@@ -117,14 +116,16 @@ int main(int argc, char** argv) {
   record->add_option("topics", record_options.topics, "Topics to record")->required();
   record->add_option("-o,--output", record_file, "Output file")->required();
   record->add_option("--format", record_format, "jsonl or csv (one topic)")
-      ->check(CLI::IsMember({"jsonl", "csv"}))->capture_default_str();
+      ->check(CLI::IsMember({"jsonl", "csv"}))
+      ->capture_default_str();
   record->add_option("--count", record_options.count, "Exit after N samples");
   record->add_option("--timeout", record_options.timeout_s, "Exit after this many seconds");
   record->add_option("--idle-exit", record_options.idle_exit_s, "Exit once no data came for this many seconds");
   record->add_option("--discover", record_options.discover_s, "Seconds to wait for each topic's writer")
       ->capture_default_str();
 
-  auto* echo = app.add_subcommand("echo", "Print DDS samples: fused states as a table, or any seafuse topic as JSON lines");
+  auto* echo =
+      app.add_subcommand("echo", "Print DDS samples: fused states as a table, or any seafuse topic as JSON lines");
   std::vector<std::string> echo_topics;
   echo->add_option("topics", echo_topics, "Topics to print as JSON lines (any seafuse type; see `seafuse topics`)");
   sf::EchoOptions echo_options;
@@ -155,15 +156,18 @@ int main(int argc, char** argv) {
   decode->add_option("--params", decode_options.params_yaml, "Plugin params as YAML, e.g. '{require_checksum: false}'");
   decode->add_option("--plugin-path", plugin_dirs, "Extra folder to search for plugins (repeatable)");
 
-  auto* import = app.add_subcommand("import-sonde",
-                                    "Place a sonde's own log (EcoWatch or KorEXO export) on a recorded track");
+  auto* import =
+      app.add_subcommand("import-sonde", "Place a sonde's own log (EcoWatch or KorEXO export) on a recorded track");
   sf::ImportSondeOptions import_options;
   import->add_option("file", import_options.file, "The sonde's log file")->required()->check(CLI::ExistingFile);
   import->add_option("--vessel", import_options.vessel, "Vessel YAML file (the sonde's params and mounting)")
-      ->required()->check(CLI::ExistingFile);
-  import->add_option("--states", import_options.states,
-                     "Fused states as JSON lines (outputs.files: {type: jsonl, content: states})")
-      ->required()->check(CLI::ExistingFile);
+      ->required()
+      ->check(CLI::ExistingFile);
+  import
+      ->add_option("--states", import_options.states,
+                   "Fused states as JSON lines (outputs.files: {type: jsonl, content: states})")
+      ->required()
+      ->check(CLI::ExistingFile);
   import->add_option("--survey", import_options.survey, "Survey GeoPackage to add the samples to (created if missing)")
       ->required();
   import->add_option("--sensor", import_options.sensor, "The vessel's sonde (default: its only ysi_sonde sensor)");
@@ -171,34 +175,43 @@ int main(int argc, char** argv) {
   import->add_option("--utc-offset", import_options.utc_offset_h,
                      "Hours the sonde's clock is ahead of UTC (default: the vessel's utc_offset_h, else 0)");
   import->add_option("--date-order", import_options.date_order, "y/m/d, m/d/y or d/m/y, when the file does not say");
-  import->add_option("--clock-offset", import_options.clock_offset,
-                     "Seconds the sonde's clock runs ahead after the UTC offset, or auto: estimated from the "
-                     "survey's live samples")
+  import
+      ->add_option("--clock-offset", import_options.clock_offset,
+                   "Seconds the sonde's clock runs ahead after the UTC offset, or auto: estimated from the "
+                   "survey's live samples")
       ->default_val("0");
-  import->add_option("--max-wait", import_options.max_wait_s,
-                     "Seconds outside the recorded track a sample is still placed")
-      ->default_val(5.0)->check(CLI::PositiveNumber);
+  import
+      ->add_option("--max-wait", import_options.max_wait_s,
+                   "Seconds outside the recorded track a sample is still placed")
+      ->default_val(5.0)
+      ->check(CLI::PositiveNumber);
   import->add_option("--plugin-path", plugin_dirs, "Extra folder to search for plugins (repeatable)");
 
   auto* evaluate = app.add_subcommand("evaluate", "Run a vessel's filters over a dataset folder (CSV) and score them");
   sf::EvaluateOptions evaluate_options;
   std::string imu_stamp = "end";
   evaluate->add_option("vessel", evaluate_options.vessel, "Vessel YAML file (filters and their params)")
-      ->required()->check(CLI::ExistingFile);
+      ->required()
+      ->check(CLI::ExistingFile);
   evaluate->add_option("--dataset", evaluate_options.dataset, "Folder in the dataset layout (docs/dataset-format.md)")
-      ->required()->check(CLI::ExistingDirectory);
+      ->required()
+      ->check(CLI::ExistingDirectory);
   evaluate->add_option("--filter", evaluate_options.filter, "Only this filter");
   evaluate->add_option("--log-level", log_level, "debug (every rejected measurement), info, warn or error")
       ->check(CLI::IsMember({"debug", "info", "warn", "error"}));
   evaluate->add_flag("--json", evaluate_options.json, "One JSON object per filter");
   evaluate->add_option("--map", evaluate_options.maps, "Attribute a stream to a sensor: imu|gps|mag|heading=<sensor>");
-  evaluate->add_option("--gps-velocity-sigma", evaluate_options.gps_velocity_sigma_mps,
-                       "1σ per axis (m/s) of gps.csv velocities where it has no sigma_vel_mps column")
-      ->default_val(0.1)->check(CLI::PositiveNumber);
-  evaluate->add_option("--imu-stamp", imu_stamp,
-                       "What an imu.csv row's time marks in the interval its values cover: end (seafuse's "
-                       "convention) or start (a simulator integrating forward)")
-      ->check(CLI::IsMember({"end", "start"}))->default_val("end");
+  evaluate
+      ->add_option("--gps-velocity-sigma", evaluate_options.gps_velocity_sigma_mps,
+                   "1σ per axis (m/s) of gps.csv velocities where it has no sigma_vel_mps column")
+      ->default_val(0.1)
+      ->check(CLI::PositiveNumber);
+  evaluate
+      ->add_option("--imu-stamp", imu_stamp,
+                   "What an imu.csv row's time marks in the interval its values cover: end (seafuse's "
+                   "convention) or start (a simulator integrating forward)")
+      ->check(CLI::IsMember({"end", "start"}))
+      ->default_val("end");
   evaluate->add_option("--trajectory", evaluate_options.trajectory_dir,
                        "Write each filter's scored states to DIR/<filter>.csv");
   evaluate->add_option("--window", evaluate_options.window, "Score only t0:t1, seconds from the dataset's start");
@@ -237,10 +250,11 @@ int main(int argc, char** argv) {
         sc.faulty_imu_gyro_ramp_dps_per_s = faulty_imu_ramp;
       }
       const auto files = sf::sim::write_survey(sim_config, sim_dir);
-      spdlog::info("wrote {}: {} GPS epochs ({} without a fix, {} corrupted sentences), {} IMU frames, "
-                   "{} compass lines, {} sonde lines, {} sounder pings, truth and dataset/",
-                   sim_dir, files.gps_epochs, files.gps_no_fix_epochs, files.corrupted_sentences,
-                   files.imu_frames, files.compass_lines, files.sonde_lines, files.sounder_pings);
+      spdlog::info(
+          "wrote {}: {} GPS epochs ({} without a fix, {} corrupted sentences), {} IMU frames, "
+          "{} compass lines, {} sonde lines, {} sounder pings, truth and dataset/",
+          sim_dir, files.gps_epochs, files.gps_no_fix_epochs, files.corrupted_sentences, files.imu_frames,
+          files.compass_lines, files.sonde_lines, files.sounder_pings);
       return 0;
     }
     if (*topics) {

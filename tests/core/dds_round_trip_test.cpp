@@ -50,8 +50,7 @@ TEST(DdsRoundTrip, EveryFieldArrivesAsPublished) {
     cv.notify_all();
   });
   FusedStateWriter writer(*publisher_participant, topic, reliable);
-  for (int i = 0; i < 100 && (writer.matched() == 0 || reader.matched() == 0); ++i)
-    std::this_thread::sleep_for(50ms);
+  for (int i = 0; i < 100 && (writer.matched() == 0 || reader.matched() == 0); ++i) std::this_thread::sleep_for(50ms);
   ASSERT_EQ(writer.matched(), 1) << "no discovery over loopback within 5 s";
 
   const int n = 20;

@@ -42,8 +42,7 @@ TEST(SensorHealth, IsJudgedFromItsCountersAndTheFilters) {
   // A device being reopened says so, before it turns stale.
   EXPECT_EQ(assess_sensor("gps", counters(30, 0.1), counters(20, 0.2), 1.0, kNow, 2.0, false, true).state,
             "disconnected");
-  EXPECT_EQ(assess_sensor("gps", counters(30, 0.1), counters(20, 0.2), 1.0, kNow, 2.0, true, true).state,
-            "faulty");
+  EXPECT_EQ(assess_sensor("gps", counters(30, 0.1), counters(20, 0.2), 1.0, kNow, 2.0, true, true).state, "faulty");
 }
 
 TEST(DiagnosticsTopic, ARunningVesselPublishesItsSensorsAndFiltersHealth) {

@@ -68,7 +68,9 @@ sensors:
                         [180, 0.77], [210, -0.57], [240, -2.04], [270, -2.79], [300, -2.22], [330, -0.63]]
 )";
     if (second_imu)
-      yaml += "  - {name: imu_b, plugin: microstrain_gx2, transport: {type: replay, file: imu_b.sfcap}, params: {command: 0xCB}}\n";
+      yaml +=
+          "  - {name: imu_b, plugin: microstrain_gx2, transport: {type: replay, file: imu_b.sfcap}, params: {command: "
+          "0xCB}}\n";
     yaml += std::string("filters:\n  - {name: ekf, plugin: gps_ins_ekf, inputs: [imu, gps, compass") +
             (second_imu ? ", imu_b" : "") + R"(], params: {heading_source: compass}}
 outputs:

@@ -32,7 +32,8 @@ TEST(PluginContract, APluginThatThrowsAndOneThatEmitsNanAreCountedAndTheRunGoesO
   // plugin emits a NaN latitude now and then, beside a sensor whose plugin throws,
   test::TempDir dir;
   const auto file = dir.write("boat.yaml", std::string(R"(vessel: contract-boat
-plugin_path: [)") + SF_TEST_FIXTURE_PLUGIN_DIR + R"(]
+plugin_path: [)") + SF_TEST_FIXTURE_PLUGIN_DIR +
+                                               R"(]
 queue: {reorder_window_ms: 20}
 sensors:
   - {name: gps, plugin: topcon_gps, transport: {type: udp, bind: 127.0.0.1, port: 47331}}

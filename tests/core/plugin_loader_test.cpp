@@ -35,8 +35,8 @@ TEST(PluginLoader, MissingFileNamesTheFileAndWhereItLooked) {
 TEST(PluginLoader, AbiMismatchIsRefused) {
   const std::string path = std::string(SF_TEST_FIXTURE_PLUGIN_DIR) + "/abi_mismatch_plugin.so";
   EXPECT_EQ(load_error([&] { PluginLoader::load_file(path); }),
-            path + ": built against seafuse SDK ABI " + std::to_string(kAbiVersion + 1) +
-                ", this runtime needs ABI " + std::to_string(kAbiVersion) + "; rebuild the plugin");
+            path + ": built against seafuse SDK ABI " + std::to_string(kAbiVersion + 1) + ", this runtime needs ABI " +
+                std::to_string(kAbiVersion) + "; rebuild the plugin");
 }
 
 TEST(PluginLoader, LibraryWithoutEntryPointsIsRefused) {

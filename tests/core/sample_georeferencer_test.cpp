@@ -42,7 +42,10 @@ struct Fixture {
   Eigen::Vector3d lever{0.0, 0.0, 0.0};
   std::optional<FusedState> prediction;
   std::vector<GeoreferencedSample> out;
-  SampleGeoreferencer g{"ekf", 5.0, 30.0, [this](std::string_view) { return lever; },
+  SampleGeoreferencer g{"ekf",
+                        5.0,
+                        30.0,
+                        [this](std::string_view) { return lever; },
                         [this](TimeNs) { return prediction; },
                         [this](const GeoreferencedSample& s) { out.push_back(s); }};
 };
@@ -96,7 +99,8 @@ TEST(SampleGeoreferencer, TheProbeLeverArmTurnsWithTheHeadingAndAddsAttitudeUnce
   // A 1° heading σ swings a 1 m arm by 1 m × 0.01745 rad across it (north here):
   // σ_N² = 0.5² + 0.01745² (and the down offset adds roll/pitch terms to north/east).
   const double arm_sigma = deg_to_rad(1.0);
-  EXPECT_NEAR(f.out[0].sigma_north_m * f.out[0].sigma_north_m, 0.25 + arm_sigma * arm_sigma + 0.36 * arm_sigma * arm_sigma, 1e-9);
+  EXPECT_NEAR(f.out[0].sigma_north_m * f.out[0].sigma_north_m,
+              0.25 + arm_sigma * arm_sigma + 0.36 * arm_sigma * arm_sigma, 1e-9);
 }
 
 TEST(SampleGeoreferencer, WithoutAnyStateTheSampleIsKeptAndFlaggedNoFix) {
@@ -175,7 +179,7 @@ TEST(SampleGeoreferencer, ASoundingOfALevelBoatIsTheBottomBelowTheTransducer) {
   const Eigen::Vector3d p = ned_of(g);
   EXPECT_NEAR(p.x(), 1.0, 1e-6);
   EXPECT_NEAR(p.y(), 0.0, 1e-6);
-  EXPECT_NEAR(p.z(), 20.5, 1e-6);  // the bottom: 0.5 m arm + 20 m of beam below the reference
+  EXPECT_NEAR(p.z(), 20.5, 1e-6);                  // the bottom: 0.5 m arm + 20 m of beam below the reference
   EXPECT_NEAR(value_of(g, "depth"), 20.5, 1e-12);  // draft + depth below the transducer
   EXPECT_NEAR(value_of(g, "depth_below_transducer"), 20.0, 1e-12);
   // Level: the beam is vertical, so its σ adds to the position's down σ; a 1°

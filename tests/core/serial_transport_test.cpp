@@ -82,8 +82,7 @@ class SerialTransportTest : public ::testing::Test {
   }
 
   boost::asio::io_context io_;
-  boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work_ =
-      boost::asio::make_work_guard(io_);
+  boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work_ = boost::asio::make_work_guard(io_);
   std::unique_ptr<SerialTransport> transport_;
   std::thread thread_;
   Received received_;

@@ -29,7 +29,8 @@ std::string run_command(const std::string& command) {
 }
 
 // "name (Type) = value" lines of `ogrinfo -al -q` output, one map per feature.
-std::vector<std::map<std::string, std::string>> ogr_features(const std::filesystem::path& gpkg, const std::string& layer) {
+std::vector<std::map<std::string, std::string>> ogr_features(const std::filesystem::path& gpkg,
+                                                             const std::string& layer) {
   std::stringstream in(run_command("ogrinfo -al -q " + gpkg.string() + " " + layer + " 2>&1"));
   std::vector<std::map<std::string, std::string>> features;
   for (std::string line; std::getline(in, line);) {
@@ -97,7 +98,8 @@ TEST_F(SurveyTest, EverySampleLandsInTheGeoPackageWhereItWasTaken) {
   ASSERT_EQ(features.size(), 2 * files_.sonde_lines) << "ogrinfo read a different number of samples";
 
   // The truth: the probe's true position and the water's true values at each second.
-  const CsvTable truth = CsvTable::load(files_.sonde_truth, {"t_s", "probe_lat_deg", "probe_lon_deg", "probe_h_m", "Temp"});
+  const CsvTable truth =
+      CsvTable::load(files_.sonde_truth, {"t_s", "probe_lat_deg", "probe_lon_deg", "probe_h_m", "Temp"});
   const int c_t = truth.column("t_s"), c_lat = truth.column("probe_lat_deg"), c_lon = truth.column("probe_lon_deg");
   const int c_temp = truth.column("Temp");
   const double t0 = truth.at(0, c_t);
@@ -122,9 +124,10 @@ TEST_F(SurveyTest, EverySampleLandsInTheGeoPackageWhereItWasTaken) {
     ++scored;
   }
   const double fraction = static_cast<double>(inside) / scored;
-  std::printf("georeferencing: %d samples scored, horizontal RMS %.2f m, %.1f %% inside their stated 95 %% "
-              "circle, %d without a fix (before alignment)\n",
-              scored, std::sqrt(sum_sq / scored), 100 * fraction, no_fix);
+  std::printf(
+      "georeferencing: %d samples scored, horizontal RMS %.2f m, %.1f %% inside their stated 95 %% "
+      "circle, %d without a fix (before alignment)\n",
+      scored, std::sqrt(sum_sq / scored), 100 * fraction, no_fix);
   EXPECT_GT(scored, 200);
   EXPECT_GE(fraction, 0.95);  // the water-quality issue's criterion
   EXPECT_LE(no_fix, 10);      // only the seconds before the EKF aligns
@@ -134,13 +137,14 @@ TEST_F(SurveyTest, EverySampleLandsInTheGeoPackageWhereItWasTaken) {
 
 TEST_F(SurveyTest, EverySoundingLandsAtTheBottomItSounded) {
   const RunSummary s = run();
-  EXPECT_EQ(s.soundings.placed, files_.sounder_pings);  // DPT makes them; DBT (the same pings) does not
+  EXPECT_EQ(s.soundings.placed, files_.sounder_pings);             // DPT makes them; DBT (the same pings) does not
   EXPECT_EQ(s.quantities.placed, (files_.sounder_pings + 1) / 2);  // MTW once a second
   const auto features = ogr_features(dir_ / "out/survey.gpkg", "soundings");
   ASSERT_EQ(features.size(), files_.sounder_pings) << "ogrinfo read a different number of soundings";
 
   // The truth: the bottom point each ping's beam reached.
-  const CsvTable truth = CsvTable::load(files_.sounder_truth, {"t_s", "bottom_lat_deg", "bottom_lon_deg", "bottom_h_m"});
+  const CsvTable truth =
+      CsvTable::load(files_.sounder_truth, {"t_s", "bottom_lat_deg", "bottom_lon_deg", "bottom_h_m"});
   const int c_t = truth.column("t_s"), c_lat = truth.column("bottom_lat_deg");
   const int c_lon = truth.column("bottom_lon_deg"), c_h = truth.column("bottom_h_m");
   const double t0 = truth.at(0, c_t), rate_hz = 2.0;
@@ -161,9 +165,10 @@ TEST_F(SurveyTest, EverySoundingLandsAtTheBottomItSounded) {
     sum_sq_v += e.z() * e.z();
     ++scored;
   }
-  std::printf("soundings: %d scored, bottom height RMS %.3f m, %.1f %% inside their stated 95 %% circle, "
-              "%.1f %% inside their 95 %% vertical bound\n",
-              scored, std::sqrt(sum_sq_v / scored), 100.0 * inside_h / scored, 100.0 * inside_v / scored);
+  std::printf(
+      "soundings: %d scored, bottom height RMS %.3f m, %.1f %% inside their stated 95 %% circle, "
+      "%.1f %% inside their 95 %% vertical bound\n",
+      scored, std::sqrt(sum_sq_v / scored), 100.0 * inside_h / scored, 100.0 * inside_v / scored);
   EXPECT_GT(scored, 400);
   EXPECT_GE(static_cast<double>(inside_h) / scored, 0.95);
   EXPECT_GE(static_cast<double>(inside_v) / scored, 0.95);

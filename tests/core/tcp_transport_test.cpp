@@ -58,7 +58,7 @@ TEST(TcpTransport, ReconnectsWhenTheServerRestarts) {
     char reply[4];
     asio::read(peer, asio::buffer(reply));
     EXPECT_EQ(std::string(reply, 4), "ping");
-  }  // the server drops the connection …
+  }                  // the server drops the connection …
   acceptor.reset();  // … and goes away for a while
   std::this_thread::sleep_for(300ms);
   acceptor = std::make_unique<tcp::acceptor>(server_io, tcp::endpoint(asio::ip::make_address("127.0.0.1"), port));

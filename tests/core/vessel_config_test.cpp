@@ -180,8 +180,7 @@ TEST_F(VesselConfigTest, MissingReplayFile) {
 sensors:
   - {name: gps, plugin: topcon_gps, transport: {type: replay, file: nope.nmea}}
 )"),
-            "3:69: sensors[0].transport.file: replay file '" + (dir_ / "nope.nmea").string() +
-                "' does not exist");
+            "3:69: sensors[0].transport.file: replay file '" + (dir_ / "nope.nmea").string() + "' does not exist");
 }
 
 TEST_F(VesselConfigTest, UnknownPlugin) {

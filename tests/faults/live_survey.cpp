@@ -271,8 +271,8 @@ std::string retime_nmea(const std::string& line, TimeNs t_ns) {
   if (type != "GGA" && type != "GST" && type != "RMC") return line;
   const TimeNs tod = t_ns % kNsPerDay;
   const std::int64_t centis = tod / 10'000'000;
-  fields[1] = fmt::format("{:02}{:02}{:02}.{:02}", centis / 360000, centis / 6000 % 60, centis / 100 % 60,
-                          centis % 100);
+  fields[1] =
+      fmt::format("{:02}{:02}{:02}.{:02}", centis / 360000, centis / 6000 % 60, centis / 100 % 60, centis % 100);
   if (type == "RMC" && fields.size() > 9) {
     const std::string iso = format_iso8601(t_ns);  // YYYY-MM-DDThh:mm:ss…
     fields[9] = iso.substr(8, 2) + iso.substr(5, 2) + iso.substr(2, 2);

@@ -56,8 +56,10 @@ LiveVessel::LiveVessel(LiveVesselOptions options) : options_(std::move(options))
 log: {level: info, stats_interval_s: 3600}
 queue: {)" + options_.queue + R"(}
 sensors:
-  - {name: gps, plugin: topcon_gps, transport: )" + gps + R"(, mounting: {lever_arm_m: [0, 0, -1.2]}}
-  - {name: imu, plugin: microstrain_gx2, transport: )" + serial(dir / "imu") + R"(, params: {command: 0xCB}}
+  - {name: gps, plugin: topcon_gps, transport: )" +
+                                               gps + R"(, mounting: {lever_arm_m: [0, 0, -1.2]}}
+  - {name: imu, plugin: microstrain_gx2, transport: )" +
+                                               serial(dir / "imu") + R"(, params: {command: 0xCB}}
   - name: compass
     plugin: nmea_compass
     transport: )" + serial(dir / "compass") + R"(

@@ -1,10 +1,10 @@
 // Load on a live vessel: an IMU sending ten times its rate for a minute, and a
 // DDS subscriber that is killed and comes back.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
-#include <fcntl.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -174,9 +174,17 @@ TEST(LoadFaults, ADdsSubscriberKilledAndRestartedLeavesTheVesselUnaffected) {
   LiveVessel v(options);
   StateArrivals here(domain, "seafuse/fault_boat/state");
   const std::string seafuse = std::string(SF_TEST_BINARY_DIR) + "/bin/seafuse";
-  const std::vector<std::string> echo = {seafuse, "echo", "seafuse/fault_boat/state", "--domain",
-                                         std::to_string(domain), "--interface", "127.0.0.1",
-                                         "--peer", "127.0.0.1", "--timeout", "60"};
+  const std::vector<std::string> echo = {seafuse,
+                                         "echo",
+                                         "seafuse/fault_boat/state",
+                                         "--domain",
+                                         std::to_string(domain),
+                                         "--interface",
+                                         "127.0.0.1",
+                                         "--peer",
+                                         "127.0.0.1",
+                                         "--timeout",
+                                         "60"};
   std::unique_ptr<Process> subscriber;
   bool started = false, killed = false, restarted = false;
   // when the other subscriber is killed (SIGKILL: no goodbye) at 6 s and started

@@ -118,8 +118,8 @@ TEST(NavigationFaults, AHundredMetreGpsJumpIsRejectedCountedAndRecovered) {
 
 std::uint32_t timer_of(const std::vector<std::uint8_t>& frame) {
   const std::size_t p = frame.size() - 6;  // timer, then the 2-byte checksum
-  return (std::uint32_t{frame[p]} << 24) | (std::uint32_t{frame[p + 1]} << 16) |
-         (std::uint32_t{frame[p + 2]} << 8) | frame[p + 3];
+  return (std::uint32_t{frame[p]} << 24) | (std::uint32_t{frame[p + 1]} << 16) | (std::uint32_t{frame[p + 2]} << 8) |
+         frame[p + 3];
 }
 
 TEST(NavigationFaults, ImpossibleImuValuesWithValidChecksumsAreRejectedAndCounted) {
@@ -211,7 +211,8 @@ TEST(NavigationFaults, GpsTimestampsThatRepeatGoBackOrJumpAnHourAreRejectedAndCo
   EXPECT_EQ(count("time of validity repeats the previous one"), 0u);
   EXPECT_EQ(count("time of validity goes back"), 2u);
   EXPECT_EQ(count("time of validity ahead of its receive time (a bad timestamp, or a host "
-                  "clock not synchronised to UTC)"), 2u);
+                  "clock not synchronised to UTC)"),
+            2u);
   // what reaches the filter is in strict time order and inside the survey,
   for (const std::string kind : {"gnss_fix", "gnss_velocity"}) {
     TimeNs previous = 0;

@@ -87,8 +87,7 @@ inline constexpr TimeNs kStartNs = 1'781'514'000'000'000'000;
 /// start, like a serial line. `feed(parser, bytes, t_receive_ns, context)` hands a
 /// chunk over; `finish(parser, context)` ends the input (a plugin's stop()).
 template <class Make, class Feed, class Finish>
-void feed_both_ways(std::span<const std::uint8_t> data, TimeNs ns_per_byte, Make make, Feed feed,
-                    Finish finish) {
+void feed_both_ways(std::span<const std::uint8_t> data, TimeNs ns_per_byte, Make make, Feed feed, Finish finish) {
   CountingContext whole;
   {
     auto parser = make(whole);
@@ -106,8 +105,7 @@ void feed_both_ways(std::span<const std::uint8_t> data, TimeNs ns_per_byte, Make
       state = state * 6364136223846793005ull + 1442695040888963407ull;
       const std::size_t size = std::min<std::size_t>(1 + (state >> 58), data.size() - at);
       at += size;
-      feed(parser, data.subspan(at - size, size), kStartNs + static_cast<TimeNs>(at) * ns_per_byte,
-           chunked);
+      feed(parser, data.subspan(at - size, size), kStartNs + static_cast<TimeNs>(at) * ns_per_byte, chunked);
     }
     finish(parser, chunked);
   }
@@ -115,8 +113,7 @@ void feed_both_ways(std::span<const std::uint8_t> data, TimeNs ns_per_byte, Make
   static const bool verbose = std::getenv("SEAFUSE_FUZZ_VERBOSE") != nullptr;
   if (verbose) std::fprintf(stderr, "  %s\n", describe(whole.tally).c_str());
   if (!(whole.tally == chunked.tally)) {
-    fail("chunking changed the result: whole: " + describe(whole.tally) +
-         " / chunked: " + describe(chunked.tally));
+    fail("chunking changed the result: whole: " + describe(whole.tally) + " / chunked: " + describe(chunked.tally));
   }
 }
 

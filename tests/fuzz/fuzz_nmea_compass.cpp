@@ -19,8 +19,9 @@ constexpr sf::TimeNs kNsPerByte = 520'833;
 void run(std::span<const std::uint8_t> data, const sf::CompassConfig& config) {
   sf::fuzz::feed_both_ways(
       data, kNsPerByte, [&](sf::SensorContext&) { return sf::NmeaCompassParser(config); },
-      [](sf::NmeaCompassParser& p, std::span<const std::uint8_t> bytes, sf::TimeNs t,
-         sf::SensorContext& context) { p.feed(bytes, t, context); },
+      [](sf::NmeaCompassParser& p, std::span<const std::uint8_t> bytes, sf::TimeNs t, sf::SensorContext& context) {
+        p.feed(bytes, t, context);
+      },
       [](sf::NmeaCompassParser&, sf::SensorContext&) {});
 }
 
@@ -33,8 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   sf::CompassConfig swung;
   swung.heading_from = sf::HeadingSource::hdg;
   swung.declination_deg = -12.5;
-  swung.deviation_table =
-      sf::DeviationTable({{0.0, 1.5}, {90.0, -2.0}, {200.0, 0.5}, {359.5, 1.0}});
+  swung.deviation_table = sf::DeviationTable({{0.0, 1.5}, {90.0, -2.0}, {200.0, 0.5}, {359.5, 1.0}});
   swung.latency_ns = 40'000'000;
   swung.require_checksum = false;
   run(input, swung);

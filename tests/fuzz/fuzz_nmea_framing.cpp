@@ -60,8 +60,7 @@ void run(std::span<const std::uint8_t> data, bool require_checksum) {
               require(t.body == body, "round trip changed the body: " + body);
             },
             [&](sf::nmea::FrameError e, std::string_view) {
-              sf::fuzz::fail("round trip rejected (" + std::string(sf::nmea::to_string(e)) +
-                             "): " + line);
+              sf::fuzz::fail("round trip rejected (" + std::string(sf::nmea::to_string(e)) + "): " + line);
             });
         require(seen == 1, "round trip gave no sentence: " + line);
       },

@@ -34,8 +34,8 @@ class ScratchFolder {
     std::string pattern = (fs::temp_directory_path() / "seafuse-fuzz-XXXXXX").string();
     if (!mkdtemp(pattern.data())) sf::fuzz::fail("cannot create a scratch folder");
     dir_ = pattern;
-    for (const char* name : {"gps_main.nmea", "imu.sfcap", "compass.sfcap", "sonde.sfcap",
-                             "truth.csv", "profiles.xml"}) {
+    for (const char* name :
+         {"gps_main.nmea", "imu.sfcap", "compass.sfcap", "sonde.sfcap", "truth.csv", "profiles.xml"}) {
       std::ofstream(dir_ / name) << "x\n";
     }
   }

@@ -22,8 +22,9 @@ void run(std::span<const std::uint8_t> data, const sf::YsiConfig& config) {
         plugin.start(context);
         return plugin;
       },
-      [](sf::YsiSondePlugin& p, std::span<const std::uint8_t> bytes, sf::TimeNs t,
-         sf::SensorContext& context) { p.on_bytes(bytes, t, context); },
+      [](sf::YsiSondePlugin& p, std::span<const std::uint8_t> bytes, sf::TimeNs t, sf::SensorContext& context) {
+        p.on_bytes(bytes, t, context);
+      },
       // A reconnect at the end: the exchange in progress is dropped, aM! resent.
       [](sf::YsiSondePlugin& p, sf::SensorContext& context) { p.on_reconnect(context); });
 }

@@ -23,8 +23,9 @@ void run(std::span<const std::uint8_t> data, const sf::YsiConfig& config) {
         plugin.start(context);
         return plugin;
       },
-      [](sf::YsiSondePlugin& p, std::span<const std::uint8_t> bytes, sf::TimeNs t,
-         sf::SensorContext& context) { p.on_bytes(bytes, t, context); },
+      [](sf::YsiSondePlugin& p, std::span<const std::uint8_t> bytes, sf::TimeNs t, sf::SensorContext& context) {
+        p.on_bytes(bytes, t, context);
+      },
       [](sf::YsiSondePlugin& p, sf::SensorContext& context) { p.stop(context); });
 }
 
@@ -35,13 +36,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   run(input, sf::YsiConfig{});
 
   sf::YsiConfig configured;
-  configured.columns = {{"Date", "m/d/y"},   {"Time", "hh:mm:ss"}, {"Temp", "C"},
-                        {"SpCond", "mS/cm"}, {"Sal", "ppt"},       {"DO", "mg/L"},
-                        {"Depth", "meters"}, {"Battery", "volts"}};
+  configured.columns = {{"Date", "m/d/y"}, {"Time", "hh:mm:ss"}, {"Temp", "C"},       {"SpCond", "mS/cm"},
+                        {"Sal", "ppt"},    {"DO", "mg/L"},       {"Depth", "meters"}, {"Battery", "volts"}};
   configured.time_source = sf::TimeSource::sonde;
   configured.utc_offset_ns = -5 * 3600 * sf::kNsPerSecond;
-  configured.lag_ns = {{"do_concentration", 8 * sf::kNsPerSecond},
-                       {"specific_conductance", sf::kNsPerSecond / 2}};
+  configured.lag_ns = {{"do_concentration", 8 * sf::kNsPerSecond}, {"specific_conductance", sf::kNsPerSecond / 2}};
   run(input, configured);
   return 0;
 }

@@ -21,8 +21,7 @@ namespace {
 void collect(const fs::path& path, std::vector<fs::path>& inputs) {
   if (fs::is_directory(path)) {
     for (const auto& entry : fs::directory_iterator(path)) {
-      if (entry.is_regular_file() && !entry.path().filename().string().starts_with("."))
-        inputs.push_back(entry.path());
+      if (entry.is_regular_file() && !entry.path().filename().string().starts_with(".")) inputs.push_back(entry.path());
     }
   } else if (fs::is_regular_file(path)) {
     inputs.push_back(path);

@@ -4,16 +4,16 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <atomic>
+#include <cstdio>
 #include <memory>
 #include <sstream>
 #include <thread>
 
+#include "child_process.hpp"
 #include "dds/fused_state_topic.hpp"
 #include "dds/participant.hpp"
 #include "dds/water_quality_topic.hpp"
-#include "child_process.hpp"
 #include "temp_dir.hpp"
 
 namespace sf {
@@ -129,8 +129,8 @@ TEST(CycloneInterop, ALateCycloneSubscriberReceivesEarlierWaterQualitySamples) {
     long long t;
     double lat, lon, h, sn, se, sd, h95, v95, v1, v2;
     unsigned flags, count;
-    in >> vessel >> sensor >> seq >> t >> lat >> lon >> h >> sn >> se >> sd >> h95 >> v95 >> flags >> filter >>
-        count >> name1 >> unit1 >> v1 >> name2 >> unit2 >> v2;
+    in >> vessel >> sensor >> seq >> t >> lat >> lon >> h >> sn >> se >> sd >> h95 >> v95 >> flags >> filter >> count >>
+        name1 >> unit1 >> v1 >> name2 >> unit2 >> v2;
     EXPECT_EQ(sensor, "sonde");
     EXPECT_EQ(seq, static_cast<unsigned long long>(i));
     EXPECT_EQ(lat, 46.49 + 1e-6 * i);

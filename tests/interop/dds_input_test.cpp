@@ -42,8 +42,8 @@ outputs:
   std::thread run([&] { summary = runtime.run(); });
   // when a Cyclone program publishes 20 fixes at 20 Hz,
   const int n = 20;
-  Child publisher(std::string(SF_CYCLONE_GNSS_PUB) + " " + std::to_string(domain) +
-                  " seafuse/other_boat/gnss_fix " + std::to_string(n) + " 20 20");
+  Child publisher(std::string(SF_CYCLONE_GNSS_PUB) + " " + std::to_string(domain) + " seafuse/other_boat/gnss_fix " +
+                  std::to_string(n) + " 20 20");
   const auto sent = publisher.lines();
   const int publisher_status = pclose(publisher.pipe.release());
   runtime.stop();

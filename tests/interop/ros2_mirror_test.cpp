@@ -63,8 +63,8 @@ std::vector<double> numbers(std::stringstream& in) {
 }
 
 void expect_same_rotation(const Eigen::Quaterniond& got, const Eigen::Quaterniond& want) {
-  EXPECT_NEAR(std::abs(got.dot(want)), 1.0, 1e-12) << "got " << got.coeffs().transpose() << " want "
-                                                   << want.coeffs().transpose();
+  EXPECT_NEAR(std::abs(got.dot(want)), 1.0, 1e-12)
+      << "got " << got.coeffs().transpose() << " want " << want.coeffs().transpose();
 }
 
 /// Runs `publish(i)` at 100 Hz until the Cyclone echo has `n` lines, returns them.

@@ -88,8 +88,7 @@ constexpr const char* kLoopbackServerProfile = R"(<?xml version="1.0" encoding="
 // signalling the group, or the server would outlive the test.
 class DiscoveryServerProcess {
  public:
-  DiscoveryServerProcess(const std::string& fastdds, int id, int port,
-                         const std::filesystem::path& profile) {
+  DiscoveryServerProcess(const std::string& fastdds, int id, int port, const std::filesystem::path& profile) {
     int fds[2];
     if (::pipe(fds) != 0) return;
     posix_spawn_file_actions_t actions;
@@ -101,9 +100,8 @@ class DiscoveryServerProcess {
     posix_spawnattr_init(&attr);
     posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
     posix_spawnattr_setpgroup(&attr, 0);
-    const std::vector<std::string> args = {fastdds, "discovery",     "-i", std::to_string(id),
-                                           "-l",    "127.0.0.1",     "-p", std::to_string(port),
-                                           "-x",    profile.string()};
+    const std::vector<std::string> args = {fastdds, "discovery",          "-i", std::to_string(id), "-l", "127.0.0.1",
+                                           "-p",    std::to_string(port), "-x", profile.string()};
     std::vector<char*> argv;
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -139,8 +137,7 @@ class DiscoveryServerProcess {
   bool wait_for(const std::string& text, std::chrono::milliseconds timeout) {
     const auto deadline = Clock::now() + timeout;
     while (output_.find(text) == std::string::npos) {
-      const auto left =
-          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
       pollfd p{out_, POLLIN, 0};
       if (left.count() <= 0 || ::poll(&p, 1, static_cast<int>(left.count())) <= 0) return false;
       char buffer[4096];
@@ -202,8 +199,7 @@ TEST(DiscoveryServer, TheServerIdGivesTheGuidPrefixOfFastddsDiscovery) {
   }
   EXPECT_EQ(prefixes[0], "44.53.00.5f.45.50.52.4f.53.49.4d.41");
   EXPECT_EQ(prefixes[1], "44.53.0a.5f.45.50.52.4f.53.49.4d.41");
-  EXPECT_EQ(discovery.m_DiscoveryServers.back().metatrafficUnicastLocatorList.begin()->port,
-            14521u);
+  EXPECT_EQ(discovery.m_DiscoveryServers.back().metatrafficUnicastLocatorList.begin()->port, 14521u);
   EXPECT_TRUE(qos.wire_protocol().builtin.initialPeersList.empty());
   EXPECT_THROW(apply_discovery_servers(qos, {{"127.0.0.1", 14520, 256}}), std::invalid_argument);
   EXPECT_THROW(apply_discovery_servers(qos, {{"shore.local", 14520, 0}}), std::invalid_argument);
@@ -212,8 +208,7 @@ TEST(DiscoveryServer, TheServerIdGivesTheGuidPrefixOfFastddsDiscovery) {
 
 TEST(DiscoveryServer, TheShoreReceivesBothVesselsThroughTheServerOnly) {
   const std::string fastdds = find_on_path("fastdds");
-  ASSERT_FALSE(fastdds.empty())
-      << "`fastdds` is not on PATH: install Debian's fastdds-tools (scripts/setup-deps does)";
+  ASSERT_FALSE(fastdds.empty()) << "`fastdds` is not on PATH: install Debian's fastdds-tools (scripts/setup-deps does)";
   const int port = free_udp_port();
   ASSERT_GT(port, 0);
   const int domain = test::test_domain(33);
@@ -242,15 +237,11 @@ TEST(DiscoveryServer, TheShoreReceivesBothVesselsThroughTheServerOnly) {
   DiscoveryServerProcess server(fastdds, 0, port, dir.write("server.xml", kLoopbackServerProfile));
   ASSERT_TRUE(server.started()) << "cannot start " << fastdds;
   // It prints "### Server is running ###", then its id, prefix and addresses.
-  ASSERT_TRUE(server.wait_for("Server Addresses", 10s)) << "`fastdds discovery` did not start:\n"
-                                                        << server.output();
-  EXPECT_NE(server.output().find("44.53.00.5f.45.50.52.4f.53.49.4d.41"), std::string::npos)
-      << server.output();
-  for (int i = 0;
-       i < 400 && (reader.matched() < 2 || writer_a.matched() == 0 || writer_b.matched() == 0); ++i)
+  ASSERT_TRUE(server.wait_for("Server Addresses", 10s)) << "`fastdds discovery` did not start:\n" << server.output();
+  EXPECT_NE(server.output().find("44.53.00.5f.45.50.52.4f.53.49.4d.41"), std::string::npos) << server.output();
+  for (int i = 0; i < 400 && (reader.matched() < 2 || writer_a.matched() == 0 || writer_b.matched() == 0); ++i)
     std::this_thread::sleep_for(50ms);
-  ASSERT_EQ(reader.matched(), 2)
-      << "the shore did not find both vessels through the server in 20 s";
+  ASSERT_EQ(reader.matched(), 2) << "the shore did not find both vessels through the server in 20 s";
 
   // and both vessels publish (10 Hz, until the shore has 5 states of each),
   auto enough = [&] {

@@ -45,9 +45,7 @@ msg::FusedState state(int i) {
   return to_message(s, "shore-link");
 }
 
-int index_of(const msg::FusedState& m) {
-  return static_cast<int>((m.t_ns() - 1781514000000000000) / 10'000'000LL);
-}
+int index_of(const msg::FusedState& m) { return static_cast<int>((m.t_ns() - 1781514000000000000) / 10'000'000LL); }
 
 std::uint32_t serialized_size(const msg::FusedState& m) {
   msg::FusedStatePubSubType type;
@@ -92,15 +90,13 @@ Measured run(int domain, long long cap) {
     arrivals.emplace_back(now, index_of(m));
   });
   FusedStateWriter writer(*vessel, topic, qos);
-  for (int i = 0; i < 200 && (writer.matched() == 0 || reader.matched() == 0); ++i)
-    std::this_thread::sleep_for(50ms);
+  for (int i = 0; i < 200 && (writer.matched() == 0 || reader.matched() == 0); ++i) std::this_thread::sleep_for(50ms);
   EXPECT_EQ(writer.matched(), 1) << "no discovery over loopback within 10 s";
 
   Measured out;
   // As fast as it can: write() only queues (asynchronous publication).
   const auto start = Clock::now();
-  for (; out.written < kHistory && Clock::now() - start < 5s; ++out.written)
-    writer.write(state(out.written));
+  for (; out.written < kHistory && Clock::now() - start < 5s; ++out.written) writer.write(state(out.written));
   // Until the window has passed, or everything has arrived.
   for (auto t = Clock::now(); Clock::now() - t < 10s; std::this_thread::sleep_for(20ms)) {
     std::lock_guard lock(mutex);
@@ -112,8 +108,7 @@ Measured run(int domain, long long cap) {
   out.received = static_cast<int>(arrivals.size());
   if (arrivals.empty()) return out;
   const auto first = arrivals.front().first;
-  const auto window_end =
-      first + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kWindowS));
+  const auto window_end = first + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kWindowS));
   for (std::size_t k = 0; k < arrivals.size(); ++k) {
     if (arrivals[k].second != static_cast<int>(k)) out.in_order_without_gaps = false;
     if (arrivals[k].first <= window_end) ++out.samples_in_window;
@@ -158,13 +153,13 @@ TEST(LinkCap, ASubscriberNeverReceivesFasterThanTheCap) {
   // allowance B, so a window of W s holds at most cap × (W + jitter) + 2B bytes of
   // RTPS messages, which include the payloads and their headers.
   const auto d = link_cap_descriptor(kCapBytesPerS);
-  const double tolerance = (2.0 * d.max_bytes_per_period + kCapBytesPerS * kDeliveryJitterS) /
-                           (kCapBytesPerS * kWindowS);
+  const double tolerance =
+      (2.0 * d.max_bytes_per_period + kCapBytesPerS * kDeliveryJitterS) / (kCapBytesPerS * kWindowS);
   std::printf(
       "[ measured ] capped at %lld B/s (%d B every %llu ms): %.0f B/s of payload over %.2f s "
       "(%d states); upper bound %.0f B/s\n",
-      kCapBytesPerS, d.max_bytes_per_period, static_cast<unsigned long long>(d.period_ms),
-      m.payload_bytes_per_s, m.span_s, m.samples_in_window, kCapBytesPerS * (1 + tolerance));
+      kCapBytesPerS, d.max_bytes_per_period, static_cast<unsigned long long>(d.period_ms), m.payload_bytes_per_s,
+      m.span_s, m.samples_in_window, kCapBytesPerS * (1 + tolerance));
   RecordProperty("capped_payload_bytes_per_s", static_cast<int>(m.payload_bytes_per_s));
   EXPECT_NEAR(m.span_s, kWindowS, 0.1) << "the link should have been busy for the whole window";
   EXPECT_LE(m.payload_bytes_per_s, kCapBytesPerS * (1 + tolerance));
@@ -180,8 +175,8 @@ TEST(LinkCap, WithoutTheCapTheSameMeasureSeesAFarHigherRate) {
   // would fail if the cap were not applied),
   const Measured m = run(test::test_domain(32), 0);
   ASSERT_GT(m.received, 0);
-  std::printf("[ measured ] uncapped: %.0f B/s of payload over %.3f s (%d of %d states)\n",
-              m.payload_bytes_per_s, m.span_s, m.samples_in_window, m.written);
+  std::printf("[ measured ] uncapped: %.0f B/s of payload over %.3f s (%d of %d states)\n", m.payload_bytes_per_s,
+              m.span_s, m.samples_in_window, m.written);
   RecordProperty("uncapped_payload_bytes_per_s", static_cast<int>(m.payload_bytes_per_s));
   // then the rate is at least ten times the capped bound.
   EXPECT_GT(m.payload_bytes_per_s, 10.0 * 1.2 * kCapBytesPerS);

@@ -8,11 +8,11 @@
 
 #include "evaluation/truth_trajectory.hpp"
 #include "heading_filter.hpp"
-#include "sf/geodesy.hpp"
-#include "sim/survey_scenario.hpp"
 #include "linear_kf.hpp"
 #include "nmea_gps_parser.hpp"
 #include "recording_context.hpp"
+#include "sf/geodesy.hpp"
+#include "sim/survey_scenario.hpp"
 #include "sim/survey_simulator.hpp"
 #include "temp_dir.hpp"
 
@@ -57,8 +57,8 @@ TEST(ConstantVelocity, ProcessNoiseIsTheIntegralOfThePropagatedWhiteAcceleration
   EXPECT_NEAR((numeric - cv::process_noise(dt, qh, qv)).norm(), 0.0, 1e-8);
 }
 
-LinearKf::Outcome fix_at(LinearKf& kf, TimeNs t, const LocalTangentPlane& plane,
-                         const Eigen::Vector3d& ned, double sigma) {
+LinearKf::Outcome fix_at(LinearKf& kf, TimeNs t, const LocalTangentPlane& plane, const Eigen::Vector3d& ned,
+                         double sigma) {
   const Eigen::Vector3d lla = plane.lla_deg_from_ned(ned);
   return kf.update_position(t, lla, Eigen::Matrix3d::Identity() * sigma * sigma, Eigen::Vector3d::Zero());
 }
@@ -69,8 +69,7 @@ TEST(LinearKf, PredictionCarriesVelocityAndGrowsCovariance) {
   config.origin_lla_deg = Eigen::Vector3d(46.49, 6.62, 420.0);
   LinearKf kf(config);
   // A boat going north at 2 m/s, fixes every 0.2 s, no noise.
-  for (int i = 0; i <= 200; ++i)
-    fix_at(kf, i * 200'000'000LL, plane, {0.4 * i, 0, 0}, 1.0);
+  for (int i = 0; i <= 200; ++i) fix_at(kf, i * 200'000'000LL, plane, {0.4 * i, 0, 0}, 1.0);
   const auto now = kf.state();
   const auto later = kf.state_at(200 * 200'000'000LL + 10 * kNsPerSecond);
   ASSERT_TRUE(now && later);
@@ -149,9 +148,10 @@ TEST(LinearKf, FusedErrorIsBelowRawGpsErrorOnASimulatedSurvey) {
   ASSERT_GT(n, 2500);
   const double raw_rms = std::sqrt(raw_sq / n), fused_rms = std::sqrt(fused_sq / n);
   const double reported_rms = std::sqrt(reported_sq / n);
-  std::printf("linear KF on %d fixes: raw GPS horizontal RMS %.2f m, fused %.2f m (filter's own "
-              "estimate %.2f m), %.1f %% inside the 95 %% circle\n",
-              n, raw_rms, fused_rms, reported_rms, 100.0 * inside_95 / n);
+  std::printf(
+      "linear KF on %d fixes: raw GPS horizontal RMS %.2f m, fused %.2f m (filter's own "
+      "estimate %.2f m), %.1f %% inside the 95 %% circle\n",
+      n, raw_rms, fused_rms, reported_rms, 100.0 * inside_95 / n);
   EXPECT_LT(fused_rms, raw_rms);
   // A consistent filter's error RMS matches its own covariance; the CV model is
   // only approximate in the turns, so allow a factor of 2 either way.
@@ -208,9 +208,10 @@ TEST(HeadingFilter, GyroAndCompassGiveABetterHeadingThanTheCompassAlone) {
   sim::run_scenario(c, with_gyro);
   sim::run_scenario(c, without);
   const double true_bias = sim::ImuErrors(c.imu, c.seed * 7919 + 1).gyro_bias().z();
-  std::printf("heading part: with gyro %.2f° RMS (bias %.5f rad/s, true %.5f + Earth rate), compass "
-              "alone %.2f° RMS\n",
-              with_gyro.rms_deg(), fused.gyro_bias_rps(), true_bias, without.rms_deg());
+  std::printf(
+      "heading part: with gyro %.2f° RMS (bias %.5f rad/s, true %.5f + Earth rate), compass "
+      "alone %.2f° RMS\n",
+      with_gyro.rms_deg(), fused.gyro_bias_rps(), true_bias, without.rms_deg());
   // then the gyro-aided heading beats the compass's own noise, its bias estimate
   // is the gyro's turn-on bias plus the vertical Earth rate (−ω_e sin φ in FRD),
   // and its stated variance covers its error.

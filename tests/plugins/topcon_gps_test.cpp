@@ -147,9 +147,9 @@ TEST(TopconGps, BadInputIsCountedAndTheNextGoodSentenceSurvives) {
   input += "$GNGGA,001043.00,4404.14036,N,12118.85961,W,1,12,0.98,1113.0,M,-21.3,M,,*48\r\n";  // bad checksum
   input += sentence("GNGGA,001043.20,4404.1x036,N,12118.85961,W,1,12,0.98,1113.0,M,-21.3,M,,");
   input += sentence("GNGGA,001043.40,,N,12118.85961,W,1,12,0.98,1113.0,M,-21.3,M,,");  // a fix without latitude
-  input += sentence("GNGGA,001043.60,4404.14036,N");                                    // short
+  input += sentence("GNGGA,001043.60,4404.14036,N");                                   // short
   input += sentence("GNGGA,001043.80,4404.14036,N,12118.85961,W,9,12,0.98,1113.0,M,-21.3,M,,");
-  input += sentence("GPRMC,001043.80,A,4404.14036,N,12118.85961,W,0.1,,1x0117,,,A");    // bad date
+  input += sentence("GPRMC,001043.80,A,4404.14036,N,12118.85961,W,0.1,,1x0117,,,A");  // bad date
   input += "\x00\x13\xff\xfe garbage \x80";
   input += "$GNGGA,001044.00,4404.14036,N,121";  // cut off …
   input += kGga;                                 // … by the next sentence
@@ -304,10 +304,10 @@ TEST(TopconGpsReceivers, AnRmcOnlyReceiverGivesATwoDimensionalFixPerEpoch) {
 }
 
 TEST(TopconGpsReceivers, GllWithATimeIsAFixWithoutOneItIsNoData) {
-  const RecordingContext ctx = parse_all(s("GPZDA,120000.00,15,06,2026,00,00") +
-                                         s("GPGLL,4629.40000,N,00637.20000,E,120000.00,A,A") +
-                                         s("GPGLL,4629.40000,N,00637.20000,E,120001.00,V,N") +  // not valid
-                                         s("GPGLL,4629.40000,N,00637.20000,E"));               // NMEA 1.x: no time
+  const RecordingContext ctx =
+      parse_all(s("GPZDA,120000.00,15,06,2026,00,00") + s("GPGLL,4629.40000,N,00637.20000,E,120000.00,A,A") +
+                s("GPGLL,4629.40000,N,00637.20000,E,120001.00,V,N") +  // not valid
+                s("GPGLL,4629.40000,N,00637.20000,E"));                // NMEA 1.x: no time
   const auto fixes = ctx.all<GnssFix>();
   ASSERT_EQ(fixes.size(), 1u);
   EXPECT_NEAR(fixes[0].lat_deg, 46.0 + 29.4 / 60.0, 1e-12);
@@ -318,10 +318,10 @@ TEST(TopconGpsReceivers, GllWithATimeIsAFixWithoutOneItIsNoData) {
 
 TEST(TopconGpsReceivers, GnsGivesTheBestModeOfItsConstellations) {
   // GPS and GLONASS in RTK fixed and float: the position is as good as the best.
-  const RecordingContext ctx =
-      parse_all(s("GNZDA,120000.00,15,06,2026,00,00") + s("GNGNS,120000.00,4629.4,N,00637.2,E,RF,18,0.7,372.0,49.5,1.0,0031") +
-                s("GNGNS,120000.20,4629.4,N,00637.2,E,NN,0,,,,,") +  // no fix in either: no data
-                s("GNGNS,120000.40,4629.4,N,00637.2,E,AN,7,1.2,372.5,49.5,,"));
+  const RecordingContext ctx = parse_all(
+      s("GNZDA,120000.00,15,06,2026,00,00") + s("GNGNS,120000.00,4629.4,N,00637.2,E,RF,18,0.7,372.0,49.5,1.0,0031") +
+      s("GNGNS,120000.20,4629.4,N,00637.2,E,NN,0,,,,,") +  // no fix in either: no data
+      s("GNGNS,120000.40,4629.4,N,00637.2,E,AN,7,1.2,372.5,49.5,,"));
   const auto fixes = ctx.all<GnssFix>();
   ASSERT_EQ(fixes.size(), 2u);
   EXPECT_EQ(fixes[0].fix, FixType::rtk_fixed);
@@ -334,10 +334,10 @@ TEST(TopconGpsReceivers, GnsGivesTheBestModeOfItsConstellations) {
 TEST(TopconGpsReceivers, AGgaWithoutAltitudeIsATwoDimensionalFixNotAnError) {
   // The receiver's own sentences: a 15-field GGA without altitude, and a 14-field
   // one without satellites or altitude, each beside its RMC.
-  const RecordingContext ctx = parse_all(
-      "$GPGGA,112257.00,3844.24011,N,00908.43828,W,1,03,10.5,,,,,,*72\r\n" +
-      s("GPRMC,112257.00,A,3844.24011,N,00908.43828,W,0.0,,150626,,,A") + s("GPGGA,112258.00,3844.24011,N,00908.43828,W,2,,,,,,,") +
-      s("GPRMC,112258.00,A,3844.24011,N,00908.43828,W,0.0,,150626,,,D"));
+  const RecordingContext ctx = parse_all("$GPGGA,112257.00,3844.24011,N,00908.43828,W,1,03,10.5,,,,,,*72\r\n" +
+                                         s("GPRMC,112257.00,A,3844.24011,N,00908.43828,W,0.0,,150626,,,A") +
+                                         s("GPGGA,112258.00,3844.24011,N,00908.43828,W,2,,,,,,,") +
+                                         s("GPRMC,112258.00,A,3844.24011,N,00908.43828,W,0.0,,150626,,,D"));
   const auto fixes = ctx.all<GnssFix>();
   ASSERT_EQ(fixes.size(), 2u);  // one per epoch, GGA and RMC together
   EXPECT_FALSE(fixes[0].has_height);
@@ -358,10 +358,9 @@ TEST(TopconGpsReceivers, OneGgaPerConstellationIsOneFixAndACombinedSolutionWins)
       out += s(t + "GGA," + tod + ",4629.40" + (t == "GN" ? "03" : "00") + ",N,00637.2000,E,1,8,0.9,372.0,M,49.5,M,,");
     return out;
   };
-  const RecordingContext ctx =
-      parse_all(s("GPZDA,020935.00,15,06,2026,00,00") + epoch("020935.000", {"GP", "GL"}) +
-                epoch("020935.200", {"GP", "GL"}) + epoch("020935.400", {"GP", "GA", "GN"}) +
-                epoch("020935.600", {"GP", "GA", "GN"}));
+  const RecordingContext ctx = parse_all(s("GPZDA,020935.00,15,06,2026,00,00") + epoch("020935.000", {"GP", "GL"}) +
+                                         epoch("020935.200", {"GP", "GL"}) + epoch("020935.400", {"GP", "GA", "GN"}) +
+                                         epoch("020935.600", {"GP", "GA", "GN"}));
   // then each epoch is one fix, its information counted once;
   const auto fixes = ctx.all<GnssFix>();
   ASSERT_EQ(fixes.size(), 4u);
@@ -376,12 +375,14 @@ TEST(TopconGpsReceivers, AnInvalidRmcTeachesNoDate) {
   // Given a receiver without a fix yet, whose RMC says V and is dated 1980-01-05,
   NmeaGpsParser parser{NmeaGpsConfig{}};
   RecordingContext ctx;
-  parser.feed(bytes_of(s("GPRMC,235959.00,V,,,,,,,050180,,,N") + s("GPGGA,120000.00,4629.4,N,00637.2,E,1,9,1.0,372.0,M,49.5,M,,") +
+  parser.feed(bytes_of(s("GPRMC,235959.00,V,,,,,,,050180,,,N") +
+                       s("GPGGA,120000.00,4629.4,N,00637.2,E,1,9,1.0,372.0,M,49.5,M,,") +
                        s("GPGGA,120000.20,4629.4,N,00637.2,E,1,9,1.0,372.0,M,49.5,M,,")),
               *utc_to_ns(2026, 6, 15, 12, 0, 1), ctx);
   // then no fix is dated 1980 (nor the day after): they wait for a real date,
   EXPECT_TRUE(ctx.all<GnssFix>().empty());
-  parser.feed(bytes_of(s("GPRMC,120000.40,A,4629.4,N,00637.2,E,0.0,,150626,,,A")), *utc_to_ns(2026, 6, 15, 12, 0, 1), ctx);
+  parser.feed(bytes_of(s("GPRMC,120000.40,A,4629.4,N,00637.2,E,0.0,,150626,,,A")), *utc_to_ns(2026, 6, 15, 12, 0, 1),
+              ctx);
   parser.flush(ctx);
   ASSERT_EQ(ctx.all<GnssFix>().size(), 3u);
   EXPECT_EQ(ctx.measurements.front().header.t_valid_ns, *utc_to_ns(2026, 6, 15, 12, 0, 0));
@@ -390,10 +391,10 @@ TEST(TopconGpsReceivers, AnInvalidRmcTeachesNoDate) {
 
 TEST(TopconGpsReceivers, SentencesWithoutDataAreNotErrors) {
   // What receivers send before they have a fix, or a time.
-  const RecordingContext ctx = parse_all(
-      "$GPVTG,,,,,,,,,N*30\r\n$GPZDA,,,,,00,00*48\r\n$GPGGA,,,,,,0,,,,M,,M,,*66\r\n" + s("GPGGA,,,,,,,,,,,,,,") +
-      s("GPRMC,,V,,,,,,,,,,N") + s("GPGLL,,,,,,V,N") + s("GNGNS,,,,,,NN,,,,,,") + s("GPGST,,,,,,,,") + s("GPHDT,,T") +
-      s("GPGSA,A,1,,,,,,,,,,,,,,,"));
+  const RecordingContext ctx =
+      parse_all("$GPVTG,,,,,,,,,N*30\r\n$GPZDA,,,,,00,00*48\r\n$GPGGA,,,,,,0,,,,M,,M,,*66\r\n" +
+                s("GPGGA,,,,,,,,,,,,,,") + s("GPRMC,,V,,,,,,,,,,N") + s("GPGLL,,,,,,V,N") + s("GNGNS,,,,,,NN,,,,,,") +
+                s("GPGST,,,,,,,,") + s("GPHDT,,T") + s("GPGSA,A,1,,,,,,,,,,,,,,,"));
   EXPECT_EQ(ctx.error_count(), 0) << (ctx.errors.empty() ? "" : ctx.errors.begin()->first);
   EXPECT_TRUE(ctx.measurements.empty());
 }
@@ -419,7 +420,8 @@ TEST(TopconGpsReceivers, FewerThanThreeSatellitesOrASimulatorAreNoFix) {
 TEST(TopconGpsReceivers, AnEmptyGeoidSeparationTakesTheModelOrTheConfiguredValue) {
   // A fix with its MSL altitude but no separation, at a point where the model's N is 20 m
   // (a one-cell grid of 20 m everywhere),
-  const std::string input = s("GPZDA,120000.00,15,06,2026,00,00") + s("GPGGA,120000.00,4629.4,N,00637.2,E,1,9,1.0,372.0,M,,M,,");
+  const std::string input =
+      s("GPZDA,120000.00,15,06,2026,00,00") + s("GPGGA,120000.00,4629.4,N,00637.2,E,1,9,1.0,372.0,M,,M,,");
   // no model: MSL taken as ellipsoidal, said once;
   const RecordingContext none = parse_all(input);
   ASSERT_EQ(none.all<GnssFix>().size(), 1u);
@@ -448,7 +450,9 @@ TEST(TopconGpsReceivers, AFixLeavesWithTheSentenceThatCompletesIt) {
   // Given a receiver whose cycle is GGA, GST, RMC (GST after the position),
   NmeaGpsParser parser{NmeaGpsConfig{}};
   RecordingContext ctx;
-  const auto gga_of = [](const std::string& tod) { return s("GPGGA," + tod + ",4629.4,N,00637.2,E,1,9,1.0,372.0,M,49.5,M,,"); };
+  const auto gga_of = [](const std::string& tod) {
+    return s("GPGGA," + tod + ",4629.4,N,00637.2,E,1,9,1.0,372.0,M,49.5,M,,");
+  };
   const auto rest_of = [](const std::string& tod) {
     return s("GPGST," + tod + ",1.5,,,,0.9,0.5,0.8") + s("GPRMC," + tod + ",A,4629.4,N,00637.2,E,2.0,90.0,150626,,,A");
   };
@@ -480,10 +484,10 @@ TEST(TopconGps, ADualAntennaHeadingIsAnAttitudeOfItsEpoch) {
   // docs/nmea-gps.md#field-layouts: $GPHDT,274.07,T*03),
   NmeaGpsConfig config;
   config.sigma_heading_deg = 0.15;
-  const RecordingContext ctx = parse_all(s("GPRMC,120000.00,A,4629.4,N,00637.2,E,0.0,,150626,,,A") +
-                                         s("GPGGA,120000.20,4629.4,N,00637.2,E,1,12,0.9,372.0,M,49.5,M,,") +
-                                         "$GPHDT,274.07,T*03\r\n",
-                                         config);
+  const RecordingContext ctx =
+      parse_all(s("GPRMC,120000.00,A,4629.4,N,00637.2,E,0.0,,150626,,,A") +
+                    s("GPGGA,120000.20,4629.4,N,00637.2,E,1,12,0.9,372.0,M,49.5,M,,") + "$GPHDT,274.07,T*03\r\n",
+                config);
   // when it is parsed, then it is a heading dated at the epoch, with the σ configured.
   const auto headings = ctx.all<Attitude>();
   ASSERT_EQ(headings.size(), 1u);

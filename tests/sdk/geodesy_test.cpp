@@ -1,9 +1,9 @@
 // Our WGS-84 code against GeographicLib, an independent implementation.
 
+#include <gtest/gtest.h>
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/LocalCartesian.hpp>
 #include <GeographicLib/NormalGravity.hpp>
-#include <gtest/gtest.h>
 
 #include <random>
 

@@ -82,9 +82,10 @@ TEST(Nmea, MissingChecksumIsAnErrorUnlessAllowed) {
 TEST(Nmea, SentenceTalkerAndType) {
   nmea::Framer framer;
   std::vector<std::pair<std::string, std::string>> seen;
-  framer.feed(test::bytes_of("$GNGGA,,,,,,0,,,,M,,M,,*78\r\n$PTNTHPR,85.9,N,-0.9,N,0.8,N*2C\r\n"),
-              [&](const nmea::Sentence& s) { seen.emplace_back(s.talker(), s.type()); },
-              [](nmea::FrameError, std::string_view) { FAIL(); });
+  framer.feed(
+      test::bytes_of("$GNGGA,,,,,,0,,,,M,,M,,*78\r\n$PTNTHPR,85.9,N,-0.9,N,0.8,N*2C\r\n"),
+      [&](const nmea::Sentence& s) { seen.emplace_back(s.talker(), s.type()); },
+      [](nmea::FrameError, std::string_view) { FAIL(); });
   ASSERT_EQ(seen.size(), 2u);
   EXPECT_EQ(seen[0], std::make_pair(std::string("GN"), std::string("GGA")));
   EXPECT_EQ(seen[1], std::make_pair(std::string(""), std::string("PTNTHPR")));

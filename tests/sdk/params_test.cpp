@@ -43,14 +43,22 @@ TEST(Params, RangeOneOfAndDelayChecksNameTheRule) {
             "p.yaml:1:4: params.h: expected a finite number, got '.nan'");
   EXPECT_EQ(in_range(-14, 14)(std::numeric_limits<double>::quiet_NaN()), "must be within [-14, 14] (got nan)");
   EXPECT_EQ(error("h: -14", [](Params& p) { p.get("h", 0.0, in_range(-14, 14)); }), "");
-  EXPECT_EQ(error("v: VGT", [](Params& p) { p.get<std::string>("v", "", one_of({"auto", "RMC", "VTG", "none"})); }),
+  EXPECT_EQ(error("v: VGT",
+                  [](Params& p) {
+                    p.get<std::string>("v", "", one_of({"auto", "RMC", "VTG", "none"}));
+                  }),
             "p.yaml:1:4: params.v: must be auto, RMC, VTG or none (got 'VGT'; did you mean 'VTG'?)");
-  EXPECT_EQ(error("v: sonar", [](Params& p) { p.get<std::string>("v", "", one_of({"receive", "sonde"})); }),
+  EXPECT_EQ(error("v: sonar",
+                  [](Params& p) {
+                    p.get<std::string>("v", "", one_of({"receive", "sonde"}));
+                  }),
             "p.yaml:1:4: params.v: must be receive or sonde (got 'sonar'; did you mean 'sonde'?)");
-  EXPECT_EQ(error("v: gps", [](Params& p) { p.get<std::string>("v", "", one_of({"receive", "sonde"})); }),
+  EXPECT_EQ(error("v: gps",
+                  [](Params& p) {
+                    p.get<std::string>("v", "", one_of({"receive", "sonde"}));
+                  }),
             "p.yaml:1:4: params.v: must be receive or sonde (got 'gps')");
-  EXPECT_EQ(error("d: -1", [](Params& p) { p.get("d", 0.0, delay_ms); }),
-            "p.yaml:1:4: params.d: must not be negative");
+  EXPECT_EQ(error("d: -1", [](Params& p) { p.get("d", 0.0, delay_ms); }), "p.yaml:1:4: params.d: must not be negative");
   EXPECT_EQ(error("d: 86400000", [](Params& p) { p.get("d", 0.0, delay_ms); }),
             "p.yaml:1:4: params.d: must be less than a day (86400000 ms)");
   EXPECT_EQ(delay_s(std::numeric_limits<double>::quiet_NaN()), "must not be negative");

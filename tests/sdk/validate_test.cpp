@@ -60,8 +60,8 @@ TEST(Contract, Quantity) {
   EXPECT_EQ(violation(Quantity{"water_temperature", "degC", {15.5}, {}}), "");
   EXPECT_EQ(violation(Quantity{"current_ne", "m/s", {0.3, -0.1}, {0.02, 0.02}}), "");
   EXPECT_NE(violation(Quantity{"Water temperature", "degC", {15.5}, {}}), "");  // not [a-z0-9_]
-  EXPECT_NE(violation(Quantity{"2nd_echo", "m", {15.5}, {}}), "");             // a digit first
-  EXPECT_NE(violation(Quantity{"depth", "m", {}, {}}), "");                    // no value
+  EXPECT_NE(violation(Quantity{"2nd_echo", "m", {15.5}, {}}), "");              // a digit first
+  EXPECT_NE(violation(Quantity{"depth", "m", {}, {}}), "");                     // no value
   EXPECT_NE(violation(Quantity{"depth", "m", std::vector<double>(kMaxQuantityValues + 1, 1.0), {}}), "");
   EXPECT_NE(violation(Quantity{"depth", "m", {1.0, kNaN}, {}}), "");
   EXPECT_NE(violation(Quantity{"depth", "m", {1.0, 2.0}, {0.1}}), "");  // a sigma per value, or none

@@ -47,8 +47,7 @@ TEST_F(CheckSecurityFiles, ACertificateFromAnotherCa) {
   DdsSecurityOptions options = pki.options("publisher");
   options.certificate = pki / "intruder.pem";
   options.private_key = pki / "intruder.key";
-  EXPECT_EQ(problem_with(options), at("intruder.pem") + ": not signed by the identity CA " +
-                                       at("ca.pem") +
+  EXPECT_EQ(problem_with(options), at("intruder.pem") + ": not signed by the identity CA " + at("ca.pem") +
                                        " (its issuer is 'CN=Other CA,O=Seafuse Test', the CA is "
                                        "'CN=Seafuse Test CA,O=Seafuse Test')");
 }
@@ -56,16 +55,14 @@ TEST_F(CheckSecurityFiles, ACertificateFromAnotherCa) {
 TEST_F(CheckSecurityFiles, AKeyThatDoesNotMatchTheCertificate) {
   DdsSecurityOptions options = pki.options("publisher");
   options.private_key = pki / "subscriber.key";
-  EXPECT_EQ(problem_with(options),
-            at("subscriber.key") + ": does not match the certificate " + at("publisher.pem") +
-                " (the certificate holds the public key of another key pair)");
+  EXPECT_EQ(problem_with(options), at("subscriber.key") + ": does not match the certificate " + at("publisher.pem") +
+                                       " (the certificate holds the public key of another key pair)");
 }
 
 TEST_F(CheckSecurityFiles, AGovernanceSignedByTheWrongCa) {
   DdsSecurityOptions options = pki.options("publisher");
   options.governance = pki / "other-governance.p7s";
-  EXPECT_EQ(problem_with(options), at("other-governance.p7s") +
-                                       ": not signed by the permissions CA " + at("ca.pem") +
+  EXPECT_EQ(problem_with(options), at("other-governance.p7s") + ": not signed by the permissions CA " + at("ca.pem") +
                                        " (its signer is 'CN=Other CA,O=Seafuse Test')");
 }
 
@@ -77,8 +74,7 @@ TEST_F(CheckSecurityFiles, ACaWithoutDigitalSignatureInKeyUsage) {
             at("no-digsig-ca.pem") +
                 ": keyUsage lacks digitalSignature, which OpenSSL requires of the certificate that "
                 "signs " +
-                at("no-digsig-governance.p7s") +
-                " (Fast DDS 2.9 then fails with only 'initialization error')");
+                at("no-digsig-governance.p7s") + " (Fast DDS 2.9 then fails with only 'initialization error')");
 }
 
 TEST_F(CheckSecurityFiles, AnIdentityCaWithoutDigitalSignatureIsFine) {
@@ -103,18 +99,15 @@ TEST_F(CheckSecurityFiles, ACertificateSignedWithAnAlgorithmFastDdsRefuses) {
   DdsSecurityOptions options = pki.options("publisher");
   options.certificate = pki / "sha384-publisher.pem";
   options.private_key = pki / "sha384-publisher.key";
-  EXPECT_EQ(problem_with(options),
-            at("sha384-publisher.pem") +
-                ": signed with ecdsa-with-SHA384, which Fast DDS 2.9 refuses: sign "
-                "with ecdsa-with-SHA256 or sha256WithRSAEncryption (openssl -sha256)");
+  EXPECT_EQ(problem_with(options), at("sha384-publisher.pem") +
+                                       ": signed with ecdsa-with-SHA384, which Fast DDS 2.9 refuses: sign "
+                                       "with ecdsa-with-SHA256 or sha256WithRSAEncryption (openssl -sha256)");
 }
 
 TEST_F(CheckSecurityFiles, AFileThatIsNotACertificate) {
   DdsSecurityOptions options = pki.options("publisher");
   options.identity_ca = pki / "governance.xml";
-  EXPECT_EQ(problem_with(options).rfind(
-                at("governance.xml") + ": not an X.509 certificate in PEM form (", 0),
-            0u)
+  EXPECT_EQ(problem_with(options).rfind(at("governance.xml") + ": not an X.509 certificate in PEM form (", 0), 0u)
       << problem_with(options);
 }
 
@@ -137,11 +130,11 @@ TEST_F(CheckSecurityFiles, AGovernanceChangedAfterSigning) {
   DdsSecurityOptions options = pki.options("publisher");
   options.governance = dir.write("governance.p7s", text);
   const std::string problem = problem_with(options);
-  EXPECT_EQ(problem.rfind(options.governance.string() +
-                              ": its S/MIME signature does not verify against the permissions CA " +
-                              at("ca.pem") + " (",
-                          0),
-            0u)
+  EXPECT_EQ(
+      problem.rfind(options.governance.string() + ": its S/MIME signature does not verify against the permissions CA " +
+                        at("ca.pem") + " (",
+                    0),
+      0u)
       << problem;
 }
 

@@ -17,8 +17,8 @@ class DdsSecurityConfig : public ::testing::Test {
   DdsSecurityConfig() {
     const auto& pki = test::TestPki::get();
     std::filesystem::create_directories(dir_ / "pki");
-    for (const char* name : {"ca.pem", "publisher.pem", "publisher.key", "intruder.pem",
-                             "governance.p7s", "permissions.p7s"})
+    for (const char* name :
+         {"ca.pem", "publisher.pem", "publisher.key", "intruder.pem", "governance.p7s", "permissions.p7s"})
       std::filesystem::copy_file(pki / name, dir_ / "pki" / name);
   }
 
@@ -70,10 +70,9 @@ TEST_F(DdsSecurityConfig, PathsAreRelativeToTheVesselFile) {
 }
 
 TEST_F(DdsSecurityConfig, AnUnknownKey) {
-  EXPECT_EQ(
-      error_of(std::string(kValid) + "  password: secret\n"),
-      "8:3: security: unknown key 'password' (expected one of: certificate governance identity_ca "
-      "permissions permissions_ca private_key)");
+  EXPECT_EQ(error_of(std::string(kValid) + "  password: secret\n"),
+            "8:3: security: unknown key 'password' (expected one of: certificate governance identity_ca "
+            "permissions permissions_ca private_key)");
 }
 
 TEST_F(DdsSecurityConfig, AMisspeltKey) {
@@ -121,8 +120,7 @@ TEST_F(DdsSecurityConfig, AFileThatFailsItsCheckIsReportedAtTheBlock) {
   governance: pki/governance.p7s
   permissions: pki/permissions.p7s
 )"),
-            "2:3: security: " + in_pki("intruder.pem") + ": not signed by the identity CA " +
-                in_pki("ca.pem") +
+            "2:3: security: " + in_pki("intruder.pem") + ": not signed by the identity CA " + in_pki("ca.pem") +
                 " (its issuer is 'CN=Other CA,O=Seafuse Test', the CA is 'CN=Seafuse Test "
                 "CA,O=Seafuse Test')");
 }

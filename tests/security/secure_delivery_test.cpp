@@ -115,18 +115,15 @@ struct Outcome {
 // The boat writes kSamples states once the shore has matched. An outsider is
 // then given the time the shore needed to receive everything (from the start,
 // discovery included), twice over and at least 3 s, to receive any.
-Outcome publish(int domain, const DdsSecurityOptions& boat_security,
-                const DdsSecurityOptions& shore_security,
+Outcome publish(int domain, const DdsSecurityOptions& boat_security, const DdsSecurityOptions& shore_security,
                 const std::optional<Outsider>& outsider = std::nullopt) {
   const auto start = Clock::now();
   auto boat = participant(domain, boat_security);
   auto shore = participant(domain, shore_security);
-  ParticipantPtr outsider_participant =
-      outsider ? participant(domain, outsider->security) : nullptr;
+  ParticipantPtr outsider_participant = outsider ? participant(domain, outsider->security) : nullptr;
 
   Inbox shore_inbox, outsider_inbox;
-  FusedStateReader shore_reader(*shore, kTopic, kQos,
-                                [&](const msg::FusedState& m) { shore_inbox.add(m); });
+  FusedStateReader shore_reader(*shore, kTopic, kQos, [&](const msg::FusedState& m) { shore_inbox.add(m); });
   std::optional<FusedStateReader> outsider_reader;
   if (outsider_participant) {
     outsider_reader.emplace(*outsider_participant, kTopic, kQos,
@@ -137,10 +134,9 @@ Outcome publish(int domain, const DdsSecurityOptions& boat_security,
   Outcome outcome;
   // Secure discovery includes the authentication handshake: allow it time.
   if (!eventually([&] { return writer.matched() >= 1 && shore_reader.matched() == 1; }, 30s)) {
-    ADD_FAILURE()
-        << "the boat and the shore did not match within 30 s. Fast DDS 2.9 never reuses "
-           "participant ids within a process and loopback unicast discovery probes ids 0-3 "
-           "only: run each test case in its own process, as ctest does";
+    ADD_FAILURE() << "the boat and the shore did not match within 30 s. Fast DDS 2.9 never reuses "
+                     "participant ids within a process and loopback unicast discovery probes ids 0-3 "
+                     "only: run each test case in its own process, as ctest does";
     return outcome;
   }
   for (int i = 0; i < kSamples; ++i) writer.write(to_message(sample(i), "secure-boat"));
@@ -148,8 +144,7 @@ Outcome publish(int domain, const DdsSecurityOptions& boat_security,
     ADD_FAILURE() << "the shore received " << shore_inbox.samples().size() << " of " << kSamples;
   const auto shore_took = Clock::now() - start;
 
-  if (outsider_participant)
-    std::this_thread::sleep_for(std::max<Clock::duration>(3s, 2 * shore_took));
+  if (outsider_participant) std::this_thread::sleep_for(std::max<Clock::duration>(3s, 2 * shore_took));
   outcome.shore = shore_inbox.samples();
   outcome.outsider_samples = outsider_inbox.samples().size();
   outcome.outsider_matched = outsider_reader ? outsider_reader->matched() : 0;
@@ -161,8 +156,7 @@ TEST(SecureDelivery, AnAuthorisedSubscriberReceivesEverySampleWithItsValues) {
   const auto& pki = test::TestPki::get();
   // Given a boat and a shore station with certificates from the fleet's CA
   // When the boat publishes
-  const Outcome outcome =
-      publish(test::test_domain(21), pki.options("publisher"), pki.options("subscriber"));
+  const Outcome outcome = publish(test::test_domain(21), pki.options("publisher"), pki.options("subscriber"));
   // Then the shore receives every sample, as published
   expect_published_values(outcome.shore);
   EXPECT_EQ(outcome.writer_matched, 1);
@@ -172,8 +166,8 @@ TEST(SecureDelivery, AnUnauthenticatedSubscriberReceivesNothing) {
   const auto& pki = test::TestPki::get();
   // Given a participant without DDS-Security reading the same topic on the same domain
   // When the boat publishes and the shore has received everything
-  const Outcome outcome = publish(test::test_domain(22), pki.options("publisher"),
-                                  pki.options("subscriber"), Outsider{std::nullopt});
+  const Outcome outcome =
+      publish(test::test_domain(22), pki.options("publisher"), pki.options("subscriber"), Outsider{std::nullopt});
   expect_published_values(outcome.shore);
   // Then the unauthenticated reader has matched nothing and received nothing
   EXPECT_EQ(outcome.outsider_samples, 0u);
@@ -188,9 +182,8 @@ TEST(SecureDelivery, ASubscriberWithACertificateFromAnotherCaReceivesNothing) {
   // claims the shore's subject name: its participant is created, and
   // check_security_files cannot tell it is not ours
   // When the boat publishes and the shore has received everything
-  const Outcome outcome =
-      publish(test::test_domain(23), pki.options("publisher"), pki.options("subscriber"),
-              Outsider{pki.options("intruder", "other-ca")});
+  const Outcome outcome = publish(test::test_domain(23), pki.options("publisher"), pki.options("subscriber"),
+                                  Outsider{pki.options("intruder", "other-ca")});
   expect_published_values(outcome.shore);
   // Then the intruder fails authentication: it matches nothing and receives nothing
   EXPECT_EQ(outcome.outsider_samples, 0u);
@@ -211,8 +204,7 @@ TEST(SecureDelivery, AnIdentityCaWithoutDigitalSignatureWorks) {
   };
   // When the boat publishes, Then the shore receives every sample
   const Outcome outcome =
-      publish(test::test_domain(24),
-              with_fleet_documents(pki.options("no-digsig-publisher", "no-digsig-ca")),
+      publish(test::test_domain(24), with_fleet_documents(pki.options("no-digsig-publisher", "no-digsig-ca")),
               with_fleet_documents(pki.options("no-digsig-subscriber", "no-digsig-ca")));
   expect_published_values(outcome.shore);
 }

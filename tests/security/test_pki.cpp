@@ -10,13 +10,11 @@ namespace sf::test {
 TestPki::TestPki() {
   const std::string script = SF_TEST_SOURCE_DIR "/tests/security/make_test_pki.sh";
   const auto log = dir_ / "make_test_pki.log";
-  const std::string command =
-      "'" + script + "' '" + dir_.path().string() + "' > '" + log.string() + "' 2>&1";
+  const std::string command = "'" + script + "' '" + dir_.path().string() + "' > '" + log.string() + "' 2>&1";
   if (std::system(command.c_str()) != 0) {
     std::ifstream in(log);
-    throw std::runtime_error(
-        "make_test_pki.sh failed: " +
-        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+    throw std::runtime_error("make_test_pki.sh failed: " +
+                             std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
   }
 }
 

@@ -19,8 +19,7 @@ class MisbehavingGnss : public sf::SensorPlugin {
     p.finish();
   }
 
-  void on_bytes(std::span<const std::uint8_t> bytes, sf::TimeNs t_receive_ns,
-                sf::SensorContext& context) override {
+  void on_bytes(std::span<const std::uint8_t> bytes, sf::TimeNs t_receive_ns, sf::SensorContext& context) override {
     for (const std::uint8_t b : bytes) {
       if (b != '\n') {
         line_ += static_cast<char>(b);

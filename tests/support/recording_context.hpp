@@ -22,9 +22,7 @@ class RecordingContext : public SensorContext {
     m.header.seq = measurements.size();
     measurements.push_back(std::move(m));
   }
-  void write(std::span<const std::uint8_t> bytes) override {
-    written.emplace_back(bytes.begin(), bytes.end());
-  }
+  void write(std::span<const std::uint8_t> bytes) override { written.emplace_back(bytes.begin(), bytes.end()); }
   void parse_error(std::string_view what, std::string_view detail) override {
     ++errors[std::string(what)];
     error_details.emplace_back(detail);

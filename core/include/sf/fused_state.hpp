@@ -22,8 +22,8 @@ enum StatusFlag : std::uint32_t {
   kHeadingValid = 1u << 3,
   kDeadReckoning = 1u << 4,  ///< no position update for longer than the filter's limit
   kAligning = 1u << 5,
-  kInitialising = 1u << 6,   ///< before the first position fix
-  kSensorFault = 1u << 7,    ///< an input is judged faulty and isolated: see faulty_inputs
+  kInitialising = 1u << 6,        ///< before the first position fix
+  kSensorFault = 1u << 7,         ///< an input is judged faulty and isolated: see faulty_inputs
   kCovarianceRepaired = 1u << 8,  ///< the covariance lost positive definiteness and was repaired
 };
 
@@ -54,8 +54,6 @@ struct FusedState {
 double horizontal_95_m(const Eigen::Matrix2d& cov_ne_m2);
 
 /// 95 % two-sided bound on the vertical error: 1.95996 σ_down.
-inline double vertical_95_m(double var_down_m2) {
-  return 1.959963984540054 * std::sqrt(var_down_m2);
-}
+inline double vertical_95_m(double var_down_m2) { return 1.959963984540054 * std::sqrt(var_down_m2); }
 
 }  // namespace sf

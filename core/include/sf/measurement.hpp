@@ -52,8 +52,8 @@ std::string_view to_string(FixType fix);
 
 /// Where a fix's geoid separation (ellipsoidal − MSL height) came from.
 enum class GeoidSource : std::uint8_t {
-  receiver = 0,  ///< the receiver's own field (GGA/GNS)
-  model = 1,     ///< a geoid model (EGM96) at the fix, the receiver giving none
+  receiver = 0,    ///< the receiver's own field (GGA/GNS)
+  model = 1,       ///< a geoid model (EGM96) at the fix, the receiver giving none
   configured = 2,  ///< the vessel file's value
 };
 
@@ -94,9 +94,9 @@ struct GnssVelocity {
 struct ImuSample {
   Eigen::Vector3d f_b_mps2 = Eigen::Vector3d::Zero();     ///< specific force, body frame
   Eigen::Vector3d omega_b_rps = Eigen::Vector3d::Zero();  ///< angular rate, body frame
-  bool has_specific_force = true;  ///< false: f_b_mps2 is unknown (e.g. GX2 0xCF: rates only)
+  bool has_specific_force = true;                         ///< false: f_b_mps2 is unknown (e.g. GX2 0xCF: rates only)
   bool has_angular_rate = true;
-  std::optional<Eigen::Vector3d> mag_b_gauss;             ///< magnetic field, body frame
+  std::optional<Eigen::Vector3d> mag_b_gauss;  ///< magnetic field, body frame
   /// Orientation body → NED from the device's own filter; its heading refers to
   /// true north only if the plugin applied the declination.
   std::optional<Eigen::Quaterniond> q_nb;
@@ -134,9 +134,9 @@ struct DepthSounding {
 
 /// A speed log's speed through the water, in the body frame.
 struct WaterSpeed {
-  double forward_mps = 0;                ///< along the bow, + ahead
-  std::optional<double> starboard_mps;   ///< across, + to starboard (a dual-axis log)
-  double sigma_mps = 0;                  ///< 1σ of each component
+  double forward_mps = 0;                  ///< along the bow, + ahead
+  std::optional<double> starboard_mps;     ///< across, + to starboard (a dual-axis log)
+  double sigma_mps = 0;                    ///< 1σ of each component
   std::optional<double> heading_true_deg;  ///< the heading the log sent with it (VHW), [0, 360)
 };
 
@@ -152,8 +152,8 @@ struct WaterCurrent {
 /// survey database (a column per name and unit), DDS and decode like the others;
 /// no filter fuses it.
 struct Quantity {
-  std::string name;  ///< e.g. "turbidity_backscatter"; [a-z0-9_], starting with a letter
-  std::string unit;  ///< e.g. "NTU", "m/s"; may be empty for a ratio
+  std::string name;            ///< e.g. "turbidity_backscatter"; [a-z0-9_], starting with a letter
+  std::string unit;            ///< e.g. "NTU", "m/s"; may be empty for a ratio
   std::vector<double> values;  ///< at least one, at most kMaxQuantityValues
   std::vector<double> sigmas;  ///< empty, or one 1σ per value
 };
@@ -186,8 +186,8 @@ constexpr bool is_survey_record(MeasurementKind kind) {
 /// One measurement: the common header and one of the typed payloads.
 struct Measurement {
   MeasurementHeader header;
-  std::variant<GnssFix, GnssVelocity, ImuSample, Attitude, WaterQualitySample, DepthSounding, WaterSpeed,
-               WaterCurrent, Quantity>
+  std::variant<GnssFix, GnssVelocity, ImuSample, Attitude, WaterQualitySample, DepthSounding, WaterSpeed, WaterCurrent,
+               Quantity>
       data;
 
   MeasurementKind kind() const { return static_cast<MeasurementKind>(data.index()); }

@@ -38,7 +38,7 @@ std::string_view to_string(FrameError error);
 struct Sentence {
   std::string_view body;
   std::string_view tag;
-  std::string_view type() const;  ///< the last three letters of a talker tag ("GGA")
+  std::string_view type() const;    ///< the last three letters of a talker tag ("GGA")
   std::string_view talker() const;  ///< the first two letters ("GP"); "" for `P…` tags
   bool proprietary() const { return !tag.empty() && tag.front() == 'P'; }
 };
@@ -97,8 +97,7 @@ std::optional<std::int64_t> parse_date_ddmmyy(std::string_view field);
 // ---- template implementation ----
 
 template <class OnSentence, class OnError>
-void Framer::feed(std::span<const std::uint8_t> bytes, OnSentence&& on_sentence,
-                  OnError&& on_error) {
+void Framer::feed(std::span<const std::uint8_t> bytes, OnSentence&& on_sentence, OnError&& on_error) {
   for (const std::uint8_t byte : bytes) {
     const char c = static_cast<char>(byte);
     if (c == '$' || c == '!') {

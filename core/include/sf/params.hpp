@@ -16,13 +16,13 @@
 #include <functional>
 #include <optional>
 #include <set>
-#include <type_traits>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 #include "sf/config_error.hpp"
 

@@ -41,27 +41,27 @@ struct PluginDescriptor {
 
 /// Declares a sensor plugin: `Class` derives from sf::SensorPlugin and is
 /// constructible from `const sf::SensorSetup&`.
-#define SF_SENSOR_PLUGIN(plugin_name, Class)                                            \
-  SF_PLUGIN_ABI_SYMBOL_                                                                 \
-  SF_PLUGIN_EXPORT_ const ::sf::PluginDescriptor* sf_plugin_descriptor() {              \
-    static const ::sf::PluginDescriptor descriptor{                                     \
-        ::sf::kAbiVersion, ::sf::PluginKind::sensor, plugin_name,                       \
-        [](const ::sf::SensorSetup& setup) -> std::unique_ptr<::sf::SensorPlugin> {     \
-          return std::make_unique<Class>(setup);                                        \
-        },                                                                              \
-        nullptr};                                                                       \
-    return &descriptor;                                                                 \
+#define SF_SENSOR_PLUGIN(plugin_name, Class)                                        \
+  SF_PLUGIN_ABI_SYMBOL_                                                             \
+  SF_PLUGIN_EXPORT_ const ::sf::PluginDescriptor* sf_plugin_descriptor() {          \
+    static const ::sf::PluginDescriptor descriptor{                                 \
+        ::sf::kAbiVersion, ::sf::PluginKind::sensor, plugin_name,                   \
+        [](const ::sf::SensorSetup& setup) -> std::unique_ptr<::sf::SensorPlugin> { \
+          return std::make_unique<Class>(setup);                                    \
+        },                                                                          \
+        nullptr};                                                                   \
+    return &descriptor;                                                             \
   }
 
 /// Declares a filter plugin: `Class` derives from sf::FilterPlugin and is
 /// constructible from `const sf::FilterSetup&`.
-#define SF_FILTER_PLUGIN(plugin_name, Class)                                            \
-  SF_PLUGIN_ABI_SYMBOL_                                                                 \
-  SF_PLUGIN_EXPORT_ const ::sf::PluginDescriptor* sf_plugin_descriptor() {              \
-    static const ::sf::PluginDescriptor descriptor{                                     \
-        ::sf::kAbiVersion, ::sf::PluginKind::filter, plugin_name, nullptr,              \
-        [](const ::sf::FilterSetup& setup) -> std::unique_ptr<::sf::FilterPlugin> {     \
-          return std::make_unique<Class>(setup);                                        \
-        }};                                                                             \
-    return &descriptor;                                                                 \
+#define SF_FILTER_PLUGIN(plugin_name, Class)                                        \
+  SF_PLUGIN_ABI_SYMBOL_                                                             \
+  SF_PLUGIN_EXPORT_ const ::sf::PluginDescriptor* sf_plugin_descriptor() {          \
+    static const ::sf::PluginDescriptor descriptor{                                 \
+        ::sf::kAbiVersion, ::sf::PluginKind::filter, plugin_name, nullptr,          \
+        [](const ::sf::FilterSetup& setup) -> std::unique_ptr<::sf::FilterPlugin> { \
+          return std::make_unique<Class>(setup);                                    \
+        }};                                                                         \
+    return &descriptor;                                                             \
   }

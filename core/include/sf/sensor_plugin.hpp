@@ -37,7 +37,7 @@ namespace sf {
 struct SensorSetup {
   std::string name;  ///< instance name, e.g. "gps_main"
   Mounting mounting;
-  YamlNode params;   ///< the `params` mapping (may be undefined: take defaults)
+  YamlNode params;  ///< the `params` mapping (may be undefined: take defaults)
 };
 
 /// The runtime's side, handed to the plugin for the calls above.
@@ -63,8 +63,7 @@ class SensorPlugin {
   virtual ~SensorPlugin() = default;
 
   virtual void start(SensorContext& /*context*/) {}
-  virtual void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns,
-                        SensorContext& context) = 0;
+  virtual void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context) = 0;
   virtual void on_reconnect(SensorContext& /*context*/) {}
   virtual void stop(SensorContext& /*context*/) {}
 };

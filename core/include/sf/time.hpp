@@ -36,8 +36,7 @@ std::optional<std::int64_t> days_from_civil(int year, int month, int day);
 
 /// UTC civil time to TimeNs; nullopt on an impossible date or time of day, or on a date
 /// TimeNs cannot hold with a day to spare (before 1677-09-23 or after 2262-04-09).
-std::optional<TimeNs> utc_to_ns(int year, int month, int day, int hour, int minute,
-                                double second);
+std::optional<TimeNs> utc_to_ns(int year, int month, int day, int hour, int minute, double second);
 
 /// ISO 8601 with nanoseconds, e.g. "2026-06-15T09:00:00.200000000Z".
 std::string format_iso8601(TimeNs t_ns);

@@ -33,9 +33,10 @@ std::uint64_t read_bus(const BusReadOptions& options, const std::function<void(j
   for (const auto& name : options.topics) {
     auto topic = discovery.wait_for(name, std::chrono::duration<double>(options.discover_s));
     if (!topic)
-      throw std::runtime_error(fmt::format("no writer of '{}' found in {} s on domain {} (`seafuse topics` lists "
-                                           "what is on the bus)",
-                                           name, options.discover_s, options.dds.domain));
+      throw std::runtime_error(
+          fmt::format("no writer of '{}' found in {} s on domain {} (`seafuse topics` lists "
+                      "what is on the bus)",
+                      name, options.discover_s, options.dds.domain));
     spdlog::info("reading '{}' ({}, {}, {})", name, topic->type, topic->reliable ? "reliable" : "best effort",
                  topic->transient_local ? "transient local" : "volatile");
     readers.push_back(make_json_reader(*participant, *topic, [&, name](json j) {
@@ -66,7 +67,8 @@ std::uint64_t read_bus(const BusReadOptions& options, const std::function<void(j
 
 void flatten(const std::string& prefix, const json& j, json& out) {
   if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) flatten(prefix.empty() ? it.key() : prefix + "_" + it.key(), *it, out);
+    for (auto it = j.begin(); it != j.end(); ++it)
+      flatten(prefix.empty() ? it.key() : prefix + "_" + it.key(), *it, out);
   } else if (j.is_array()) {
     for (std::size_t i = 0; i < j.size(); ++i) flatten(prefix + "_" + std::to_string(i), j[i], out);
   } else {

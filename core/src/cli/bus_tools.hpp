@@ -19,10 +19,10 @@ std::size_t list_topics(const DdsParticipantOptions& dds, double listen_s, std::
 struct BusReadOptions {
   DdsParticipantOptions dds;
   std::vector<std::string> topics;
-  double discover_s = 10;       ///< how long to wait for each topic's writer (its type comes from it)
-  std::uint64_t count = 0;      ///< stop after this many samples in all; 0: until stopped
-  double timeout_s = 0;         ///< stop after this long; 0: no limit
-  double idle_exit_s = 0;       ///< stop once no sample came for this long; 0: never
+  double discover_s = 10;   ///< how long to wait for each topic's writer (its type comes from it)
+  std::uint64_t count = 0;  ///< stop after this many samples in all; 0: until stopped
+  double timeout_s = 0;     ///< stop after this long; 0: no limit
+  double idle_exit_s = 0;   ///< stop once no sample came for this long; 0: never
 };
 
 /// Prints each sample of every topic as a JSON line ({"topic": …, …}).

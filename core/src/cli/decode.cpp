@@ -69,8 +69,8 @@ DecodeResult decode_capture(const DecodeOptions& options, std::FILE* out) {
   context.result.bytes = feed_file(options.capture, *plugin, context);
   plugin->stop(context);
   plugin.reset();
-  spdlog::info("{}: {} bytes, {} measurements, {} parse errors", options.capture.string(),
-               context.result.bytes, context.result.measurements, context.result.parse_errors);
+  spdlog::info("{}: {} bytes, {} measurements, {} parse errors", options.capture.string(), context.result.bytes,
+               context.result.measurements, context.result.parse_errors);
   for (const auto& [why, n] : context.reasons) spdlog::info("  {}: {}", why, n);
   return context.result;
 }

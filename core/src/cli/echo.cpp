@@ -21,8 +21,8 @@ extern "C" void on_signal(int) { g_interrupted = true; }
 
 std::string status_text(std::uint32_t status) {
   static constexpr std::pair<std::uint32_t, const char*> kNames[] = {
-      {kPositionValid, "pos"}, {kVelocityValid, "vel"},   {kAttitudeValid, "att"},
-      {kHeadingValid, "hdg"},  {kDeadReckoning, "DR"},    {kAligning, "align"},
+      {kPositionValid, "pos"}, {kVelocityValid, "vel"}, {kAttitudeValid, "att"},
+      {kHeadingValid, "hdg"},  {kDeadReckoning, "DR"},  {kAligning, "align"},
       {kInitialising, "init"}, {kSensorFault, "FAULT"}, {kCovarianceRepaired, "P-repaired"}};
   std::string s;
   for (const auto& [bit, name] : kNames)
@@ -33,13 +33,12 @@ std::string status_text(std::uint32_t status) {
 std::string table_line(const msg::FusedState& m) {
   const double sigma_n = std::sqrt(m.cov()[0]), sigma_e = std::sqrt(m.cov()[10]);
   const auto& v = m.v_ned_mps();
-  const std::string heading =
-      (m.status() & kHeadingValid) ? fmt::format("yaw {:5.1f}°", m.rpy_deg()[2]) : "yaw   -  ";
-  return fmt::format("{} {}/{} lat {:.7f} lon {:.7f} h {:.2f} m | v NED {:+.2f} {:+.2f} {:+.2f} m/s "
-                     "| {} | σN {:.2f} σE {:.2f} m, h95 {:.2f} m | {}",
-                     format_iso8601(m.t_ns()), m.vessel(), m.filter(), m.lat_deg(), m.lon_deg(),
-                     m.height_m(), v[0], v[1], v[2], heading, sigma_n, sigma_e, m.h95_m(),
-                     status_text(m.status()));
+  const std::string heading = (m.status() & kHeadingValid) ? fmt::format("yaw {:5.1f}°", m.rpy_deg()[2]) : "yaw   -  ";
+  return fmt::format(
+      "{} {}/{} lat {:.7f} lon {:.7f} h {:.2f} m | v NED {:+.2f} {:+.2f} {:+.2f} m/s "
+      "| {} | σN {:.2f} σE {:.2f} m, h95 {:.2f} m | {}",
+      format_iso8601(m.t_ns()), m.vessel(), m.filter(), m.lat_deg(), m.lon_deg(), m.height_m(), v[0], v[1], v[2],
+      heading, sigma_n, sigma_e, m.h95_m(), status_text(m.status()));
 }
 
 nlohmann::json json_line(const msg::FusedState& m) {
@@ -56,16 +55,14 @@ std::uint64_t echo_states(const EchoOptions& options, std::FILE* out) {
   std::mutex mutex;
   std::uint64_t received = 0;
   Clock::time_point last_data = Clock::now();
-  FusedStateReader reader(*participant, options.topic, TopicQos{options.reliable, 100},
-                          [&](const msg::FusedState& m) {
-                            std::lock_guard lock(mutex);
-                            last_data = Clock::now();
-                            if (received++ % options.every != 0) return;
-                            const std::string line =
-                                options.json ? json_line(m).dump() : table_line(m);
-                            fmt::print(out, "{}\n", line);
-                            std::fflush(out);
-                          });
+  FusedStateReader reader(*participant, options.topic, TopicQos{options.reliable, 100}, [&](const msg::FusedState& m) {
+    std::lock_guard lock(mutex);
+    last_data = Clock::now();
+    if (received++ % options.every != 0) return;
+    const std::string line = options.json ? json_line(m).dump() : table_line(m);
+    fmt::print(out, "{}\n", line);
+    std::fflush(out);
+  });
   spdlog::info("listening on DDS domain {} topic '{}'", options.dds.domain, options.topic);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -78,8 +75,7 @@ std::uint64_t echo_states(const EchoOptions& options, std::FILE* out) {
     if (options.count > 0 && received >= options.count) break;
     const auto now = Clock::now();
     if (options.timeout_s > 0 && now - start > std::chrono::duration<double>(options.timeout_s)) break;
-    if (options.idle_exit_s > 0 && seen_data &&
-        now - last_data > std::chrono::duration<double>(options.idle_exit_s))
+    if (options.idle_exit_s > 0 && seen_data && now - last_data > std::chrono::duration<double>(options.idle_exit_s))
       break;
   }
   std::lock_guard lock(mutex);

@@ -29,8 +29,11 @@ DatasetMapping mapping_for(const VesselConfig& v, const std::vector<std::string>
   for (const auto& o : overrides) {
     const auto eq = o.find('=');
     const std::string stream = o.substr(0, eq), sensor = eq == std::string::npos ? "" : o.substr(eq + 1);
-    std::string* slot = stream == "imu" ? &m.imu : stream == "gps" ? &m.gps : stream == "mag" ? &m.mag
-                        : stream == "heading" ? &m.heading : nullptr;
+    std::string* slot = stream == "imu"       ? &m.imu
+                        : stream == "gps"     ? &m.gps
+                        : stream == "mag"     ? &m.mag
+                        : stream == "heading" ? &m.heading
+                                              : nullptr;
     const bool known = std::any_of(v.sensors.begin(), v.sensors.end(), [&](const auto& s) { return s.name == sensor; });
     if (slot == nullptr || !known)
       throw std::runtime_error("--map " + o + ": expected imu|gps|mag|heading=<a sensor of the vessel>");
@@ -44,7 +47,8 @@ std::size_t remove_gps(std::vector<Measurement>& data, const std::string& gps, c
   const auto before = data.size();
   std::erase_if(data, [&](const Measurement& m) {
     if (m.header.sensor != gps) return false;
-    return std::any_of(outages.begin(), outages.end(), [&](const TimeSpan& o) { return o.contains(m.header.t_valid_ns); });
+    return std::any_of(outages.begin(), outages.end(),
+                       [&](const TimeSpan& o) { return o.contains(m.header.t_valid_ns); });
   });
   return before - data.size();
 }
@@ -56,16 +60,14 @@ struct Candidate {
   std::unique_ptr<CsvStateOutput> trajectory;
   bool scored = false;
 
-  bool reads(std::string_view sensor) const {
-    return std::find(inputs.begin(), inputs.end(), sensor) != inputs.end();
-  }
+  bool reads(std::string_view sensor) const { return std::find(inputs.begin(), inputs.end(), sensor) != inputs.end(); }
 };
 
 std::string health_line(const std::string& name, const FilterHealthReport& h) {
   std::string text = name + ":";
   for (const auto& a : h.aiding)
-    text += fmt::format(" {} {} accepted/{} rejected (NIS/dof {:.2f}, noise ×{:.2f});", a.type, a.accepted,
-                        a.rejected, a.mean_nis_per_dof, a.noise_scale);
+    text += fmt::format(" {} {} accepted/{} rejected (NIS/dof {:.2f}, noise ×{:.2f});", a.type, a.accepted, a.rejected,
+                        a.mean_nis_per_dof, a.noise_scale);
   text += fmt::format(" {} resets", h.resets);
   if (h.resets > 0) text += " (last: " + h.last_reset_reason + ")";
   return text;
@@ -74,8 +76,11 @@ std::string health_line(const std::string& name, const FilterHealthReport& h) {
 nlohmann::json health_json(const FilterHealthReport& h) {
   nlohmann::json aiding = nlohmann::json::array();
   for (const auto& a : h.aiding)
-    aiding.push_back({{"type", a.type}, {"accepted", a.accepted}, {"rejected", a.rejected},
-                      {"mean_nis_per_dof", a.mean_nis_per_dof}, {"noise_scale", a.noise_scale}});
+    aiding.push_back({{"type", a.type},
+                      {"accepted", a.accepted},
+                      {"rejected", a.rejected},
+                      {"mean_nis_per_dof", a.mean_nis_per_dof},
+                      {"noise_scale", a.noise_scale}});
   return {{"aiding", aiding}, {"resets", h.resets}, {"last_reset_reason", h.last_reset_reason}};
 }
 
@@ -182,8 +187,8 @@ int evaluate_dataset(const EvaluateOptions& options, std::FILE* out) {
   if (!data.truth) throw std::runtime_error(options.dataset.string() + ": no truth.csv to evaluate against");
   if (data.measurements.empty()) throw std::runtime_error(options.dataset.string() + ": no measurements");
   spdlog::info("{}: {} IMU, {} GPS, {} magnetometer, {} heading rows (as sensors '{}', '{}', '{}', '{}')",
-               options.dataset.string(), data.imu_rows, data.gps_rows, data.mag_rows, data.heading_rows,
-               mapping.imu, mapping.gps, mapping.mag, mapping.heading);
+               options.dataset.string(), data.imu_rows, data.gps_rows, data.mag_rows, data.heading_rows, mapping.imu,
+               mapping.gps, mapping.mag, mapping.heading);
 
   // Every state handed in is scored: evaluate hands in one per truth row.
   TruthEvaluator evaluator(TruthTrajectory::load(*data.truth), reading.mountings, /*max_rate_hz=*/0);

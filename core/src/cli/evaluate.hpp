@@ -13,9 +13,9 @@ namespace sf {
 struct EvaluateOptions {
   std::filesystem::path vessel;
   std::filesystem::path dataset;
-  std::string filter;              ///< only this filter; empty: all
+  std::string filter;  ///< only this filter; empty: all
   bool json = false;
-  std::vector<std::string> maps;   ///< "stream=sensor" overrides (imu, gps, mag, heading)
+  std::vector<std::string> maps;  ///< "stream=sensor" overrides (imu, gps, mag, heading)
   /// gps.csv velocities' 1σ per axis where it has no sigma_vel_mps column.
   double gps_velocity_sigma_mps = 0.1;
   bool imu_stamp_at_start = false;       ///< imu.csv rows stamped at the start of their interval

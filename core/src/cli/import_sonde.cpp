@@ -81,8 +81,8 @@ const SensorConfig& find_sonde(const VesselConfig& vessel, const std::string& na
 
 // The sonde's params, read as a file: its own clock gives the time.
 YAML::Node file_params(const SensorConfig& sonde, const ImportSondeOptions& options) {
-  YAML::Node params = sonde.params.node && sonde.params.node.IsMap() ? YAML::Clone(sonde.params.node)
-                                                                      : YAML::Node(YAML::NodeType::Map);
+  YAML::Node params =
+      sonde.params.node && sonde.params.node.IsMap() ? YAML::Clone(sonde.params.node) : YAML::Node(YAML::NodeType::Map);
   params.remove("latency_ms");  // a live path's delay; the log is stamped by the sonde
   params.remove("address");     // SDI-12 only: the log is text either way
   params["format"] = "six_series";
@@ -129,8 +129,7 @@ std::vector<FusedState> read_states(const std::filesystem::path& file, std::stri
                                ": not a fused state as outputs.files writes them: " + e.what());
     }
   }
-  if (states.empty())
-    throw std::runtime_error(file.string() + ": no state of filter '" + filter + "'");
+  if (states.empty()) throw std::runtime_error(file.string() + ": no state of filter '" + filter + "'");
   std::stable_sort(states.begin(), states.end(),
                    [](const FusedState& a, const FusedState& b) { return a.t_ns < b.t_ns; });
   return states;
@@ -166,24 +165,22 @@ double clock_offset_s(const ImportSondeOptions& options, const std::vector<Measu
   for (const auto& m : logged) values.push_back(timed_values(m));
   result.estimate = estimate_clock_offset(values, in_survey);
   if (!result.estimate)
-    throw std::runtime_error("--clock-offset auto: no logged reading matches a sample in " +
-                             options.survey.string() + " (it needs the survey's live samples of the same sonde)");
+    throw std::runtime_error("--clock-offset auto: no logged reading matches a sample in " + options.survey.string() +
+                             " (it needs the survey's live samples of the same sonde)");
   return result.estimate->offset_s;
 }
 
 // Drops the logged readings the survey already holds (streamed live, or imported
 // before): the same values within kSameReadingNs.
-std::vector<Measurement> not_in_survey(std::vector<Measurement> logged,
-                                       const std::vector<TimedValues>& in_survey,
+std::vector<Measurement> not_in_survey(std::vector<Measurement> logged, const std::vector<TimedValues>& in_survey,
                                        ImportSondeResult& result) {
   std::unordered_multimap<std::string, TimeNs> by_values;
   for (const auto& s : in_survey) by_values.emplace(values_key(s.values), s.t_ns);
   std::vector<Measurement> out;
   for (auto& m : logged) {
     const auto [begin, end] = by_values.equal_range(values_key(timed_values(m).values));
-    const bool there = std::any_of(begin, end, [&](const auto& kv) {
-      return std::abs(kv.second - m.header.t_valid_ns) <= kSameReadingNs;
-    });
+    const bool there = std::any_of(
+        begin, end, [&](const auto& kv) { return std::abs(kv.second - m.header.t_valid_ns) <= kSameReadingNs; });
     if (there) {
       ++result.already_in_survey;
     } else {
@@ -267,8 +264,8 @@ ImportSondeResult import_sonde(const ImportSondeOptions& options) {
   const std::string log_name = sonde.name + "_log";
   const Eigen::Vector3d arm = sonde.mounting.lever_arm_b_m;
   SampleGeoreferencer georeferencer(
-      filter, options.max_wait_s, kStateHistoryS,
-      [arm](std::string_view) { return arm; }, {},  // no filter to predict with: the last state
+      filter, options.max_wait_s, kStateHistoryS, [arm](std::string_view) { return arm; },
+      {},  // no filter to predict with: the last state
       [&](const GeoreferencedSample& g) {
         GeoreferencedSample named = g;
         named.sensor = log_name;
@@ -293,8 +290,7 @@ ImportSondeResult import_sonde(const ImportSondeOptions& options) {
 }
 
 int print_import_sonde(const ImportSondeResult& r, std::FILE* out) {
-  fmt::print(out, "read: {} samples ({} lines rejected), {} states\n", r.measurements, r.parse_errors,
-             r.states);
+  fmt::print(out, "read: {} samples ({} lines rejected), {} states\n", r.measurements, r.parse_errors, r.states);
   if (r.estimate) {
     fmt::print(out, "clock offset: {:+.3f} s, estimated from {} readings also in the survey (spread {:.3f} s)\n",
                r.clock_offset_s, r.estimate->votes, r.estimate->spread_s);
@@ -305,8 +301,7 @@ int print_import_sonde(const ImportSondeResult& r, std::FILE* out) {
              "written: {} samples ({} between states, {} extrapolated, {} across a state gap, {} without a "
              "fix); {} already in the survey\n",
              r.written, r.placed, r.extrapolated, r.state_gap, r.no_fix, r.already_in_survey);
-  if (r.written > r.no_fix)
-    fmt::print(out, "h95: median {:.3f} m, max {:.3f} m\n", r.median_h95_m, r.max_h95_m);
+  if (r.written > r.no_fix) fmt::print(out, "h95: median {:.3f} m, max {:.3f} m\n", r.median_h95_m, r.max_h95_m);
   return r.written > 0 || r.already_in_survey > 0 ? 0 : 1;
 }
 

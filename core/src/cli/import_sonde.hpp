@@ -1,10 +1,9 @@
 #pragma once
 // `seafuse import-sonde`: a sonde's own log (an EcoWatch or KorEXO export, or a
-// capture of its output) placed on a recorded track (docs/ysi-sonde.md §8). The file goes through the vessel's sonde plugin with
-// the sonde's clock as the time (time_source: sonde); each sample is placed from
-// the recorded states exactly as live samples are (interpolated at its time, the
-// probe's lever arm rotated by the attitude, the uncertainty of both), then
-// appended to the survey database.
+// capture of its output) placed on a recorded track (docs/ysi-sonde.md §8). The file goes through the vessel's sonde
+// plugin with the sonde's clock as the time (time_source: sonde); each sample is placed from the recorded states
+// exactly as live samples are (interpolated at its time, the probe's lever arm rotated by the attitude, the uncertainty
+// of both), then appended to the survey database.
 
 #include <cstdio>
 #include <filesystem>
@@ -17,13 +16,13 @@
 namespace sf {
 
 struct ImportSondeOptions {
-  std::filesystem::path file;    ///< the sonde's log
-  std::filesystem::path vessel;  ///< the sonde's params and mounting
-  std::filesystem::path states;  ///< fused states as JSON lines (outputs.files jsonl states)
-  std::filesystem::path survey;  ///< the GeoPackage to append to (created if missing)
-  std::string sensor;            ///< the vessel's sonde; empty: its only ysi_sonde sensor
-  std::string filter;            ///< whose states; empty: outputs.survey's, else the file's first
-  std::optional<double> utc_offset_h;   ///< the sonde clock minus UTC; default: the vessel's
+  std::filesystem::path file;          ///< the sonde's log
+  std::filesystem::path vessel;        ///< the sonde's params and mounting
+  std::filesystem::path states;        ///< fused states as JSON lines (outputs.files jsonl states)
+  std::filesystem::path survey;        ///< the GeoPackage to append to (created if missing)
+  std::string sensor;                  ///< the vessel's sonde; empty: its only ysi_sonde sensor
+  std::string filter;                  ///< whose states; empty: outputs.survey's, else the file's first
+  std::optional<double> utc_offset_h;  ///< the sonde clock minus UTC; default: the vessel's
   std::optional<std::string> date_order;
   /// The sonde clock's error after the UTC offset, seconds (t_true = t_log − offset),
   /// or "auto": estimated from the survey's live samples of the same readings.

@@ -16,7 +16,8 @@ namespace sf {
 namespace dds = eprosima::fastdds::dds;
 using nlohmann::json;
 
-void TopicDiscovery::on_publisher_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
+void TopicDiscovery::on_publisher_discovery(dds::DomainParticipant*,
+                                            eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
   using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
   const std::string name = info.info.topicName().to_string();
   std::lock_guard lock(mutex_);
@@ -71,10 +72,9 @@ json to_json_message(const msg::FusedState& m) {
 json to_json_message(const msg::WaterQualitySample& m) {
   json params = json::object();
   for (const auto& p : m.parameters()) params[p.name()] = {{"value", p.value()}, {"unit", p.unit()}};
-  return {{"vessel", m.vessel()},   {"sensor", m.sensor()},  {"seq", m.seq()},
-          {"t", format_iso8601(m.t_ns())}, {"t_ns", m.t_ns()}, {"lat_deg", m.lat_deg()},
-          {"lon_deg", m.lon_deg()}, {"height_m", m.height_m()}, {"h95_m", m.h95_m()},
-          {"v95_m", m.v95_m()},     {"flags", m.flags()},    {"filter", m.filter()},
+  return {{"vessel", m.vessel()}, {"sensor", m.sensor()},   {"seq", m.seq()},         {"t", format_iso8601(m.t_ns())},
+          {"t_ns", m.t_ns()},     {"lat_deg", m.lat_deg()}, {"lon_deg", m.lon_deg()}, {"height_m", m.height_m()},
+          {"h95_m", m.h95_m()},   {"v95_m", m.v95_m()},     {"flags", m.flags()},     {"filter", m.filter()},
           {"parameters", params}};
 }
 
@@ -107,10 +107,10 @@ json to_json_message(const msg::Quantity& m) {
 }
 
 json to_json_message(const msg::SensorDiagnostics& m) {
-  return {{"vessel", m.vessel()},         {"sensor", m.sensor()},     {"t", format_iso8601(m.t_ns())},
-          {"state", m.state()},           {"rate_hz", m.rate_hz()},   {"age_s", m.age_s()},
-          {"messages", m.messages()},     {"bytes", m.bytes()},       {"parse_errors", m.parse_errors()},
-          {"dropped", m.dropped()},       {"reconnects", m.reconnects()}};
+  return {{"vessel", m.vessel()},     {"sensor", m.sensor()},        {"t", format_iso8601(m.t_ns())},
+          {"state", m.state()},       {"rate_hz", m.rate_hz()},      {"age_s", m.age_s()},
+          {"messages", m.messages()}, {"bytes", m.bytes()},          {"parse_errors", m.parse_errors()},
+          {"dropped", m.dropped()},   {"reconnects", m.reconnects()}};
 }
 
 json to_json_message(const msg::FilterDiagnostics& m) {
@@ -176,8 +176,7 @@ json to_json_message(const ros2::ImuMsg& m) {
   j.update({{"frame_id", m.header().frame_id()},
             {"orientation_xyzw", json::array({q.x(), q.y(), q.z(), q.w()})},
             {"orientation_covariance", m.orientation_covariance()},
-            {"angular_velocity",
-             point(m.angular_velocity().x(), m.angular_velocity().y(), m.angular_velocity().z())},
+            {"angular_velocity", point(m.angular_velocity().x(), m.angular_velocity().y(), m.angular_velocity().z())},
             {"linear_acceleration",
              point(m.linear_acceleration().x(), m.linear_acceleration().y(), m.linear_acceleration().z())}});
   return j;
@@ -198,8 +197,9 @@ using Factory = std::function<std::unique_ptr<JsonTopicReader>(dds::DomainPartic
 
 template <class Message, class PubSubType>
 std::pair<std::string, Factory> entry() {
-  return {PubSubType().getName(), [](dds::DomainParticipant& p, const std::string& topic, const TopicQos& qos,
-                                     JsonSink sink) -> std::unique_ptr<JsonTopicReader> {
+  return {PubSubType().getName(),
+          [](dds::DomainParticipant& p, const std::string& topic, const TopicQos& qos,
+             JsonSink sink) -> std::unique_ptr<JsonTopicReader> {
             return std::make_unique<TypedJsonReader<Message, PubSubType>>(p, topic, qos, std::move(sink));
           }};
 }

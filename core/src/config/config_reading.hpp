@@ -19,8 +19,7 @@ inline std::filesystem::path resolve(const std::filesystem::path& base_dir, cons
 }
 
 template <class Enum>
-Enum choose(const YamlNode& node, const std::string& value,
-            const std::vector<std::pair<std::string, Enum>>& choices) {
+Enum choose(const YamlNode& node, const std::string& value, const std::vector<std::pair<std::string, Enum>>& choices) {
   std::vector<std::string> names;
   for (const auto& [name, e] : choices) {
     if (name == value) return e;
@@ -55,10 +54,9 @@ inline bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 // [A-Za-z][A-Za-z0-9_-]*
 inline std::string check_name(const std::string& name) {
-  const bool ok = !name.empty() && is_letter(name.front()) &&
-                  std::all_of(name.begin() + 1, name.end(), [](char c) {
-                    return is_letter(c) || is_digit(c) || c == '_' || c == '-';
-                  });
+  const bool ok = !name.empty() && is_letter(name.front()) && std::all_of(name.begin() + 1, name.end(), [](char c) {
+    return is_letter(c) || is_digit(c) || c == '_' || c == '-';
+  });
   return ok ? ""
             : "must start with a letter and hold only letters, "
               "digits, '_' and '-'";
@@ -69,8 +67,7 @@ inline std::string check_name(const std::string& name) {
 inline std::string check_topic(const std::string& name) {
   const auto topic_char = [](char c) { return is_letter(c) || c == '_' || c == '/'; };
   const bool ok = !name.empty() && topic_char(name.front()) &&
-                  std::all_of(name.begin() + 1, name.end(),
-                              [&](char c) { return topic_char(c) || is_digit(c); });
+                  std::all_of(name.begin() + 1, name.end(), [&](char c) { return topic_char(c) || is_digit(c); });
   return ok ? ""
             : "is not a portable DDS topic name: use letters, digits, '_' "
               "and '/' only (Cyclone DDS and ROS 2 refuse '-')";

@@ -105,7 +105,8 @@ DdsTopicConfig read_topic(YamlNode node, const DdsLinkConfig& link, const std::s
     case DdsTopicType::water_quality:
     case DdsTopicType::diagnostics:
       refuse("sensor", "a " + std::string(to_string(t.type)) + " topic takes no 'sensor'");
-      if (t.type != DdsTopicType::state) refuse("filter", "a " + std::string(to_string(t.type)) + " topic takes no 'filter'");
+      if (t.type != DdsTopicType::state)
+        refuse("filter", "a " + std::string(to_string(t.type)) + " topic takes no 'filter'");
       break;
     case DdsTopicType::ros2_odom:
       refuse("sensor", "odometry comes from a filter: give 'filter'");
@@ -128,7 +129,8 @@ DdsTopicConfig read_topic(YamlNode node, const DdsLinkConfig& link, const std::s
   const double default_rate = shore && (t.type == DdsTopicType::state || t.type == DdsTopicType::ros2_odom) ? 1.0 : 0.0;
   t.rate_hz = p.get("rate_hz", default_rate, non_negative);
   if (t.type == DdsTopicType::water_quality || t.type == DdsTopicType::diagnostics)
-    refuse("rate_hz", "every " + std::string(to_string(t.type)) + " sample is published (use period_s for diagnostics)");
+    refuse("rate_hz",
+           "every " + std::string(to_string(t.type)) + " sample is published (use period_s for diagnostics)");
   t.period_s = p.get("period_s", shore ? 5.0 : 1.0, positive);
   t.stale_after_s = p.get("stale_after_s", 2.0, positive);
   if (t.type != DdsTopicType::diagnostics) {
@@ -138,11 +140,10 @@ DdsTopicConfig read_topic(YamlNode node, const DdsLinkConfig& link, const std::s
 
   t.qos = default_qos(t.type);
   t.qos.reliable = choose_key<bool>(p, "reliability", t.qos.reliable, {{"best_effort", false}, {"reliable", true}});
-  t.qos.transient_local = choose_key<bool>(p, "durability", t.qos.transient_local,
-                                           {{"volatile", false}, {"transient_local", true}});
-  t.qos.history_depth = p.get<int>("history_depth", t.qos.history_depth, [](const int& v) {
-    return v > 0 ? std::string() : "must be greater than 0";
-  });
+  t.qos.transient_local =
+      choose_key<bool>(p, "durability", t.qos.transient_local, {{"volatile", false}, {"transient_local", true}});
+  t.qos.history_depth = p.get<int>("history_depth", t.qos.history_depth,
+                                   [](const int& v) { return v > 0 ? std::string() : "must be greater than 0"; });
   t.qos.deadline_ms = p.get("deadline_ms", 0.0, non_negative);
   t.qos.lifespan_ms = p.get("lifespan_ms", 0.0, non_negative);
 
@@ -197,9 +198,8 @@ DdsLinkConfig read_link(YamlNode node, const std::filesystem::path& base_dir, co
   // Shared memory never reaches the shore; a radio link has no use for it.
   o.shared_memory = p.get("shared_memory", !shore);
   // 16 000 B/s: a 128 kbit/s radio modem, the slow end of what survey boats carry.
-  o.max_bytes_per_s = p.get<int>("max_bytes_per_s", shore ? 16000 : 0, [](const int& v) {
-    return v >= 0 ? std::string() : "must be 0 (no cap) or more";
-  });
+  o.max_bytes_per_s = p.get<int>("max_bytes_per_s", shore ? 16000 : 0,
+                                 [](const int& v) { return v >= 0 ? std::string() : "must be 0 (no cap) or more"; });
   o.discovery_servers = config::read_list<DdsDiscoveryServer>(p.at("discovery_servers"), [](YamlNode n) {
     Params s(n);
     DdsDiscoveryServer d;
@@ -215,8 +215,7 @@ DdsLinkConfig read_link(YamlNode node, const std::filesystem::path& base_dir, co
     node.fail("a shore link discovers by unicast: give 'peers' (the shore station's address) or 'discovery_servers'");
   if (auto profiles = p.optional<std::string>("profiles_file")) {
     const auto path = config::resolve(base_dir, *profiles);
-    if (!config::is_file(path))
-      p.at("profiles_file").fail("profiles file '" + path.string() + "' does not exist");
+    if (!config::is_file(path)) p.at("profiles_file").fail("profiles file '" + path.string() + "' does not exist");
     o.profiles_file = path.string();
     o.participant_profile = p.require<std::string>("participant_profile");
   }
@@ -247,15 +246,14 @@ std::string_view to_string(DdsTopicType type) {
 std::vector<DdsLinkConfig> read_dds_links(YamlNode node, const std::filesystem::path& base_dir,
                                           const std::string& vessel, const std::vector<std::string>& filters,
                                           const std::vector<std::string>& sensors) {
-  if (node.node.IsMap())
-    node.fail("'dds' is a list of links: write '- name: boat' … (one entry per DDS participant)");
+  if (node.node.IsMap()) node.fail("'dds' is a list of links: write '- name: boat' … (one entry per DDS participant)");
   auto links = config::read_list<DdsLinkConfig>(
       node, [&](YamlNode n) { return read_link(n, base_dir, vessel, filters, sensors); });
   std::set<std::string> names;
   for (std::size_t i = 0; i < links.size(); ++i)
     if (!names.insert(links[i].name).second)
-      YamlNode{node.node[i], node.file, node.path + "[" + std::to_string(i) + "]"}.fail(
-          "duplicate link name '" + links[i].name + "'");
+      YamlNode{node.node[i], node.file, node.path + "[" + std::to_string(i) + "]"}.fail("duplicate link name '" +
+                                                                                        links[i].name + "'");
   return links;
 }
 

@@ -20,12 +20,12 @@ enum class DdsTopicType {
   gnss_velocity,
   imu,
   attitude,
-  depth,          ///< sf::msg::DepthSounding, raw (below the transducer)
-  quantity,       ///< sf::msg::Quantity, keyed by vessel, sensor and name
-  diagnostics,    ///< sf::msg::SensorDiagnostics and sf::msg::FilterDiagnostics
-  ros2_odom,      ///< nav_msgs/Odometry, ENU/FLU, from a filter
-  ros2_fix,       ///< sensor_msgs/NavSatFix, from a GNSS sensor (or a filter)
-  ros2_imu,       ///< sensor_msgs/Imu, from an IMU (orientation from a filter)
+  depth,        ///< sf::msg::DepthSounding, raw (below the transducer)
+  quantity,     ///< sf::msg::Quantity, keyed by vessel, sensor and name
+  diagnostics,  ///< sf::msg::SensorDiagnostics and sf::msg::FilterDiagnostics
+  ros2_odom,    ///< nav_msgs/Odometry, ENU/FLU, from a filter
+  ros2_fix,     ///< sensor_msgs/NavSatFix, from a GNSS sensor (or a filter)
+  ros2_imu,     ///< sensor_msgs/Imu, from an IMU (orientation from a filter)
 };
 
 std::string_view to_string(DdsTopicType type);

@@ -10,8 +10,7 @@ namespace sf {
 
 namespace {
 
-std::filesystem::path read_path(Params& p, const std::string& key,
-                                const std::filesystem::path& base_dir) {
+std::filesystem::path read_path(Params& p, const std::string& key, const std::filesystem::path& base_dir) {
   const YamlNode node = p.at(key);
   if (!node.defined()) p.missing(key);
   std::filesystem::path path = config::resolve(base_dir, Params::convert<std::string>(node));

@@ -1,12 +1,12 @@
 #include "config/vessel_config.hpp"
 
-#include "config/config_reading.hpp"
-#include "config/dds_config.hpp"
 #include <algorithm>
 #include <fstream>
 #include <map>
 #include <regex>
 #include <set>
+#include "config/config_reading.hpp"
+#include "config/dds_config.hpp"
 
 namespace sf {
 
@@ -35,8 +35,7 @@ TransportConfig read_transport(YamlNode node, const std::filesystem::path& base_
     case TransportConfig::Type::serial:
       t.device = p.require<std::string>("device");
       t.baud = p.require<int>("baud", [](const int& b) {
-        static const std::set<int> kRates{1200,  2400,  4800,   9600,   19200,  38400,
-                                         57600, 115200, 230400, 460800, 921600};
+        static const std::set<int> kRates{1200, 2400, 4800, 9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600};
         return kRates.contains(b) ? std::string() : "is not a standard baud rate";
       });
       break;
@@ -58,8 +57,7 @@ TransportConfig read_transport(YamlNode node, const std::filesystem::path& base_
                                             {"attitude", MeasurementKind::attitude}});
       t.dds_sensor = p.get<std::string>("sensor", "");
       break;
-    case TransportConfig::Type::none:
-      break;  // not a value `type` takes
+    case TransportConfig::Type::none: break;  // not a value `type` takes
     case TransportConfig::Type::replay: {
       const YamlNode file_node = p.at("file");
       if (!file_node.defined()) p.missing("file");
@@ -67,9 +65,8 @@ TransportConfig read_transport(YamlNode node, const std::filesystem::path& base_
       if (use == VesselUse::run && !config::is_file(t.file))
         file_node.fail("replay file '" + t.file.string() + "' does not exist");
       t.speed = p.get("speed", 0.0, non_negative);
-      t.chunk_bytes = static_cast<std::size_t>(p.get<int>("chunk_bytes", 4096, [](const int& n) {
-        return n > 0 ? std::string() : "must be greater than 0";
-      }));
+      t.chunk_bytes = static_cast<std::size_t>(p.get<int>(
+          "chunk_bytes", 4096, [](const int& n) { return n > 0 ? std::string() : "must be greater than 0"; }));
       break;
     }
   }
@@ -140,18 +137,16 @@ FileOutputConfig read_file_output(YamlNode node, const std::filesystem::path& ba
   if (content.defined()) {
     f.content = choose<FileOutputConfig::Content>(
         content, Params::convert<std::string>(content),
-        {{"states", FileOutputConfig::Content::states},
-         {"measurements", FileOutputConfig::Content::measurements}});
+        {{"states", FileOutputConfig::Content::states}, {"measurements", FileOutputConfig::Content::measurements}});
   }
-  if (f.format == FileOutputConfig::Format::csv &&
-      f.content == FileOutputConfig::Content::measurements) {
+  if (f.format == FileOutputConfig::Format::csv && f.content == FileOutputConfig::Content::measurements) {
     content.fail("measurements are written as jsonl only (their fields differ per kind)");
   }
   f.path = resolve(base_dir, p.require<std::string>("path"));
   const YamlNode filter = p.at("filter"), rate = p.at("rate_hz");
   f.filter = p.get<std::string>("filter", "");
-  if (filter.defined() && std::none_of(filters.begin(), filters.end(),
-                                       [&](const FilterConfig& c) { return c.name == f.filter; }))
+  if (filter.defined() &&
+      std::none_of(filters.begin(), filters.end(), [&](const FilterConfig& c) { return c.name == f.filter; }))
     filter.fail("names no filter of this vessel");
   f.rate_hz = p.get("rate_hz", 0.0, positive);
   if (f.content == FileOutputConfig::Content::measurements) {
@@ -162,26 +157,26 @@ FileOutputConfig read_file_output(YamlNode node, const std::filesystem::path& ba
   return f;
 }
 
-void check_unique_names(const std::vector<SensorConfig>& sensors,
-                        const std::vector<FilterConfig>& filters, const YamlNode& root) {
+void check_unique_names(const std::vector<SensorConfig>& sensors, const std::vector<FilterConfig>& filters,
+                        const YamlNode& root) {
   std::set<std::string> seen;
   for (std::size_t i = 0; i < sensors.size(); ++i) {
     if (!seen.insert(sensors[i].name).second) {
-      YamlNode{root.node["sensors"][i]["name"], root.file, "sensors[" + std::to_string(i) + "].name"}
-          .fail("duplicate sensor name '" + sensors[i].name + "'");
+      YamlNode{root.node["sensors"][i]["name"], root.file, "sensors[" + std::to_string(i) + "].name"}.fail(
+          "duplicate sensor name '" + sensors[i].name + "'");
     }
   }
   std::set<std::string> filter_names;
   for (std::size_t i = 0; i < filters.size(); ++i) {
     if (!filter_names.insert(filters[i].name).second) {
-      YamlNode{root.node["filters"][i]["name"], root.file, "filters[" + std::to_string(i) + "].name"}
-          .fail("duplicate filter name '" + filters[i].name + "'");
+      YamlNode{root.node["filters"][i]["name"], root.file, "filters[" + std::to_string(i) + "].name"}.fail(
+          "duplicate filter name '" + filters[i].name + "'");
     }
   }
 }
 
-void check_filter_inputs(const std::vector<SensorConfig>& sensors,
-                         const std::vector<FilterConfig>& filters, const YamlNode& root) {
+void check_filter_inputs(const std::vector<SensorConfig>& sensors, const std::vector<FilterConfig>& filters,
+                         const YamlNode& root) {
   std::vector<std::string> names;
   for (const auto& s : sensors) names.push_back(s.name);
   for (std::size_t i = 0; i < filters.size(); ++i) {
@@ -222,10 +217,8 @@ VesselConfig load_vessel_config(const std::filesystem::path& file, VesselUse use
   {
     Params log(p.at("log"));
     v.log_level = log.get<std::string>("level", "info");
-    if (v.log_level != "debug" && v.log_level != "info" && v.log_level != "warn" &&
-        v.log_level != "error") {
-      choose<int>(log.at("level"), v.log_level,
-                  {{"debug", 0}, {"info", 1}, {"warn", 2}, {"error", 3}});
+    if (v.log_level != "debug" && v.log_level != "info" && v.log_level != "warn" && v.log_level != "error") {
+      choose<int>(log.at("level"), v.log_level, {{"debug", 0}, {"info", 1}, {"warn", 2}, {"error", 3}});
     }
     v.stats_interval_s = log.get("stats_interval_s", 10.0, positive);
     log.finish();
@@ -235,9 +228,8 @@ VesselConfig load_vessel_config(const std::filesystem::path& file, VesselUse use
   {
     Params q(p.at("queue"));
     v.queue.reorder_window_ms = q.get("reorder_window_ms", 100.0, non_negative);
-    v.queue.capacity = q.get<int>("capacity", 65536, [](const int& c) {
-      return c >= 16 ? std::string() : "must be at least 16";
-    });
+    v.queue.capacity =
+        q.get<int>("capacity", 65536, [](const int& c) { return c >= 16 ? std::string() : "must be at least 16"; });
     v.queue.max_time_ahead_s = q.get("max_time_ahead_s", 1.0, [](const double& s) {
       return s > 0 && s <= 86400 ? std::string() : "must be in (0, 86400] s";
     });
@@ -260,9 +252,8 @@ VesselConfig load_vessel_config(const std::filesystem::path& file, VesselUse use
       for (const auto& s : v.sensors) sensor_names.push_back(s.name);
       v.dds = read_dds_links(dds, base_dir, v.vessel, filter_names, sensor_names);
     }
-    v.files = read_list<FileOutputConfig>(out.at("files"), [&](YamlNode n) {
-      return read_file_output(n, base_dir, v.filters);
-    });
+    v.files = read_list<FileOutputConfig>(out.at("files"),
+                                          [&](YamlNode n) { return read_file_output(n, base_dir, v.filters); });
     if (YamlNode survey = out.at("survey"); survey.defined()) {
       Params sp(survey);
       SurveyOutputConfig c;

@@ -31,7 +31,7 @@ struct TransportConfig {
   /// Replay only: bytes handed to the plugin per read.
   std::size_t chunk_bytes = 4096;
   // dds: measurements another DDS program publishes (types of idl/Measurements.idl)
-  std::string dds_link;   ///< the outputs.dds link whose participant subscribes
+  std::string dds_link;  ///< the outputs.dds link whose participant subscribes
   std::string dds_topic;
   MeasurementKind dds_kind = MeasurementKind::gnss_fix;
   std::string dds_sensor;  ///< only samples keyed by this sender's sensor; empty: all

@@ -39,8 +39,10 @@ void read_imu(const std::filesystem::path& folder, const std::string& sensor, co
     double t_s = t.at(r, c[0]);
     if (stamp == DatasetOptions::ImuStamp::start) {
       // The interval ends where the next row starts; the last one lasts as long as the one before.
-      if (r + 1 < t.rows()) t_s = t.at(r + 1, c[0]);
-      else if (r > 0) t_s += t_s - t.at(r - 1, c[0]);
+      if (r + 1 < t.rows())
+        t_s = t.at(r + 1, c[0]);
+      else if (r > 0)
+        t_s += t_s - t.at(r - 1, c[0]);
       if (std::isnan(t_s)) throw std::runtime_error(t.where(r + 1, c[0]) + " is empty: an IMU row needs its time");
     }
     Measurement m = stamped(t_s, sensor);
@@ -57,8 +59,8 @@ void read_imu(const std::filesystem::path& folder, const std::string& sensor, co
 void read_gps(const std::filesystem::path& folder, const std::string& sensor, double default_sigma_v, Dataset& d) {
   const CsvTable t = CsvTable::load(folder / "gps.csv",
                                     {"t_s", "lat_deg", "lon_deg", "h_m", "vn", "ve", "vd", "sigma_h_m", "sigma_v_m"});
-  const auto c = columns(t, {"t_s", "lat_deg", "lon_deg", "h_m", "vn", "ve", "vd", "sigma_h_m", "sigma_v_m",
-                             "sigma_vel_mps"});
+  const auto c =
+      columns(t, {"t_s", "lat_deg", "lon_deg", "h_m", "vn", "ve", "vd", "sigma_h_m", "sigma_v_m", "sigma_vel_mps"});
   for (std::size_t r = 0; r < t.rows(); ++r) {
     t.require(r, {c[0], c[1], c[2], c[3], c[7], c[8]}, "a GPS row needs its time, position and σ");
     const double sh = t.at(r, c[7]), sv = t.at(r, c[8]);

@@ -1,6 +1,5 @@
 #include "dds/fused_state_topic.hpp"
 
-
 namespace sf {
 
 msg::FusedState to_message(const FusedState& s, const std::string& vessel) {

@@ -2,11 +2,11 @@
 
 #include <stdexcept>
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
 #include "dds/participant_links.hpp"
 #include "dds/security.hpp"
@@ -37,10 +37,9 @@ ParticipantPtr make_participant(const DdsParticipantOptions& options, dds::Domai
   if (!options.profiles_file.empty()) {
     if (factory->load_XML_profiles_file(options.profiles_file) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error(options.profiles_file + ": cannot load Fast DDS XML profiles");
-    if (factory->get_participant_qos_from_profile(options.participant_profile, qos) !=
-        ReturnCode_t::RETCODE_OK)
-      throw std::runtime_error(options.profiles_file + ": no participant profile '" +
-                               options.participant_profile + "'");
+    if (factory->get_participant_qos_from_profile(options.participant_profile, qos) != ReturnCode_t::RETCODE_OK)
+      throw std::runtime_error(options.profiles_file + ": no participant profile '" + options.participant_profile +
+                               "'");
   }
   qos.name(options.name);
 
@@ -78,14 +77,13 @@ ParticipantPtr make_participant(const DdsParticipantOptions& options, dds::Domai
     apply_security(qos, *options.security);
   }
 
-  dds::DomainParticipant* participant = factory->create_participant(
-      options.domain, qos, listener,
-      // Discovery callbacks only: with data_on_readers enabled here, DDS would call
-      // the participant instead of each reader's on_data_available.
-      dds::StatusMask::none());
+  dds::DomainParticipant* participant =
+      factory->create_participant(options.domain, qos, listener,
+                                  // Discovery callbacks only: with data_on_readers enabled here, DDS would call
+                                  // the participant instead of each reader's on_data_available.
+                                  dds::StatusMask::none());
   if (participant == nullptr)
-    throw std::runtime_error("cannot create DDS participant on domain " +
-                             std::to_string(options.domain));
+    throw std::runtime_error("cannot create DDS participant on domain " + std::to_string(options.domain));
   return ParticipantPtr(participant);
 }
 

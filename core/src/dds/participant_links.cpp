@@ -38,15 +38,12 @@ constexpr long long kLongestPeriodMs = 1000;
 
 rtps::FlowControllerDescriptor link_cap_descriptor(long long max_bytes_per_s) {
   if (max_bytes_per_s < 1)
-    throw std::invalid_argument("DDS link cap must be at least 1 byte/s, not " +
-                                std::to_string(max_bytes_per_s));
-  const long long period_ms =
-      std::clamp((1000 * kMinBytesPerPeriod + max_bytes_per_s - 1) / max_bytes_per_s,
-                 kShortestPeriodMs, kLongestPeriodMs);
+    throw std::invalid_argument("DDS link cap must be at least 1 byte/s, not " + std::to_string(max_bytes_per_s));
+  const long long period_ms = std::clamp((1000 * kMinBytesPerPeriod + max_bytes_per_s - 1) / max_bytes_per_s,
+                                         kShortestPeriodMs, kLongestPeriodMs);
   // Rounded down, so the cap is never exceeded on average.
-  const long long bytes =
-      std::clamp(max_bytes_per_s / 1000 * period_ms + max_bytes_per_s % 1000 * period_ms / 1000,
-                 1LL, static_cast<long long>(std::numeric_limits<int32_t>::max()));
+  const long long bytes = std::clamp(max_bytes_per_s / 1000 * period_ms + max_bytes_per_s % 1000 * period_ms / 1000,
+                                     1LL, static_cast<long long>(std::numeric_limits<int32_t>::max()));
   rtps::FlowControllerDescriptor d;
   d.name = kLinkCapFlowController;  // Fast DDS keeps the pointer: a literal outlives it
   d.scheduler = rtps::FlowControllerSchedulerPolicy::FIFO;
@@ -60,12 +57,10 @@ void apply_flow_control(dds::DomainParticipantQos& qos, long long max_bytes_per_
       std::make_shared<rtps::FlowControllerDescriptor>(link_cap_descriptor(max_bytes_per_s)));
 }
 
-void apply_discovery_servers(dds::DomainParticipantQos& qos,
-                             const std::vector<DdsDiscoveryServer>& servers) {
+void apply_discovery_servers(dds::DomainParticipantQos& qos, const std::vector<DdsDiscoveryServer>& servers) {
   if (servers.empty()) throw std::invalid_argument("no DDS discovery server given");
   auto& builtin = qos.wire_protocol().builtin;
-  builtin.discovery_config.discoveryProtocol =
-      eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+  builtin.discovery_config.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
   builtin.discovery_config.m_DiscoveryServers.clear();
   for (const auto& server : servers) {
     const std::string where = server.address + ":" + std::to_string(server.port);
@@ -74,8 +69,8 @@ void apply_discovery_servers(dds::DomainParticipantQos& qos,
     // the installed Fast DDS (2.9: 44.53.<id>.5f.45.50.52.4f.53.49.4d.41, the id in
     // the third octet; some older releases put '0' + id in the last one).
     if (!rtps::get_server_client_default_guidPrefix(server.id, remote.guidPrefix))
-      throw std::invalid_argument("DDS discovery server " + where + ": id " +
-                                  std::to_string(server.id) + " is not in 0..255");
+      throw std::invalid_argument("DDS discovery server " + where + ": id " + std::to_string(server.id) +
+                                  " is not in 0..255");
     if (server.port < 1 || server.port > 65535)
       throw std::invalid_argument("DDS discovery server " + where + ": port is not in 1..65535");
     Locator_t locator;

@@ -26,8 +26,7 @@ eprosima::fastdds::rtps::FlowControllerDescriptor link_cap_descriptor(long long 
 /// heartbeats, repairs), not IP/UDP headers nor discovery traffic. A reader in the
 /// same process is served past the transports (Fast DDS intraprocess delivery), so
 /// without the cap.
-void apply_flow_control(eprosima::fastdds::dds::DomainParticipantQos& qos,
-                        long long max_bytes_per_s);
+void apply_flow_control(eprosima::fastdds::dds::DomainParticipantQos& qos, long long max_bytes_per_s);
 
 /// Makes the participant a discovery CLIENT of each server (UDPv4 address:port,
 /// GUID prefix that of `fastdds discovery -i <id>`), instead of discovering by

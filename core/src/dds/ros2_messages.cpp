@@ -51,7 +51,7 @@ std::int8_t nav_sat_status(FixType fix) {
     case FixType::dead_reckoning: return kNoFix;  // no satellites behind it
     case FixType::dgps: return kSbasFix;          // differential: SBAS on today's receivers
     case FixType::rtk_fixed:
-    case FixType::rtk_float: return kGbasFix;     // a ground base station
+    case FixType::rtk_float: return kGbasFix;  // a ground base station
     default: return kFix;
   }
 }
@@ -122,8 +122,7 @@ NavSatFixMsg to_nav_sat_fix(const FusedState& s, const std::string& frame_id) {
   out.latitude(s.lat_deg);
   out.longitude(s.lon_deg);
   out.altitude(s.height_m);
-  put3(out.position_covariance(),
-       enu_from_ned() * Mat3(s.cov.topLeftCorner<3, 3>()) * enu_from_ned().transpose());
+  put3(out.position_covariance(), enu_from_ned() * Mat3(s.cov.topLeftCorner<3, 3>()) * enu_from_ned().transpose());
   out.position_covariance_type(kCovarianceKnown);
   return out;
 }

@@ -53,8 +53,7 @@ std::string openssl_reason() {
     if (!reason.empty()) continue;
     const char* text = ERR_reason_error_string(code);
     reason = text ? text : "error " + std::to_string(code);
-    if (data != nullptr && (flags & ERR_TXT_STRING) && *data != '\0')
-      reason += ": " + std::string(data);
+    if (data != nullptr && (flags & ERR_TXT_STRING) && *data != '\0') reason += ": " + std::string(data);
   }
   return reason.empty() ? "no detail from OpenSSL" : reason;
 }
@@ -103,8 +102,7 @@ std::string time_of(const ASN1_TIME* t) {
 
 bool has_key_usage(X509* cert, std::uint32_t usage) {
   // No keyUsage extension at all allows every usage.
-  return (X509_get_extension_flags(cert) & EXFLAG_KUSAGE) == 0 ||
-         (X509_get_key_usage(cert) & usage) != 0;
+  return (X509_get_extension_flags(cert) & EXFLAG_KUSAGE) == 0 || (X509_get_key_usage(cert) & usage) != 0;
 }
 
 X509Ptr parse_certificate(const fs::path& file, const std::string& pem) {
@@ -118,11 +116,8 @@ X509Ptr parse_certificate(const fs::path& file, const std::string& pem) {
 // algorithms and refuses a CA or certificate signed otherwise (e.g. -sha384).
 void check_signature_algorithm(const fs::path& file, X509* cert) {
   const int nid = X509_get_signature_nid(cert);
-  if (nid == NID_ecdsa_with_SHA256 || nid == NID_sha256WithRSAEncryption ||
-      nid == NID_sha1WithRSAEncryption)
-    return;
-  fail(file, std::string("signed with ") +
-                 (nid == NID_undef ? "an unknown algorithm" : OBJ_nid2ln(nid)) +
+  if (nid == NID_ecdsa_with_SHA256 || nid == NID_sha256WithRSAEncryption || nid == NID_sha1WithRSAEncryption) return;
+  fail(file, std::string("signed with ") + (nid == NID_undef ? "an unknown algorithm" : OBJ_nid2ln(nid)) +
                  ", which Fast DDS 2.9 refuses: sign with ecdsa-with-SHA256 or "
                  "sha256WithRSAEncryption (openssl -sha256)");
 }
@@ -146,14 +141,12 @@ void check_certificate(const fs::path& file, X509* cert, const fs::path& ca_file
   check_signature_algorithm(file, cert);
   if (X509_NAME_cmp(X509_get_issuer_name(cert), X509_get_subject_name(ca)) != 0) {
     fail(file, "not signed by the identity CA " + ca_file.string() + " (its issuer is '" +
-                   name_of(X509_get_issuer_name(cert)) + "', the CA is '" +
-                   name_of(X509_get_subject_name(ca)) + "')");
+                   name_of(X509_get_issuer_name(cert)) + "', the CA is '" + name_of(X509_get_subject_name(ca)) + "')");
   }
   ERR_clear_error();
   if (X509_verify(cert, X509_get0_pubkey(ca)) != 1) {
-    fail(file,
-         "not signed by the identity CA " + ca_file.string() +
-             " (the issuer's name matches, but the signature does not verify with the CA's key)");
+    fail(file, "not signed by the identity CA " + ca_file.string() +
+                   " (the issuer's name matches, but the signature does not verify with the CA's key)");
   }
   check_dates(file, cert);
   // What Fast DDS itself runs (PKIDH verify_certificate), for anything left.
@@ -172,8 +165,7 @@ void check_certificate(const fs::path& file, X509* cert, const fs::path& ca_file
 // Fast DDS passes no password for the key; never let OpenSSL prompt for one.
 int no_password(char*, int, int, void*) { return 0; }
 
-void check_private_key(const fs::path& file, const std::string& pem, const fs::path& cert_file,
-                       X509* cert) {
+void check_private_key(const fs::path& file, const std::string& pem, const fs::path& cert_file, X509* cert) {
   ERR_clear_error();
   KeyPtr key(PEM_read_bio_PrivateKey(memory_bio(pem).get(), nullptr, no_password, nullptr));
   if (!key) {
@@ -203,21 +195,17 @@ void check_signed_document(const SignedDocument& doc, const fs::path& ca_file, X
   BIO* content_raw = nullptr;
   Pkcs7Ptr p7(SMIME_read_PKCS7(memory_bio(doc.text).get(), &content_raw));
   BioPtr content(content_raw);
-  if (!p7)
-    fail(doc.file, "not an S/MIME document (" + openssl_reason() +
-                       "); sign it with openssl smime -sign -text");
+  if (!p7) fail(doc.file, "not an S/MIME document (" + openssl_reason() + "); sign it with openssl smime -sign -text");
   if (!PKCS7_type_is_signed(p7.get())) fail(doc.file, "an S/MIME document that is not signed");
 
   STACK_OF(X509)* signers = PKCS7_get0_signers(p7.get(), nullptr, 0);
-  X509* signer =
-      signers != nullptr && sk_X509_num(signers) > 0 ? sk_X509_value(signers, 0) : nullptr;
+  X509* signer = signers != nullptr && sk_X509_num(signers) > 0 ? sk_X509_value(signers, 0) : nullptr;
   sk_X509_free(signers);  // the certificates themselves belong to p7
   if (signer == nullptr) fail(doc.file, "holds no signer certificate (" + openssl_reason() + ")");
   const bool signed_by_ca = X509_cmp(signer, ca) == 0;
   ERR_clear_error();
-  if (!signed_by_ca &&
-      (X509_NAME_cmp(X509_get_issuer_name(signer), X509_get_subject_name(ca)) != 0 ||
-       X509_verify(signer, X509_get0_pubkey(ca)) != 1)) {
+  if (!signed_by_ca && (X509_NAME_cmp(X509_get_issuer_name(signer), X509_get_subject_name(ca)) != 0 ||
+                        X509_verify(signer, X509_get0_pubkey(ca)) != 1)) {
     ERR_clear_error();
     fail(doc.file, "not signed by the permissions CA " + ca_file.string() + " (its signer is '" +
                        name_of(X509_get_subject_name(signer)) + "')");
@@ -232,17 +220,16 @@ void check_signed_document(const SignedDocument& doc, const fs::path& ca_file, X
            "that signs " +
                doc.file.string() + " (Fast DDS 2.9 then fails with only 'initialization error')");
     }
-    fail(doc.file,
-         "its signer '" + name_of(X509_get_subject_name(signer)) +
-             "' lacks digitalSignature in keyUsage, which OpenSSL requires of S/MIME signers");
+    fail(doc.file, "its signer '" + name_of(X509_get_subject_name(signer)) +
+                       "' lacks digitalSignature in keyUsage, which OpenSSL requires of S/MIME signers");
   }
 
   StorePtr store(X509_STORE_new());
   X509_STORE_add_cert(store.get(), ca);
   BioPtr out(BIO_new(BIO_s_mem()));
   if (PKCS7_verify(p7.get(), nullptr, store.get(), content.get(), out.get(), PKCS7_TEXT) != 1) {
-    fail(doc.file, "its S/MIME signature does not verify against the permissions CA " +
-                       ca_file.string() + " (" + openssl_reason() + ")");
+    fail(doc.file, "its S/MIME signature does not verify against the permissions CA " + ca_file.string() + " (" +
+                       openssl_reason() + ")");
   }
   const std::string xml = bio_text(out.get());
   const auto start = xml.find_first_not_of(" \t\r\n");
@@ -260,12 +247,10 @@ std::string file_uri(const fs::path& file) {
 }  // namespace
 
 void check_security_files(const DdsSecurityOptions& options) {
-  const SecurityTexts text{read_file(options.identity_ca, "identity CA"),
-                           read_file(options.certificate, "certificate"),
-                           read_file(options.private_key, "private key"),
-                           read_file(options.permissions_ca, "permissions CA"),
-                           read_file(options.governance, "governance document"),
-                           read_file(options.permissions, "permissions document")};
+  const SecurityTexts text{
+      read_file(options.identity_ca, "identity CA"),        read_file(options.certificate, "certificate"),
+      read_file(options.private_key, "private key"),        read_file(options.permissions_ca, "permissions CA"),
+      read_file(options.governance, "governance document"), read_file(options.permissions, "permissions document")};
 
   const X509Ptr identity_ca = parse_certificate(options.identity_ca, text.identity_ca);
   check_identity_ca(options.identity_ca, identity_ca.get());
@@ -276,16 +261,13 @@ void check_security_files(const DdsSecurityOptions& options) {
   const X509Ptr permissions_ca = parse_certificate(options.permissions_ca, text.permissions_ca);
   check_signature_algorithm(options.permissions_ca, permissions_ca.get());
   check_dates(options.permissions_ca, permissions_ca.get());
-  check_signed_document(
-      {options.governance, text.governance, "governance document", "domain_access_rules"},
-      options.permissions_ca, permissions_ca.get());
-  check_signed_document(
-      {options.permissions, text.permissions, "permissions document", "permissions"},
-      options.permissions_ca, permissions_ca.get());
+  check_signed_document({options.governance, text.governance, "governance document", "domain_access_rules"},
+                        options.permissions_ca, permissions_ca.get());
+  check_signed_document({options.permissions, text.permissions, "permissions document", "permissions"},
+                        options.permissions_ca, permissions_ca.get());
 }
 
-void apply_security(eprosima::fastdds::dds::DomainParticipantQos& qos,
-                    const DdsSecurityOptions& options) {
+void apply_security(eprosima::fastdds::dds::DomainParticipantQos& qos, const DdsSecurityOptions& options) {
   auto& properties = qos.properties().properties();
   // Replace rather than append: Fast DDS reads the first property of a name, which
   // could be one an XML profile set.

@@ -28,7 +28,6 @@ void check_security_files(const DdsSecurityOptions& options);
 /// Turns on authentication (builtin.PKI-DH), access control
 /// (builtin.Access-Permissions) and encryption (builtin.AES-GCM-GMAC) with the
 /// files of `options`, given to Fast DDS as file:// URIs of absolute paths.
-void apply_security(eprosima::fastdds::dds::DomainParticipantQos& qos,
-                    const DdsSecurityOptions& options);
+void apply_security(eprosima::fastdds::dds::DomainParticipantQos& qos, const DdsSecurityOptions& options);
 
 }  // namespace sf

@@ -13,9 +13,9 @@ std::string or_dash(bool known, const std::string& text) { return known ? text :
 std::vector<std::string> accuracy_table(const ErrorTable& filters, const ErrorTable& sensors,
                                         const std::vector<std::string>& never_aligned) {
   std::vector<std::string> lines;
-  lines.push_back(fmt::format("{:<16} {:>9} {:>9} {:>10} {:>7} {:>7} {:>8} {:>13} {:>9} {:>9}", "source",
-                              "horiz RMS", "vert RMS", "vel RMS", "roll", "pitch", "heading",
-                              "outage drift", "in 95% ⌀", "NEES ok"));
+  lines.push_back(fmt::format("{:<16} {:>9} {:>9} {:>10} {:>7} {:>7} {:>8} {:>13} {:>9} {:>9}", "source", "horiz RMS",
+                              "vert RMS", "vel RMS", "roll", "pitch", "heading", "outage drift", "in 95% ⌀",
+                              "NEES ok"));
   for (const auto& [name, e] : filters) {
     const bool att = e.attitude_count > 0, hdg = e.heading_count > 0, vel = e.velocity_count > 0;
     lines.push_back(fmt::format(
@@ -26,8 +26,7 @@ std::vector<std::string> accuracy_table(const ErrorTable& filters, const ErrorTa
         or_dash(e.outage_states > 0, fmt::format("{:.1f} m", e.max_outage_drift_m)), 100 * e.inside_95_fraction(),
         or_dash(e.nees_count > 0, fmt::format("{:.1f}%", 100 * e.nees_in_band_fraction()))));
   }
-  for (const auto& name : never_aligned)
-    lines.push_back(fmt::format("{:<16} never aligned: no state to score", name));
+  for (const auto& name : never_aligned) lines.push_back(fmt::format("{:<16} never aligned: no state to score", name));
   for (const auto& [name, e] : sensors) {
     lines.push_back(fmt::format("{:<16} {:>7.2f} m {:>7.2f} m {:>10} {:>7} {:>7} {:>8} {:>13} {:>8.1f}% {:>9}",
                                 "raw " + name, e.horizontal_rms_m(), e.vertical_rms_m(), "-", "-", "-", "-", "-",

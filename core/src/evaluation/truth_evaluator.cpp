@@ -152,8 +152,10 @@ void TruthEvaluator::on_measurement(const Measurement& m) {
       antenna += dcm_from_rpy(a.x(), a.y(), a.z()) * it->second.lever_arm_b_m;
     } else if (!warned_lever_arm_) {
       warned_lever_arm_ = true;
-      spdlog::warn("truth has no attitude: raw fixes of '{}' are compared with the reference point, "
-                   "not with its antenna {} m away", m.header.sensor, it->second.lever_arm_b_m.norm());
+      spdlog::warn(
+          "truth has no attitude: raw fixes of '{}' are compared with the reference point, "
+          "not with its antenna {} m away",
+          m.header.sensor, it->second.lever_arm_b_m.norm());
     }
   }
   const Eigen::Vector3d p = truth_.plane().ned_from_lla_deg(fix->lat_deg, fix->lon_deg, fix->height_m);

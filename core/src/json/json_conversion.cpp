@@ -63,8 +63,7 @@ json payload(const Attitude& a) {
 
 json payload(const WaterQualitySample& w) {
   json params = json::array();
-  for (const auto& p : w.parameters)
-    params.push_back({{"name", p.name}, {"unit", p.unit}, {"value", p.value}});
+  for (const auto& p : w.parameters) params.push_back({{"name", p.name}, {"unit", p.unit}, {"value", p.value}});
   return {{"parameters", params}};
 }
 
@@ -107,12 +106,15 @@ json to_json(const Measurement& m) {
 }
 
 // The status bits by their JSON names (both directions use this one table).
-constexpr std::pair<StatusFlag, const char*> kStatusNames[] = {
-    {kPositionValid, "position_valid"}, {kVelocityValid, "velocity_valid"},
-    {kAttitudeValid, "attitude_valid"}, {kHeadingValid, "heading_valid"},
-    {kDeadReckoning, "dead_reckoning"}, {kAligning, "aligning"},
-    {kInitialising, "initialising"},   {kSensorFault, "sensor_fault"},
-    {kCovarianceRepaired, "covariance_repaired"}};
+constexpr std::pair<StatusFlag, const char*> kStatusNames[] = {{kPositionValid, "position_valid"},
+                                                               {kVelocityValid, "velocity_valid"},
+                                                               {kAttitudeValid, "attitude_valid"},
+                                                               {kHeadingValid, "heading_valid"},
+                                                               {kDeadReckoning, "dead_reckoning"},
+                                                               {kAligning, "aligning"},
+                                                               {kInitialising, "initialising"},
+                                                               {kSensorFault, "sensor_fault"},
+                                                               {kCovarianceRepaired, "covariance_repaired"}};
 
 json to_json(const FusedState& s) {
   json status = json::array();
@@ -145,8 +147,8 @@ FusedState fused_state_from_json(const json& j) {
   const auto& v = j.at("v_ned_mps");
   s.v_ned_mps = {v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()};
   const auto& q = j.at("q_nb_wxyz");
-  s.q_nb = Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(),
-                              q.at(3).get<double>());
+  s.q_nb =
+      Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(), q.at(3).get<double>());
   const auto& rpy = j.at("rpy_deg");
   s.rpy_deg = {rpy.at(0).get<double>(), rpy.at(1).get<double>(), rpy.at(2).get<double>()};
   for (const auto& name : j.at("status")) {

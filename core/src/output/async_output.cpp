@@ -33,8 +33,7 @@ void AsyncOutput::enqueue(Entry entry) {
     if (queue_.size() >= capacity_) {
       queue_.pop_front();
       if (dropped_++ % 1000 == 0)
-        spdlog::warn("{}: output too slow, dropping oldest ({} dropped so far)",
-                     output_->describe(), dropped_);
+        spdlog::warn("{}: output too slow, dropping oldest ({} dropped so far)", output_->describe(), dropped_);
     }
     queue_.push_back(std::move(entry));
   }

@@ -20,8 +20,7 @@ std::ofstream open_for_writing(const std::filesystem::path& path) {
 
 }  // namespace
 
-CsvStateOutput::CsvStateOutput(std::filesystem::path path)
-    : path_(std::move(path)), out_(open_for_writing(path_)) {
+CsvStateOutput::CsvStateOutput(std::filesystem::path path) : path_(std::move(path)), out_(open_for_writing(path_)) {
   out_ << header() << '\n';
 }
 
@@ -50,14 +49,14 @@ void CsvStateOutput::on_state(const FusedState& s) {
   // Empty where the filter does not estimate it (the linear KF has no tilt).
   const Eigen::Vector3d att_sigma = attitude_sigma_deg(s);
   const auto tilt = [&](double v) { return s.has(kAttitudeValid) ? fmt::format("{:.4f}", v) : std::string(); };
-  out_ << fmt::format("{},{},{},{:.9f},{:.9f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},"
-                      "{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:#x},{:#x},{},{},{}\n",
-                      format_iso8601(s.t_ns), s.t_ns, s.filter, s.lat_deg, s.lon_deg, s.height_m,
-                      s.v_ned_mps.x(), s.v_ned_mps.y(), s.v_ned_mps.z(), s.rpy_deg.x(),
-                      s.rpy_deg.y(), s.rpy_deg.z(), sigma.x(), sigma.y(), sigma.z(),
-                      horizontal_95_m(s.cov.topLeftCorner<2, 2>()), vertical_95_m(s.cov(2, 2)),
-                      s.status, s.faulty_inputs, tilt(att_sigma.x()), tilt(att_sigma.y()),
-                      s.has(kHeadingValid) ? fmt::format("{:.4f}", att_sigma.z()) : std::string());
+  out_ << fmt::format(
+      "{},{},{},{:.9f},{:.9f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},"
+      "{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:#x},{:#x},{},{},{}\n",
+      format_iso8601(s.t_ns), s.t_ns, s.filter, s.lat_deg, s.lon_deg, s.height_m, s.v_ned_mps.x(), s.v_ned_mps.y(),
+      s.v_ned_mps.z(), s.rpy_deg.x(), s.rpy_deg.y(), s.rpy_deg.z(), sigma.x(), sigma.y(), sigma.z(),
+      horizontal_95_m(s.cov.topLeftCorner<2, 2>()), vertical_95_m(s.cov(2, 2)), s.status, s.faulty_inputs,
+      tilt(att_sigma.x()), tilt(att_sigma.y()),
+      s.has(kHeadingValid) ? fmt::format("{:.4f}", att_sigma.z()) : std::string());
 }
 
 JsonLinesOutput::JsonLinesOutput(std::filesystem::path path, bool measurements)
@@ -67,8 +66,6 @@ void JsonLinesOutput::on_state(const FusedState& state) {
   if (!measurements_) out_ << to_json(state).dump() << '\n';
 }
 
-void JsonLinesOutput::on_measurement(const Measurement& measurement) {
-  out_ << to_json(measurement).dump() << '\n';
-}
+void JsonLinesOutput::on_measurement(const Measurement& measurement) { out_ << to_json(measurement).dump() << '\n'; }
 
 }  // namespace sf

@@ -14,9 +14,7 @@ namespace {
 
 using eprosima::fastdds::dds::DomainParticipant;
 
-std::string describe(const DdsTopicConfig& t) {
-  return "dds " + std::string(to_string(t.type)) + " '" + t.name + "'";
-}
+std::string describe(const DdsTopicConfig& t) { return "dds " + std::string(to_string(t.type)) + " '" + t.name + "'"; }
 
 class StateTopic : public Output {
  public:
@@ -98,7 +96,8 @@ class Ros2Odometry : public Output {
 
 class Ros2Fix : public Output {
  public:
-  Ros2Fix(DomainParticipant& p, const DdsTopicConfig& t) : writer_(p, t.name, t.qos), config_(t), decimator_(t.rate_hz) {}
+  Ros2Fix(DomainParticipant& p, const DdsTopicConfig& t)
+      : writer_(p, t.name, t.qos), config_(t), decimator_(t.rate_hz) {}
   void on_state(const FusedState& s) override {
     if (config_.filter.empty() || s.filter != config_.filter) return;
     if (decimator_.admit(s.filter, s.t_ns)) writer_.write(ros2::to_nav_sat_fix(s, config_.frame_id));
@@ -120,7 +119,8 @@ class Ros2Fix : public Output {
 
 class Ros2Imu : public Output {
  public:
-  Ros2Imu(DomainParticipant& p, const DdsTopicConfig& t) : writer_(p, t.name, t.qos), config_(t), decimator_(t.rate_hz) {}
+  Ros2Imu(DomainParticipant& p, const DdsTopicConfig& t)
+      : writer_(p, t.name, t.qos), config_(t), decimator_(t.rate_hz) {}
   void on_state(const FusedState& s) override {
     if (!config_.filter.empty() && s.filter == config_.filter) attitude_ = s;
   }
@@ -155,7 +155,9 @@ std::vector<std::unique_ptr<Output>> make_dds_outputs(const DdsLinkConfig& link,
       case DdsTopicType::gnss_velocity:
         out.push_back(std::make_unique<MeasurementTopic<GnssVelocity, GnssVelocityWriter>>(p, t, vessel));
         break;
-      case DdsTopicType::imu: out.push_back(std::make_unique<MeasurementTopic<ImuSample, ImuWriter>>(p, t, vessel)); break;
+      case DdsTopicType::imu:
+        out.push_back(std::make_unique<MeasurementTopic<ImuSample, ImuWriter>>(p, t, vessel));
+        break;
       case DdsTopicType::attitude:
         out.push_back(std::make_unique<MeasurementTopic<Attitude, AttitudeWriter>>(p, t, vessel));
         break;

@@ -25,9 +25,7 @@ class StateSelection : public Output {
   void on_sample(const GeoreferencedSample& s) override { inner_->on_sample(s); }
   bool wants_samples() const override { return inner_->wants_samples(); }
   void flush() override { inner_->flush(); }
-  std::string describe() const override {
-    return inner_->describe() + (filter_.empty() ? "" : " (" + filter_ + ")");
-  }
+  std::string describe() const override { return inner_->describe() + (filter_.empty() ? "" : " (" + filter_ + ")"); }
 
  private:
   std::unique_ptr<Output> inner_;

@@ -9,8 +9,7 @@
 
 namespace sf {
 
-PluginLoader::PluginLoader(std::vector<std::filesystem::path> search_path)
-    : search_path_(std::move(search_path)) {}
+PluginLoader::PluginLoader(std::vector<std::filesystem::path> search_path) : search_path_(std::move(search_path)) {}
 
 std::vector<std::filesystem::path> PluginLoader::default_search_path() {
   std::vector<std::filesystem::path> path;
@@ -41,12 +40,10 @@ std::shared_ptr<PluginLibrary> PluginLoader::load_file(const std::filesystem::pa
   }
   const std::uint32_t abi = library.get<std::uint32_t()>("sf_plugin_abi_version")();
   if (abi != kAbiVersion) {
-    throw PluginLoadError(path.string() + ": built against seafuse SDK ABI " +
-                          std::to_string(abi) + ", this runtime needs ABI " +
-                          std::to_string(kAbiVersion) + "; rebuild the plugin");
+    throw PluginLoadError(path.string() + ": built against seafuse SDK ABI " + std::to_string(abi) +
+                          ", this runtime needs ABI " + std::to_string(kAbiVersion) + "; rebuild the plugin");
   }
-  const PluginDescriptor* descriptor =
-      library.get<const PluginDescriptor*()>("sf_plugin_descriptor")();
+  const PluginDescriptor* descriptor = library.get<const PluginDescriptor*()>("sf_plugin_descriptor")();
   if (descriptor == nullptr || descriptor->abi_version != kAbiVersion || descriptor->name == nullptr)
     throw PluginLoadError(path.string() + ": plugin descriptor is invalid");
   return std::make_shared<PluginLibrary>(std::move(library), descriptor, path);
@@ -56,9 +53,8 @@ std::shared_ptr<PluginLibrary> PluginLoader::load(const std::string& name, Plugi
   if (auto it = loaded_.find(name); it != loaded_.end()) {
     if (it->second->descriptor().kind != kind)
       throw PluginLoadError(it->second->path().string() + ": '" + name + "' is a " +
-                            (kind == PluginKind::sensor ? "filter" : "sensor") +
-                            " plugin, not a " + (kind == PluginKind::sensor ? "sensor" : "filter") +
-                            " plugin");
+                            (kind == PluginKind::sensor ? "filter" : "sensor") + " plugin, not a " +
+                            (kind == PluginKind::sensor ? "sensor" : "filter") + " plugin");
     return it->second;
   }
   const std::string file_name = name + ".so";
@@ -69,8 +65,8 @@ std::shared_ptr<PluginLibrary> PluginLoader::load(const std::string& name, Plugi
     if (!std::filesystem::exists(candidate)) continue;
     auto library = load_file(candidate);
     if (library->descriptor().name != name)
-      throw PluginLoadError(candidate.string() + ": declares plugin '" +
-                            library->descriptor().name + "', expected '" + name + "'");
+      throw PluginLoadError(candidate.string() + ": declares plugin '" + library->descriptor().name + "', expected '" +
+                            name + "'");
     loaded_.emplace(name, library);
     return load(name, kind);  // checks the kind
   }

@@ -23,8 +23,7 @@ class PluginLoadError : public std::runtime_error {
 /// A loaded plugin library. Objects it created must be destroyed before it.
 class PluginLibrary {
  public:
-  PluginLibrary(boost::dll::shared_library library, const PluginDescriptor* descriptor,
-                std::filesystem::path path)
+  PluginLibrary(boost::dll::shared_library library, const PluginDescriptor* descriptor, std::filesystem::path path)
       : library_(std::move(library)), descriptor_(descriptor), path_(std::move(path)) {}
 
   const PluginDescriptor& descriptor() const { return *descriptor_; }

@@ -61,9 +61,8 @@ bool MeasurementQueue::releasable(std::optional<Clock::time_point>& wait_until) 
   if (closed_ || heap_.size() >= options_.capacity) return true;
   const Item& top = heap_.front();
   const TimeNs t = top.measurement.header.t_valid_ns;
-  const bool all_past = std::all_of(sources_.begin(), sources_.end(), [t](const Source& s) {
-    return s.finished || s.watermark >= t;
-  });
+  const bool all_past =
+      std::all_of(sources_.begin(), sources_.end(), [t](const Source& s) { return s.finished || s.watermark >= t; });
   if (all_past) return true;
   if (any_live_) {
     const auto deadline = top.arrived + options_.reorder_window;
@@ -78,8 +77,7 @@ std::optional<MeasurementQueue::Released> MeasurementQueue::pop() {
   while (true) {
     std::optional<Clock::time_point> wait_until;
     if (releasable(wait_until)) break;
-    const bool all_finished = std::all_of(sources_.begin(), sources_.end(),
-                                          [](const Source& s) { return s.finished; });
+    const bool all_finished = std::all_of(sources_.begin(), sources_.end(), [](const Source& s) { return s.finished; });
     if (heap_.empty() && (closed_ || all_finished)) return std::nullopt;
     if (wait_until) {
       ready_.wait_until(lock, *wait_until);
@@ -90,9 +88,8 @@ std::optional<MeasurementQueue::Released> MeasurementQueue::pop() {
   if (heap_.size() >= options_.capacity && !closed_) {
     // Count as forced only when the ordering rule alone would not have allowed it.
     const TimeNs t = heap_.front().measurement.header.t_valid_ns;
-    const bool by_rule = std::all_of(sources_.begin(), sources_.end(), [t](const Source& s) {
-      return s.finished || s.watermark >= t;
-    });
+    const bool by_rule =
+        std::all_of(sources_.begin(), sources_.end(), [t](const Source& s) { return s.finished || s.watermark >= t; });
     if (!by_rule) ++stats_.forced;
   }
   std::pop_heap(heap_.begin(), heap_.end(), Later{});

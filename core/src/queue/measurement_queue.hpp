@@ -53,7 +53,7 @@ class MeasurementQueue {
     std::uint64_t released = 0;
     std::uint64_t late = 0;
     std::uint64_t overflow = 0;
-    std::uint64_t forced = 0;   ///< released before the ordering rule allowed (queue full)
+    std::uint64_t forced = 0;  ///< released before the ordering rule allowed (queue full)
     std::size_t max_size = 0;
   };
 

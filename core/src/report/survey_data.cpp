@@ -13,9 +13,9 @@ namespace sf {
 namespace {
 
 // The samples layer's own columns; every other real column is a parameter.
-const std::set<std::string> kFixedColumns{"time_utc", "t_ns", "sensor", "seq", "filter", "lat_deg", "lon_deg",
-                                          "height_m", "sigma_north_m", "sigma_east_m", "sigma_down_m",
-                                          "h95_m", "v95_m", "flags", "flags_text"};
+const std::set<std::string> kFixedColumns{"time_utc",     "t_ns",    "sensor",   "seq",           "filter",
+                                          "lat_deg",      "lon_deg", "height_m", "sigma_north_m", "sigma_east_m",
+                                          "sigma_down_m", "h95_m",   "v95_m",    "flags",         "flags_text"};
 
 }  // namespace
 

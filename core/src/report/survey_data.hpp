@@ -11,7 +11,7 @@ namespace sf {
 
 struct SurveyData {
   struct Sample {
-    double t_s = 0;       ///< seconds since the UTC epoch
+    double t_s = 0;  ///< seconds since the UTC epoch
     double lat_deg = 0, lon_deg = 0, h95_m = 0;
     bool has_fix = false;
     std::uint32_t flags = 0;
@@ -19,7 +19,7 @@ struct SurveyData {
   };
   std::vector<Sample> samples;
   std::vector<std::vector<std::pair<double, double>>> track;  ///< segments of (lon, lat)
-  std::vector<std::string> parameters;  ///< parameter column names, in table order
+  std::vector<std::string> parameters;                        ///< parameter column names, in table order
 };
 
 /// Reads the "samples" and "track" layers. Throws std::runtime_error naming the file.

@@ -51,10 +51,14 @@ double nice_below(double x) {
 std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
   }
   return out;
 }
@@ -63,10 +67,9 @@ std::string escape(const std::string& s) {
 
 std::pair<std::string, std::string> parameter_label(const std::string& column) {
   static const std::vector<std::pair<std::string, std::string>> kUnits{
-      {"_uS_per_cm", "µS/cm"}, {"_mg_per_L", "mg/L"}, {"_ug_per_L", "µg/L"}, {"_g_per_L", "g/L"},
-      {"_degC", "°C"},         {"_pct", "%"},         {"_pH", ""},         {"_NTU", "NTU"},
-      {"_FNU", "FNU"},         {"_RFU", "RFU"},       {"_mV", "mV"},       {"_psia", "psia"},
-      {"_m", "m"},             {"_V", "V"}};
+      {"_uS_per_cm", "µS/cm"}, {"_mg_per_L", "mg/L"}, {"_ug_per_L", "µg/L"}, {"_g_per_L", "g/L"}, {"_degC", "°C"},
+      {"_pct", "%"},           {"_pH", ""},           {"_NTU", "NTU"},       {"_FNU", "FNU"},     {"_RFU", "RFU"},
+      {"_mV", "mV"},           {"_psia", "psia"},     {"_m", "m"},           {"_V", "V"}};
   std::string name = column, unit;
   for (const auto& [suffix, shown] : kUnits) {
     if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
@@ -127,8 +130,10 @@ ReportFiles write_report(const ReportOptions& options) {
   // Map panel: a local equirectangular projection in metres, aspect kept.
   const double lat0 = 0.5 * (lat.lo + lat.hi), lon0 = 0.5 * (lon.lo + lon.hi);
   const double m_per_deg_lat = deg_to_rad(1.0) * (wgs84::meridian_radius_m(deg_to_rad(lat0)));
-  const double m_per_deg_lon = deg_to_rad(1.0) * wgs84::prime_vertical_radius_m(deg_to_rad(lat0)) * std::cos(deg_to_rad(lat0));
-  const double width_m = std::max(1.0, lon.span() * m_per_deg_lon), height_m = std::max(1.0, lat.span() * m_per_deg_lat);
+  const double m_per_deg_lon =
+      deg_to_rad(1.0) * wgs84::prime_vertical_radius_m(deg_to_rad(lat0)) * std::cos(deg_to_rad(lat0));
+  const double width_m = std::max(1.0, lon.span() * m_per_deg_lon),
+               height_m = std::max(1.0, lat.span() * m_per_deg_lat);
   const double map_x = 60, map_y = 90, map_w = 640, map_h = 640;
   const double scale = 0.92 * std::min(map_w / width_m, map_h / height_m);  // px per metre
   auto px = [&](double lon_deg, double lat_deg) {
@@ -138,15 +143,26 @@ ReportFiles write_report(const ReportOptions& options) {
 
   std::string svg;
   const double W = 1400, H = 860;
-  svg += fmt::format(R"(<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" viewBox="0 0 {} {}" font-family="DejaVu Sans, Helvetica, Arial, sans-serif">)" "\n", W, H, W, H);
-  svg += fmt::format(R"(<rect width="{}" height="{}" fill="white"/>)" "\n", W, H);
+  svg += fmt::format(
+      R"(<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" viewBox="0 0 {} {}" font-family="DejaVu Sans, Helvetica, Arial, sans-serif">)"
+      "\n",
+      W, H, W, H);
+  svg += fmt::format(R"(<rect width="{}" height="{}" fill="white"/>)"
+                     "\n",
+                     W, H);
   const auto [pname, punit] = parameter_label(parameter);
-  svg += fmt::format(R"(<text x="{}" y="40" font-size="22" font-weight="bold">{}</text>)" "\n", map_x, escape(title));
-  svg += fmt::format(R"(<text x="{}" y="64" font-size="14" fill="#444">{} — {} · {} samples ({:.0f} % with a fix) · coloured by {}</text>)" "\n",
-                     map_x, format_iso8601(seconds_to_ns(time.lo)).substr(0, 19) + "Z",
-                     format_iso8601(seconds_to_ns(time.hi)).substr(11, 8) + "Z", data.samples.size(),
-                     100.0 * with_fix / data.samples.size(), escape(pname));
-  svg += fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" fill="#eef4f8" stroke="#99a"/>)" "\n", map_x, map_y, map_w, map_h);
+  svg += fmt::format(R"(<text x="{}" y="40" font-size="22" font-weight="bold">{}</text>)"
+                     "\n",
+                     map_x, escape(title));
+  svg += fmt::format(
+      R"(<text x="{}" y="64" font-size="14" fill="#444">{} — {} · {} samples ({:.0f} % with a fix) · coloured by {}</text>)"
+      "\n",
+      map_x, format_iso8601(seconds_to_ns(time.lo)).substr(0, 19) + "Z",
+      format_iso8601(seconds_to_ns(time.hi)).substr(11, 8) + "Z", data.samples.size(),
+      100.0 * with_fix / data.samples.size(), escape(pname));
+  svg += fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" fill="#eef4f8" stroke="#99a"/>)"
+                     "\n",
+                     map_x, map_y, map_w, map_h);
   // Track.
   for (const auto& seg : data.track) {
     std::string points;
@@ -154,7 +170,9 @@ ReportFiles write_report(const ReportOptions& options) {
       const auto [u, v] = px(x, y);
       points += fmt::format("{:.1f},{:.1f} ", u, v);
     }
-    svg += fmt::format(R"(<polyline points="{}" fill="none" stroke="#8a8f98" stroke-width="1.2"/>)" "\n", points);
+    svg += fmt::format(R"(<polyline points="{}" fill="none" stroke="#8a8f98" stroke-width="1.2"/>)"
+                       "\n",
+                       points);
   }
   // Samples, coloured by the parameter.
   for (const auto& s : data.samples) {
@@ -162,28 +180,40 @@ ReportFiles write_report(const ReportOptions& options) {
     if (!s.has_fix || it == s.values.end()) continue;
     const auto [u, v] = px(s.lon_deg, s.lat_deg);
     const bool doubtful = s.flags & (kSampleExtrapolated | kSampleDeadReckoning | kSampleStateGap);
-    svg += fmt::format(R"(<circle cx="{:.1f}" cy="{:.1f}" r="3.2" fill="{}"{}/>)" "\n", u, v,
-                       colour((it->second - shown.lo) / shown.span()), doubtful ? R"( stroke="red" stroke-width="1")" : "");
+    svg += fmt::format(R"(<circle cx="{:.1f}" cy="{:.1f}" r="3.2" fill="{}"{}/>)"
+                       "\n",
+                       u, v, colour((it->second - shown.lo) / shown.span()),
+                       doubtful ? R"( stroke="red" stroke-width="1")" : "");
   }
   // Scale bar and north arrow.
   const double bar_m = nice_below(width_m / 4);
   const double bx = map_x + 20, by = map_y + map_h - 24;
-  svg += fmt::format(R"(<rect x="{}" y="{}" width="{:.1f}" height="6" fill="black"/><text x="{}" y="{}" font-size="13">{:g} m</text>)" "\n",
-                     bx, by, bar_m * scale, bx, by - 6, bar_m);
-  svg += fmt::format(R"(<path d="M {0} {1} l 8 22 l -8 -6 l -8 6 z" fill="black"/><text x="{2}" y="{3}" font-size="14" font-weight="bold">N</text>)" "\n",
-                     map_x + map_w - 30, map_y + 16, map_x + map_w - 35, map_y + 54);
+  svg += fmt::format(
+      R"(<rect x="{}" y="{}" width="{:.1f}" height="6" fill="black"/><text x="{}" y="{}" font-size="13">{:g} m</text>)"
+      "\n",
+      bx, by, bar_m * scale, bx, by - 6, bar_m);
+  svg += fmt::format(
+      R"(<path d="M {0} {1} l 8 22 l -8 -6 l -8 6 z" fill="black"/><text x="{2}" y="{3}" font-size="14" font-weight="bold">N</text>)"
+      "\n",
+      map_x + map_w - 30, map_y + 16, map_x + map_w - 35, map_y + 54);
   // Colour bar.
   const double cx = map_x + map_w + 20, cy = map_y + 40, ch = 300;
   svg += R"(<defs><linearGradient id="bar" x1="0" y1="1" x2="0" y2="0">)";
-  for (int k = 0; k <= 10; ++k) svg += fmt::format(R"(<stop offset="{:.1f}" stop-color="{}"/>)", k / 10.0, colour(k / 10.0));
+  for (int k = 0; k <= 10; ++k)
+    svg += fmt::format(R"(<stop offset="{:.1f}" stop-color="{}"/>)", k / 10.0, colour(k / 10.0));
   svg += "</linearGradient></defs>\n";
-  svg += fmt::format(R"svg(<rect x="{}" y="{}" width="18" height="{}" fill="url(#bar)" stroke="#555"/>)svg" "\n", cx, cy, ch);
+  svg += fmt::format(R"svg(<rect x="{}" y="{}" width="18" height="{}" fill="url(#bar)" stroke="#555"/>)svg"
+                     "\n",
+                     cx, cy, ch);
   for (int k = 0; k <= 4; ++k) {
     const double v = shown.lo + k / 4.0 * (shown.hi - shown.lo);
-    svg += fmt::format(R"(<text x="{}" y="{:.1f}" font-size="12">{:.4g}</text>)" "\n", cx + 24, cy + ch - k / 4.0 * ch + 4, v);
+    svg += fmt::format(R"(<text x="{}" y="{:.1f}" font-size="12">{:.4g}</text>)"
+                       "\n",
+                       cx + 24, cy + ch - k / 4.0 * ch + 4, v);
   }
-  svg += fmt::format(R"(<text x="{}" y="{}" font-size="13">{}{}</text>)" "\n", cx - 4, cy - 12, escape(pname),
-                     punit.empty() ? "" : " (" + punit + ")");
+  svg += fmt::format(R"(<text x="{}" y="{}" font-size="13">{}{}</text>)"
+                     "\n",
+                     cx - 4, cy - 12, escape(pname), punit.empty() ? "" : " (" + punit + ")");
 
   // Time series, one small panel per parameter.
   std::vector<std::string> plotted;
@@ -196,11 +226,16 @@ ReportFiles write_report(const ReportOptions& options) {
     const Range r = ranges[p];
     const double y0 = ty0 + k * th;
     const auto [name, unit] = parameter_label(p);
-    svg += fmt::format(R"(<text x="{}" y="{:.1f}" font-size="12" fill="#222">{}{}</text>)" "\n", tx, y0 + 11, escape(name),
-                       unit.empty() ? "" : " (" + unit + ")");
-    svg += fmt::format(R"(<text x="{}" y="{:.1f}" font-size="10" fill="#666" text-anchor="end">{:.4g}</text><text x="{}" y="{:.1f}" font-size="10" fill="#666" text-anchor="end">{:.4g}</text>)" "\n",
-                       tx - 4, y0 + 18, r.hi, tx - 4, y0 + th - 6, r.lo);
-    svg += fmt::format(R"(<rect x="{}" y="{:.1f}" width="{}" height="{:.1f}" fill="none" stroke="#ccc"/>)" "\n", tx, y0 + 14, tw, th - 20);
+    svg += fmt::format(R"(<text x="{}" y="{:.1f}" font-size="12" fill="#222">{}{}</text>)"
+                       "\n",
+                       tx, y0 + 11, escape(name), unit.empty() ? "" : " (" + unit + ")");
+    svg += fmt::format(
+        R"(<text x="{}" y="{:.1f}" font-size="10" fill="#666" text-anchor="end">{:.4g}</text><text x="{}" y="{:.1f}" font-size="10" fill="#666" text-anchor="end">{:.4g}</text>)"
+        "\n",
+        tx - 4, y0 + 18, r.hi, tx - 4, y0 + th - 6, r.lo);
+    svg += fmt::format(R"(<rect x="{}" y="{:.1f}" width="{}" height="{:.1f}" fill="none" stroke="#ccc"/>)"
+                       "\n",
+                       tx, y0 + 14, tw, th - 20);
     std::string points;
     for (const auto& s : data.samples) {
       auto it = s.values.find(p);
@@ -209,13 +244,18 @@ ReportFiles write_report(const ReportOptions& options) {
       const double v = y0 + th - 8 - (it->second - r.lo) / r.span() * (th - 26);
       points += fmt::format("{:.1f},{:.1f} ", u, v);
     }
-    svg += fmt::format(R"(<polyline points="{}" fill="none" stroke="{}" stroke-width="1"/>)" "\n", points,
-                       p == parameter ? "#21918c" : "#3b528b");
+    svg += fmt::format(R"(<polyline points="{}" fill="none" stroke="{}" stroke-width="1"/>)"
+                       "\n",
+                       points, p == parameter ? "#21918c" : "#3b528b");
   }
-  svg += fmt::format(R"(<text x="{}" y="{}" font-size="11" fill="#666">0</text><text x="{}" y="{}" font-size="11" fill="#666" text-anchor="end">{:.1f} min</text>)" "\n",
-                     tx, ty0 + th_total + 14, tx + tw, ty0 + th_total + 14, time.span() / 60.0);
-  svg += fmt::format(R"(<text x="{}" y="{}" font-size="11" fill="#666">Points ringed in red: placed by extrapolation or dead reckoning. Track: the fused path.</text>)" "\n",
-                     map_x, map_y + map_h + 24);
+  svg += fmt::format(
+      R"(<text x="{}" y="{}" font-size="11" fill="#666">0</text><text x="{}" y="{}" font-size="11" fill="#666" text-anchor="end">{:.1f} min</text>)"
+      "\n",
+      tx, ty0 + th_total + 14, tx + tw, ty0 + th_total + 14, time.span() / 60.0);
+  svg += fmt::format(
+      R"(<text x="{}" y="{}" font-size="11" fill="#666">Points ringed in red: placed by extrapolation or dead reckoning. Track: the fused path.</text>)"
+      "\n",
+      map_x, map_y + map_h + 24);
   svg += "</svg>\n";
 
   ReportFiles files{options.output_dir / (options.survey.stem().string() + ".svg"),

@@ -9,10 +9,10 @@
 namespace sf {
 
 struct ReportOptions {
-  std::filesystem::path survey;     ///< the GeoPackage
+  std::filesystem::path survey;  ///< the GeoPackage
   std::filesystem::path output_dir;
-  std::string parameter;            ///< column to colour by; empty: the first with values
-  std::string title;                ///< empty: the file's name
+  std::string parameter;  ///< column to colour by; empty: the first with values
+  std::string title;      ///< empty: the file's name
 };
 
 struct ReportFiles {

@@ -7,8 +7,7 @@
 namespace sf {
 
 SensorHealth assess_sensor(const std::string& sensor, const SensorCounters& now, const SensorCounters& before,
-                           double interval_s, TimeNs now_ns, double stale_after_s, bool isolated,
-                           bool disconnected) {
+                           double interval_s, TimeNs now_ns, double stale_after_s, bool isolated, bool disconnected) {
   SensorHealth h;
   h.sensor = sensor;
   h.counters = now;

@@ -18,9 +18,9 @@ void FilterChannel::process(const Measurement& measurement) {
   try {
     plugin_->process(measurement, *this);
   } catch (const std::exception& e) {
-    if (failures_++ < 5) spdlog::error("{}: failed on a {} from {}: {}", name_,
-                                       to_string(measurement.kind()), measurement.header.sensor,
-                                       e.what());
+    if (failures_++ < 5)
+      spdlog::error("{}: failed on a {} from {}: {}", name_, to_string(measurement.kind()), measurement.header.sensor,
+                    e.what());
   }
 }
 

@@ -15,8 +15,8 @@ class FilterChannel : public FilterContext {
  public:
   using StateHandler = std::function<void(const FusedState&)>;
 
-  FilterChannel(std::string name, std::shared_ptr<PluginLibrary> library,
-                std::unique_ptr<FilterPlugin> plugin, StateHandler on_state);
+  FilterChannel(std::string name, std::shared_ptr<PluginLibrary> library, std::unique_ptr<FilterPlugin> plugin,
+                StateHandler on_state);
   ~FilterChannel() override;
 
   /// On the fusion thread. An exception from the plugin is logged and counted,

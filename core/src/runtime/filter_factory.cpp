@@ -22,8 +22,8 @@ std::unique_ptr<FilterChannel> make_filter_channel(PluginLoader& loader, const F
     for (const auto& s : sensors)
       if (s.name == input) setup.inputs.push_back({s.name, s.mounting});
   }
-  auto plugin = create_plugin_instance(f.plugin_mark, f.plugin, f.name,
-                                       [&] { return library->descriptor().make_filter(setup); });
+  auto plugin =
+      create_plugin_instance(f.plugin_mark, f.plugin, f.name, [&] { return library->descriptor().make_filter(setup); });
   return std::make_unique<FilterChannel>(f.name, library, std::move(plugin), std::move(on_state));
 }
 

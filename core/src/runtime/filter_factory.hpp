@@ -23,15 +23,15 @@ std::vector<std::filesystem::path> plugin_search_path(const VesselConfig& config
 /// Calls `make`, turning a non-ConfigError exception into a ConfigError at the
 /// plugin key naming the instance.
 template <class Make>
-auto create_plugin_instance(const SourceMark& plugin_mark, const std::string& plugin,
-                            const std::string& instance, Make make) {
+auto create_plugin_instance(const SourceMark& plugin_mark, const std::string& plugin, const std::string& instance,
+                            Make make) {
   try {
     return make();
   } catch (const ConfigError&) {
     throw;
   } catch (const std::exception& e) {
-    throw ConfigError(plugin_mark, "plugin '" + plugin + "' rejected the configuration of '" +
-                                       instance + "': " + e.what());
+    throw ConfigError(plugin_mark,
+                      "plugin '" + plugin + "' rejected the configuration of '" + instance + "': " + e.what());
   }
 }
 

@@ -57,8 +57,7 @@ void ReplayDriver::run() {
       --remaining;
       source.channel->stop();  // lets the plugin hand over what it still holds
       source.channel->finish();
-      spdlog::info("{}: end of replay ({} bytes)", source.channel->name(),
-                   source.transport->bytes_read());
+      spdlog::info("{}: end of replay ({} bytes)", source.channel->name(), source.transport->bytes_read());
       continue;
     }
     const double speed = source.transport->speed();
@@ -69,15 +68,13 @@ void ReplayDriver::run() {
       t0 = w;
       wall0 = Clock::now();
     }
-    const auto due = wall0 + std::chrono::nanoseconds(static_cast<std::int64_t>(
-                                 static_cast<double>(w - *t0) / speed));
+    const auto due = wall0 + std::chrono::nanoseconds(static_cast<std::int64_t>(static_cast<double>(w - *t0) / speed));
     // Sleep only once ahead by a few milliseconds: every sleep overshoots a little,
     // and a 100 Hz recording would otherwise pay that overshoot 100 times a second.
     if (due - Clock::now() < std::chrono::milliseconds(5)) continue;
     // Sleep in short steps so that stop() is honoured promptly.
     while (!stop_ && Clock::now() < due)
-      std::this_thread::sleep_for(std::min<Clock::duration>(due - Clock::now(),
-                                                            std::chrono::milliseconds(50)));
+      std::this_thread::sleep_for(std::min<Clock::duration>(due - Clock::now(), std::chrono::milliseconds(50)));
   }
   for (std::size_t i = 0; i < sources_.size(); ++i) {
     if (!active[i]) continue;

@@ -8,25 +8,25 @@
 #include <mutex>
 #include <thread>
 
-#include <boost/asio/post.hpp>
+#include <spdlog/spdlog.h>
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
+#include <boost/asio/post.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
-#include <spdlog/spdlog.h>
 
 #include "dds/participant.hpp"
 #include "evaluation/accuracy_table.hpp"
 #include "output/async_output.hpp"
 #include "output/csv_state_output.hpp"
-#include "output/state_selection.hpp"
 #include "output/dds_outputs.hpp"
+#include "output/state_selection.hpp"
 #include "runtime/dds_input.hpp"
 #include "runtime/diagnostics.hpp"
-#include "survey/sample_georeferencer.hpp"
-#include "survey/survey_output.hpp"
 #include "runtime/filter_factory.hpp"
 #include "runtime/replay_driver.hpp"
+#include "survey/sample_georeferencer.hpp"
+#include "survey/survey_output.hpp"
 #include "transport/replay_transport.hpp"
 #include "transport/serial_transport.hpp"
 #include "transport/tcp_transport.hpp"
@@ -42,18 +42,13 @@ constexpr std::size_t kOutputQueueCapacity = 8192;
 
 std::unique_ptr<Transport> make_transport(const TransportConfig& t, asio::io_context& io) {
   switch (t.type) {
-    case TransportConfig::Type::serial:
-      return std::make_unique<SerialTransport>(io, t.device, t.baud);
-    case TransportConfig::Type::udp:
-      return std::make_unique<UdpTransport>(io, t.host, t.port);
-    case TransportConfig::Type::tcp:
-      return std::make_unique<TcpTransport>(io, t.host, t.port);
-    case TransportConfig::Type::replay:
-      return std::make_unique<ReplayTransport>(t.file, t.speed, t.chunk_bytes);
+    case TransportConfig::Type::serial: return std::make_unique<SerialTransport>(io, t.device, t.baud);
+    case TransportConfig::Type::udp: return std::make_unique<UdpTransport>(io, t.host, t.port);
+    case TransportConfig::Type::tcp: return std::make_unique<TcpTransport>(io, t.host, t.port);
+    case TransportConfig::Type::replay: return std::make_unique<ReplayTransport>(t.file, t.speed, t.chunk_bytes);
     case TransportConfig::Type::dds:
       return std::make_unique<DdsInputTransport>("dds " + t.dds_topic + " (link " + t.dds_link + ")");
-    case TransportConfig::Type::none:
-      break;  // load_vessel_config(…, VesselUse::run) requires a transport
+    case TransportConfig::Type::none: break;  // load_vessel_config(…, VesselUse::run) requires a transport
   }
   throw std::logic_error("unknown transport type");
 }
@@ -158,9 +153,8 @@ Runtime::Runtime(VesselConfig config) : config_(std::move(config)), impl_(std::m
       auto lookup = [impl = impl_.get()](const std::string& link) -> eprosima::fastdds::dds::DomainParticipant& {
         return *impl->participants.at(link);
       };
-      impl_->sensors.push_back(
-          std::make_unique<SensorChannel>(s.name, nullptr, make_dds_input(s.transport, lookup), impl_->queue,
-                                          max_time_ahead_ns));
+      impl_->sensors.push_back(std::make_unique<SensorChannel>(s.name, nullptr, make_dds_input(s.transport, lookup),
+                                                               impl_->queue, max_time_ahead_ns));
       continue;
     }
     std::shared_ptr<PluginLibrary> library;
@@ -255,8 +249,7 @@ RunSummary Runtime::run(bool handle_signals) {
     if (f.format == FileOutputConfig::Format::csv) {
       output = std::make_unique<CsvStateOutput>(f.path);
     } else {
-      output = std::make_unique<JsonLinesOutput>(
-          f.path, f.content == FileOutputConfig::Content::measurements);
+      output = std::make_unique<JsonLinesOutput>(f.path, f.content == FileOutputConfig::Content::measurements);
     }
     if (!f.filter.empty() || f.rate_hz > 0)
       output = std::make_unique<StateSelection>(std::move(output), f.filter, f.rate_hz);
@@ -318,9 +311,8 @@ RunSummary Runtime::run(bool handle_signals) {
         const std::string age = c.last_message_host_ns == 0
                                     ? std::string("no message yet")
                                     : fmt::format("last {:.1f} s ago", ns_to_seconds(now - c.last_message_host_ns));
-        spdlog::info("{}: {:.1f} msg/s, {} bytes, {} parse errors, {} dropped, {}{}",
-                     impl.sensors[i]->name(), rate, c.bytes, c.parse_errors,
-                     c.dropped_late + c.dropped_overflow, age,
+        spdlog::info("{}: {:.1f} msg/s, {} bytes, {} parse errors, {} dropped, {}{}", impl.sensors[i]->name(), rate,
+                     c.bytes, c.parse_errors, c.dropped_late + c.dropped_overflow, age,
                      impl.sensors[i]->transport().connected() ? "" : "; disconnected, reopening");
         previous[i] = c;
       }
@@ -429,23 +421,24 @@ RunSummary Runtime::run(bool handle_signals) {
 }
 
 void log_summary(const RunSummary& s) {
-  spdlog::info("summary: {} measurements in, {} states out in {:.2f} s ({:.0f} measurements/s); "
-               "fusion busy {:.3f} s, capacity {:.0f} measurements/s",
-               s.measurements_in, s.states_out, s.wall_s, s.measurements_per_s(), s.fusion_busy_s,
-               s.fusion_capacity_per_s());
-  spdlog::info("queue: {} late, {} overflowed, {} forced out of order, at most {} held",
-               s.queue.late, s.queue.overflow, s.queue.forced, s.queue.max_size);
+  spdlog::info(
+      "summary: {} measurements in, {} states out in {:.2f} s ({:.0f} measurements/s); "
+      "fusion busy {:.3f} s, capacity {:.0f} measurements/s",
+      s.measurements_in, s.states_out, s.wall_s, s.measurements_per_s(), s.fusion_busy_s, s.fusion_capacity_per_s());
+  spdlog::info("queue: {} late, {} overflowed, {} forced out of order, at most {} held", s.queue.late, s.queue.overflow,
+               s.queue.forced, s.queue.max_size);
   for (const auto& sensor : s.sensors) {
     const SensorCounters& c = sensor.counters;
     std::string reasons;
-    for (const auto& [why, n] : c.errors_by_reason) reasons += fmt::format("{}{}: {}", reasons.empty() ? " (" : "; ", why, n);
+    for (const auto& [why, n] : c.errors_by_reason)
+      reasons += fmt::format("{}{}: {}", reasons.empty() ? " (" : "; ", why, n);
     if (!reasons.empty()) reasons += ")";
     spdlog::info("  sensor {}: {} bytes, {} measurements, {} parse errors{}, {} dropped, {} reconnects{}{}",
-                 sensor.name, c.bytes, c.messages, c.parse_errors, reasons,
-                 c.dropped_late + c.dropped_overflow, c.reconnects,
-                 c.invalid_measurements ? fmt::format(", {} measurements breaking the SDK contract (not fused)",
-                                                      c.invalid_measurements)
-                                        : "",
+                 sensor.name, c.bytes, c.messages, c.parse_errors, reasons, c.dropped_late + c.dropped_overflow,
+                 c.reconnects,
+                 c.invalid_measurements
+                     ? fmt::format(", {} measurements breaking the SDK contract (not fused)", c.invalid_measurements)
+                     : "",
                  c.plugin_errors ? fmt::format(", {} plugin exceptions{}", c.plugin_errors,
                                                c.plugin_disabled ? " (plugin disabled: sensor faulty)" : "")
                                  : "");
@@ -457,9 +450,9 @@ void log_summary(const RunSummary& s) {
     if (!gates.empty()) gates += ")";
     spdlog::info("  filter {}: {} states out, {} failures{}", f.name, f.states_out, f.failures, gates);
   }
-  for (const auto& [count, what] : {std::pair{&s.samples, "water-quality samples"},
-                                     std::pair{&s.soundings, "depth soundings"},
-                                     std::pair{&s.quantities, "other quantities"}}) {
+  for (const auto& [count, what] :
+       {std::pair{&s.samples, "water-quality samples"}, std::pair{&s.soundings, "depth soundings"},
+        std::pair{&s.quantities, "other quantities"}}) {
     if (count->placed == 0) continue;
     spdlog::info("  survey: {} {} georeferenced ({} without a fix, {} extrapolated, {} while dead reckoning)",
                  count->placed, what, count->no_fix, count->extrapolated, count->dead_reckoning);

@@ -47,9 +47,7 @@ struct RunSummary {
   std::map<std::string, ErrorStats, std::less<>> filter_errors;  ///< with outputs.truth
   std::map<std::string, ErrorStats, std::less<>> sensor_errors;
   double measurements_per_s() const { return wall_s > 0 ? measurements_in / wall_s : 0; }
-  double fusion_capacity_per_s() const {
-    return fusion_busy_s > 0 ? measurements_in / fusion_busy_s : 0;
-  }
+  double fusion_capacity_per_s() const { return fusion_busy_s > 0 ? measurements_in / fusion_busy_s : 0; }
 };
 
 class Runtime {

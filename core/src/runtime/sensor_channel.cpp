@@ -34,8 +34,7 @@ std::string printable(std::string_view raw) {
 }  // namespace
 
 SensorChannel::SensorChannel(std::string name, std::shared_ptr<PluginLibrary> library,
-                             std::unique_ptr<SensorPlugin> plugin, MeasurementQueue& queue,
-                             TimeNs max_time_ahead_ns)
+                             std::unique_ptr<SensorPlugin> plugin, MeasurementQueue& queue, TimeNs max_time_ahead_ns)
     : name_(std::move(name)),
       library_(std::move(library)),
       plugin_(std::move(plugin)),
@@ -82,9 +81,10 @@ void SensorChannel::plugin_failed(const char* call, const char* what) {
   if (n >= kMaxPluginErrors) {
     disabled_ = true;
     counters_.plugin_disabled = true;
-    spdlog::error("{}: plugin threw {} times: it is no longer called and the sensor is reported "
-                  "faulty; the other sensors and the filters go on",
-                  name_, n);
+    spdlog::error(
+        "{}: plugin threw {} times: it is no longer called and the sensor is reported "
+        "faulty; the other sensors and the filters go on",
+        name_, n);
   }
 }
 
@@ -131,9 +131,10 @@ bool SensorChannel::plausible_time(const Measurement& m) {
   // recorded times: this only ever passes.)
   // (Compared without subtracting t: an out-of-tree plugin may send any value.)
   if (m.header.t_receive_ns > 0 && t > m.header.t_receive_ns + max_time_ahead_ns_) {
-    parse_error("time of validity ahead of its receive time (a bad timestamp, or a host "
-                "clock not synchronised to UTC)",
-                fmt::format("{:.3f} s ahead", static_cast<double>(t - m.header.t_receive_ns) * 1e-9));
+    parse_error(
+        "time of validity ahead of its receive time (a bad timestamp, or a host "
+        "clock not synchronised to UTC)",
+        fmt::format("{:.3f} s ahead", static_cast<double>(t - m.header.t_receive_ns) * 1e-9));
     return false;
   }
   // A survey record (a sonde's lag groups) may go back in time on purpose; the
@@ -146,9 +147,9 @@ bool SensorChannel::plausible_time(const Measurement& m) {
     if (t == last)
       parse_error("time of validity repeats the previous one", "");
     else
-      parse_error("time of validity goes back",
-                  fmt::format("{:.3f} s before the previous one",
-                              (static_cast<double>(last) - static_cast<double>(t)) * 1e-9));
+      parse_error(
+          "time of validity goes back",
+          fmt::format("{:.3f} s before the previous one", (static_cast<double>(last) - static_cast<double>(t)) * 1e-9));
     return false;
   }
   last = t;
@@ -172,13 +173,13 @@ void SensorChannel::emit(Measurement measurement) {
   counters_.last_message_host_ns = host_now_ns();
   if (result == MeasurementQueue::PushResult::late) {
     if (counters_.dropped_late++ < kLoggedErrorsPerReason)
-      spdlog::warn("{}: measurement older than the reorder window, dropped (raise "
-                   "queue.reorder_window_ms if this sensor has that much latency)",
-                   name_);
+      spdlog::warn(
+          "{}: measurement older than the reorder window, dropped (raise "
+          "queue.reorder_window_ms if this sensor has that much latency)",
+          name_);
   } else if (result == MeasurementQueue::PushResult::overflow) {
     if (counters_.dropped_overflow++ % kErrorLogInterval == 0)
-      spdlog::warn("{}: measurement queue full, {} dropped so far", name_,
-                   counters_.dropped_overflow);
+      spdlog::warn("{}: measurement queue full, {} dropped so far", name_, counters_.dropped_overflow);
   }
 }
 
@@ -188,8 +189,7 @@ void SensorChannel::parse_error(std::string_view what, std::string_view detail) 
   std::lock_guard lock(counters_mutex_);
   ++counters_.parse_errors;
   auto it = counters_.errors_by_reason.find(what);
-  if (it == counters_.errors_by_reason.end())
-    it = counters_.errors_by_reason.emplace(std::string(what), 0).first;
+  if (it == counters_.errors_by_reason.end()) it = counters_.errors_by_reason.emplace(std::string(what), 0).first;
   const std::uint64_t n = ++it->second;
   if (n <= kLoggedErrorsPerReason) {
     spdlog::warn("{}: {}{}{}", name_, what, detail.empty() ? "" : ": ", printable(detail));

@@ -46,9 +46,8 @@ class SensorChannel : public SensorContext {
 
   /// `max_time_ahead_ns`: how far after its receive time a measurement may be
   /// dated (see QueueConfig::max_time_ahead_s).
-  SensorChannel(std::string name, std::shared_ptr<PluginLibrary> library,
-                std::unique_ptr<SensorPlugin> plugin, MeasurementQueue& queue,
-                TimeNs max_time_ahead_ns = kNsPerSecond);
+  SensorChannel(std::string name, std::shared_ptr<PluginLibrary> library, std::unique_ptr<SensorPlugin> plugin,
+                MeasurementQueue& queue, TimeNs max_time_ahead_ns = kNsPerSecond);
   ~SensorChannel() override;
 
   /// Takes the transport and registers the sensor as a queue source. Every

@@ -3,8 +3,8 @@
 namespace sf {
 
 ConfigError::ConfigError(const SourceMark& where, const std::string& message)
-    : std::runtime_error(where.file + ":" + std::to_string(where.line) + ":" +
-                         std::to_string(where.column) + ": " + message),
+    : std::runtime_error(where.file + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) + ": " +
+                         message),
       where_(where),
       message_(message) {}
 

@@ -4,8 +4,8 @@
 
 namespace sf {
 
-DeviceClock::DeviceClock(double ticks_per_second, std::uint64_t wrap_ticks,
-                         TimeNs known_latency_ns, TimeNs window_ns, TimeNs resync_after_ns)
+DeviceClock::DeviceClock(double ticks_per_second, std::uint64_t wrap_ticks, TimeNs known_latency_ns, TimeNs window_ns,
+                         TimeNs resync_after_ns)
     : ns_per_tick_(1e9 / ticks_per_second),
       wrap_ticks_(wrap_ticks),
       known_latency_ns_(known_latency_ns),
@@ -37,8 +37,7 @@ TimeNs DeviceClock::to_utc(std::uint64_t ticks, TimeNs t_receive_ns) {
       ++resyncs_;
     }
   }
-  const double unwrapped = static_cast<double>(wraps_) * static_cast<double>(wrap_ticks_) +
-                           static_cast<double>(ticks);
+  const double unwrapped = static_cast<double>(wraps_) * static_cast<double>(wrap_ticks_) + static_cast<double>(ticks);
   const auto device_ns = static_cast<TimeNs>(std::llround(unwrapped * ns_per_tick_));
   last_ticks_ = ticks;
   last_device_ns_ = device_ns;

@@ -90,8 +90,8 @@ double radius_over_major_sigma(double ratio) {
   const double u = x - i;  // in [−1, 2] at the ends, [0, 1] elsewhere
   // Lagrange cubic through t[i−1..i+2] at u = −1, 0, 1, 2.
   const double p0 = table[i - 1], p1 = table[i], p2 = table[i + 1], p3 = table[i + 2];
-  return -p0 * u * (u - 1) * (u - 2) / 6 + p1 * (u + 1) * (u - 1) * (u - 2) / 2 -
-         p2 * (u + 1) * u * (u - 2) / 2 + p3 * (u + 1) * u * (u - 1) / 6;
+  return -p0 * u * (u - 1) * (u - 2) / 6 + p1 * (u + 1) * (u - 1) * (u - 2) / 2 - p2 * (u + 1) * u * (u - 2) / 2 +
+         p3 * (u + 1) * u * (u - 1) / 6;
 }
 
 }  // namespace

@@ -46,9 +46,8 @@ Eigen::Vector3d lla_from_ecef(const Eigen::Vector3d& ecef_m) {
   }
   const double rn = prime_vertical_radius_m(lat);
   // Height from whichever of p and z is better conditioned at this latitude.
-  const double h = std::abs(std::cos(lat)) > 1e-3
-                       ? p / std::cos(lat) - rn
-                       : z / std::sin(lat) - rn * (1.0 - kEccentricitySq);
+  const double h =
+      std::abs(std::cos(lat)) > 1e-3 ? p / std::cos(lat) - rn : z / std::sin(lat) - rn * (1.0 - kEccentricitySq);
   return {lat, lon, h};
 }
 
@@ -73,8 +72,7 @@ LocalTangentPlane::LocalTangentPlane(double lat0_deg, double lon0_deg, double h0
       origin_ecef_m_(wgs84::ecef_from_lla({deg_to_rad(lat0_deg), deg_to_rad(lon0_deg), h0_m})),
       C_ne_(wgs84::C_ne(deg_to_rad(lat0_deg), deg_to_rad(lon0_deg))) {}
 
-Eigen::Vector3d LocalTangentPlane::ned_from_lla_deg(double lat_deg, double lon_deg,
-                                                    double h_m) const {
+Eigen::Vector3d LocalTangentPlane::ned_from_lla_deg(double lat_deg, double lon_deg, double h_m) const {
   const Eigen::Vector3d ecef = wgs84::ecef_from_lla({deg_to_rad(lat_deg), deg_to_rad(lon_deg), h_m});
   return C_ne_ * (ecef - origin_ecef_m_);
 }

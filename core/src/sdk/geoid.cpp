@@ -40,8 +40,8 @@ GeoidGrid GeoidGrid::load_gtx(const std::filesystem::path& file) {
   g.step_lon_deg_ = big_endian<double>(&bytes[24]);
   g.rows_ = big_endian<std::int32_t>(&bytes[32]);
   g.columns_ = big_endian<std::int32_t>(&bytes[36]);
-  if (!(g.step_lat_deg_ > 0 && g.step_lon_deg_ > 0) || g.rows_ < 2 || g.columns_ < 2 ||
-      g.rows_ > 100000 || g.columns_ > 100000 || std::abs(g.south_deg_) > 90)
+  if (!(g.step_lat_deg_ > 0 && g.step_lon_deg_ > 0) || g.rows_ < 2 || g.columns_ < 2 || g.rows_ > 100000 ||
+      g.columns_ > 100000 || std::abs(g.south_deg_) > 90)
     fail("implausible header");
   const std::size_t nodes = static_cast<std::size_t>(g.rows_) * static_cast<std::size_t>(g.columns_);
   if (bytes.size() != kHeader + 4 * nodes) fail("its size does not match its rows and columns");
@@ -68,8 +68,8 @@ double GeoidGrid::undulation_m(double lat_deg, double lon_deg) const {
   const int r = std::min(static_cast<int>(y), rows_ - 2);
   const double fy = y - r, fx = x - c;
   const auto at = [&](int row, int col) {
-    return static_cast<double>(heights_m_[static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) +
-                                          static_cast<std::size_t>(col)]);
+    return static_cast<double>(
+        heights_m_[static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(col)]);
   };
   return (1 - fy) * ((1 - fx) * at(r, c) + fx * at(r, c1)) + fy * ((1 - fx) * at(r + 1, c) + fx * at(r + 1, c1));
 }

@@ -65,8 +65,7 @@ std::optional<double> parse_double(std::string_view field) {
   if (field.front() == '+') field.remove_prefix(1);
   double value = 0;
   const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
-  if (ec != std::errc() || end != field.data() + field.size() || !std::isfinite(value))
-    return std::nullopt;
+  if (ec != std::errc() || end != field.data() + field.size() || !std::isfinite(value)) return std::nullopt;
   return value;
 }
 
@@ -80,13 +79,11 @@ std::optional<int> parse_int(std::string_view field) {
 
 namespace {
 
-std::optional<double> parse_angle(std::string_view value, std::string_view hemisphere,
-                                  int degree_digits, char positive, char negative,
-                                  double limit) {
+std::optional<double> parse_angle(std::string_view value, std::string_view hemisphere, int degree_digits, char positive,
+                                  char negative, double limit) {
   const std::size_t dot = value.find('.');
   const std::size_t int_digits = dot == std::string_view::npos ? value.size() : dot;
-  if (int_digits != static_cast<std::size_t>(degree_digits) + 2 || hemisphere.size() != 1)
-    return std::nullopt;
+  if (int_digits != static_cast<std::size_t>(degree_digits) + 2 || hemisphere.size() != 1) return std::nullopt;
   for (std::size_t i = 0; i < int_digits; ++i)
     if (value[i] < '0' || value[i] > '9') return std::nullopt;
   auto degrees = parse_int(value.substr(0, degree_digits));

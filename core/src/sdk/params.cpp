@@ -44,8 +44,8 @@ std::string number_text(double v) {
 Check<double> in_range(double lo, double hi, std::string unit) {
   return [lo, hi, unit = std::move(unit)](const double& v) -> std::string {
     if (std::isfinite(v) && v >= lo && v <= hi) return "";
-    return "must be within [" + number_text(lo) + ", " + number_text(hi) + "]" +
-           (unit.empty() ? "" : " " + unit) + " (got " + number_text(v) + ")";
+    return "must be within [" + number_text(lo) + ", " + number_text(hi) + "]" + (unit.empty() ? "" : " " + unit) +
+           " (got " + number_text(v) + ")";
   };
 }
 
@@ -82,8 +82,7 @@ bool Params::has(std::string_view key) const {
 YamlNode Params::at(std::string_view key) {
   read_.emplace(key);
   YamlNode child{YAML::Node(YAML::NodeType::Undefined), section_.file,
-                 section_.path.empty() ? std::string(key) : section_.path + "." + std::string(key),
-                 section_.mark()};
+                 section_.path.empty() ? std::string(key) : section_.path + "." + std::string(key), section_.mark()};
   if (section_.defined()) {
     // Look up through a const node: operator[] on a non-const node would insert.
     const YAML::Node& map = section_.node;
@@ -117,8 +116,8 @@ void Params::missing(std::string_view key) const {
     for (auto it = section_.node.begin(); it != section_.node.end(); ++it) {
       const std::string unread = it->first.Scalar();
       if (read_.contains(unread) || closest_match(unread, {std::string(key)}).empty()) continue;
-      YamlNode{it->first, section_.file, section_.path}.fail(
-          "unknown key '" + unread + "' (did you mean '" + std::string(key) + "'?)");
+      YamlNode{it->first, section_.file, section_.path}.fail("unknown key '" + unread + "' (did you mean '" +
+                                                             std::string(key) + "'?)");
     }
   }
   section_.fail("missing required key '" + std::string(key) + "'");
@@ -176,8 +175,7 @@ std::vector<T> to_vector(const YamlNode& n) {
   if (!n.node.IsSequence()) n.fail("expected a list, got " + shown(n.node));
   std::vector<T> out;
   for (std::size_t i = 0; i < n.node.size(); ++i) {
-    out.push_back(Params::convert<T>(
-        YamlNode{n.node[i], n.file, n.path + "[" + std::to_string(i) + "]"}));
+    out.push_back(Params::convert<T>(YamlNode{n.node[i], n.file, n.path + "[" + std::to_string(i) + "]"}));
   }
   return out;
 }

@@ -17,17 +17,14 @@ std::optional<std::int64_t> days_from_civil(int year, int month, int day) {
   const std::int64_t era = (y >= 0 ? y : y - 399) / 400;
   const std::int64_t year_of_era = y - era * 400;
   const std::int64_t day_of_year = (153 * (month + (month > 2 ? -3 : 9)) + 2) / 5 + day - 1;
-  const std::int64_t day_of_era =
-      year_of_era * 365 + year_of_era / 4 - year_of_era / 100 + day_of_year;
+  const std::int64_t day_of_era = year_of_era * 365 + year_of_era / 4 - year_of_era / 100 + day_of_year;
   return era * 146097 + day_of_era - 719468;
 }
 
-std::optional<TimeNs> utc_to_ns(int year, int month, int day, int hour, int minute,
-                                double second) {
+std::optional<TimeNs> utc_to_ns(int year, int month, int day, int hour, int minute, double second) {
   auto days = days_from_civil(year, month, day);
   // 60.x is a leap second: POSIX time folds it onto the next second's start.
-  if (!days || hour < 0 || hour > 23 || minute < 0 || minute > 59 || !(second >= 0.0) ||
-      second >= 61.0) {
+  if (!days || hour < 0 || hour > 23 || minute < 0 || minute > 59 || !(second >= 0.0) || second >= 61.0) {
     return std::nullopt;
   }
   // TimeNs spans 1677-09-21 to 2262-04-11: beyond, days × ns per day overflows
@@ -61,18 +58,17 @@ std::string format_iso8601(TimeNs t_ns) {
 
   const std::int64_t secs = rest / kNsPerSecond;
   char text[48];
-  std::snprintf(text, sizeof text, "%04lld-%02d-%02dT%02lld:%02lld:%02lld.%09lldZ",
-                static_cast<long long>(year), month, day, static_cast<long long>(secs / 3600),
-                static_cast<long long>(secs / 60 % 60), static_cast<long long>(secs % 60),
-                static_cast<long long>(rest % kNsPerSecond));
+  std::snprintf(text, sizeof text, "%04lld-%02d-%02dT%02lld:%02lld:%02lld.%09lldZ", static_cast<long long>(year), month,
+                day, static_cast<long long>(secs / 3600), static_cast<long long>(secs / 60 % 60),
+                static_cast<long long>(secs % 60), static_cast<long long>(rest % kNsPerSecond));
   return text;
 }
 
 std::optional<TimeNs> parse_iso8601(const std::string& text) {
   int year, month, day, hour, minute, consumed = 0;
   double second;
-  if (std::sscanf(text.c_str(), "%4d-%2d-%2dT%2d:%2d:%lf%n", &year, &month, &day, &hour, &minute,
-                  &second, &consumed) != 6) {
+  if (std::sscanf(text.c_str(), "%4d-%2d-%2dT%2d:%2d:%lf%n", &year, &month, &day, &hour, &minute, &second, &consumed) !=
+      6) {
     return std::nullopt;
   }
   if (text.substr(static_cast<std::size_t>(consumed)) != "Z") return std::nullopt;

@@ -17,9 +17,7 @@ bool in_range(double v, double lo, double hi) { return std::isfinite(v) && v >= 
 bool heading(double deg) { return std::isfinite(deg) && deg >= 0.0 && deg < 360.0; }
 bool sigma(double s) { return std::isfinite(s) && s > 0.0; }
 // Variances on the diagonal: finite and not negative.
-bool covariance(const Eigen::Matrix3d& cov) {
-  return cov.allFinite() && (cov.diagonal().array() >= 0.0).all();
-}
+bool covariance(const Eigen::Matrix3d& cov) { return cov.allFinite() && (cov.diagonal().array() >= 0.0).all(); }
 
 std::optional<std::string> check(const GnssFix& f) {
   if (!in_range(f.lat_deg, -90.0, 90.0)) return "GnssFix latitude not finite or outside [-90, 90]";
@@ -72,8 +70,7 @@ std::optional<std::string> check(const DepthSounding& d) {
 }
 
 std::optional<std::string> check(const WaterSpeed& w) {
-  if (!finite(w.forward_mps) || (w.starboard_mps && !finite(*w.starboard_mps)))
-    return "WaterSpeed not finite";
+  if (!finite(w.forward_mps) || (w.starboard_mps && !finite(*w.starboard_mps))) return "WaterSpeed not finite";
   if (!sigma(w.sigma_mps)) return "WaterSpeed sigma not finite and positive";
   if (w.heading_true_deg && !heading(*w.heading_true_deg)) return "WaterSpeed heading not in [0, 360)";
   return std::nullopt;

@@ -44,28 +44,25 @@ std::string hdm_sentence(double magnetic_heading_deg, const std::string& talker)
 }
 
 std::string xdr_pitch_roll_sentence(double pitch_deg, double roll_deg, const std::string& talker) {
-  return nmea::with_checksum(
-      fmt::format("{}XDR,A,{:.1f},D,PITCH,A,{:.1f},D,ROLL", talker, pitch_deg, roll_deg));
+  return nmea::with_checksum(fmt::format("{}XDR,A,{:.1f},D,PITCH,A,{:.1f},D,ROLL", talker, pitch_deg, roll_deg));
 }
 
-std::string ptnthpr_sentence(double heading_deg, double pitch_deg, double roll_deg,
-                             char heading_status, char pitch_status, char roll_status) {
+std::string ptnthpr_sentence(double heading_deg, double pitch_deg, double roll_deg, char heading_status,
+                             char pitch_status, char roll_status) {
   // "If any of the three status fields indicates alarm, then the heading field will be
   // null as well as the corresponding measurement field" (HMR3000 manual; docs/compass.md §4.2).
-  const bool any_alarm =
-      is_alarm(heading_status) || is_alarm(pitch_status) || is_alarm(roll_status);
+  const bool any_alarm = is_alarm(heading_status) || is_alarm(pitch_status) || is_alarm(roll_status);
   const std::string heading = any_alarm ? "" : heading_text(heading_deg);
   const std::string pitch = is_alarm(pitch_status) ? "" : fmt::format("{:.1f}", pitch_deg);
   const std::string roll = is_alarm(roll_status) ? "" : fmt::format("{:.1f}", roll_deg);
-  return nmea::with_checksum(fmt::format("PTNTHPR,{},{},{},{},{},{}", heading, heading_status,
-                                         pitch, pitch_status, roll, roll_status));
+  return nmea::with_checksum(
+      fmt::format("PTNTHPR,{},{},{},{},{},{}", heading, heading_status, pitch, pitch_status, roll, roll_status));
 }
 
-std::string os5000_line(double heading_deg, double pitch_deg, double roll_deg,
-                        double temperature_c) {
+std::string os5000_line(double heading_deg, double pitch_deg, double roll_deg, double temperature_c) {
   // The "$C" body has the same `$…*cc` framing and XOR checksum as NMEA (docs/compass.md §5).
-  return nmea::with_checksum(fmt::format("C{}P{:.1f}R{:.1f}T{:.1f}", heading_text(heading_deg),
-                                         pitch_deg, roll_deg, temperature_c));
+  return nmea::with_checksum(
+      fmt::format("C{}P{:.1f}R{:.1f}T{:.1f}", heading_text(heading_deg), pitch_deg, roll_deg, temperature_c));
 }
 
 }  // namespace sf::sim

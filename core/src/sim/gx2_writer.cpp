@@ -14,8 +14,7 @@ class BigEndianWriter {
 
   void u8(std::uint8_t v) { bytes_.push_back(v); }
   void u32(std::uint32_t v) {
-    for (int shift = 24; shift >= 0; shift -= 8)
-      bytes_.push_back(static_cast<std::uint8_t>(v >> shift));
+    for (int shift = 24; shift >= 0; shift -= 8) bytes_.push_back(static_cast<std::uint8_t>(v >> shift));
   }
   void f32(double v) { u32(std::bit_cast<std::uint32_t>(static_cast<float>(v))); }
   void vec3(const Eigen::Vector3d& v) {

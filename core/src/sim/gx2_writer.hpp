@@ -11,7 +11,7 @@ namespace sf::sim {
 
 /// What one reply reports, in the device's own frame and units.
 struct Gx2Values {
-  Eigen::Vector3d accel_g = Eigen::Vector3d::Zero();  ///< specific force, g (≈ (0,0,−1) at rest)
+  Eigen::Vector3d accel_g = Eigen::Vector3d::Zero();    ///< specific force, g (≈ (0,0,−1) at rest)
   Eigen::Vector3d rate_rps = Eigen::Vector3d::Zero();   ///< angular rate, rad/s
   Eigen::Vector3d mag_gauss = Eigen::Vector3d::Zero();  ///< magnetic field, Gauss
   /// Orientation matrix as sent, row-major: takes Earth (magnetic NED) vectors into

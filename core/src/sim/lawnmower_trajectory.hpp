@@ -10,11 +10,11 @@ namespace sf::sim {
 
 struct LawnmowerConfig {
   double line_length_m = 200.0;
-  double line_spacing_m = 20.0;        ///< the turns are half circles of this diameter
-  double line_bearing_deg = 90.0;      ///< direction of the first line, true
+  double line_spacing_m = 20.0;    ///< the turns are half circles of this diameter
+  double line_bearing_deg = 90.0;  ///< direction of the first line, true
   double speed_mps = 2.0;
-  double acceleration_mps2 = 0.25;     ///< from rest to speed
-  double still_s = 10.0;               ///< at rest before moving (IMU alignment needs it)
+  double acceleration_mps2 = 0.25;  ///< from rest to speed
+  double still_s = 10.0;            ///< at rest before moving (IMU alignment needs it)
   double duration_s = 600.0;
 };
 
@@ -24,7 +24,7 @@ struct TrueMotion {
   Eigen::Vector3d p_ned_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_ned_mps = Eigen::Vector3d::Zero();
   Eigen::Vector3d a_ned_mps2 = Eigen::Vector3d::Zero();
-  double yaw_rad = 0;       ///< heading = direction of travel (no crab)
+  double yaw_rad = 0;  ///< heading = direction of travel (no crab)
   double yaw_rate_rps = 0;
 };
 

@@ -44,26 +44,24 @@ std::string angle(double deg, int degree_digits, char positive, char negative) {
 
 std::string gga_sentence(const GpsEpoch& e, const std::string& talker) {
   const Clock c = split(e.t_ns);
-  return nmea::with_checksum(fmt::format(
-      "{}GGA,{:02d}{:02d}{:05.2f},{},{},{},{:02d},{:.2f},{:.3f},M,{:.3f},M,,", talker, c.hh, c.mm,
-      c.ss, angle(e.lat_deg, 2, 'N', 'S'), angle(e.lon_deg, 3, 'E', 'W'), static_cast<int>(e.fix),
-      e.satellites, e.hdop, e.height_msl_m, e.geoid_separation_m));
+  return nmea::with_checksum(fmt::format("{}GGA,{:02d}{:02d}{:05.2f},{},{},{},{:02d},{:.2f},{:.3f},M,{:.3f},M,,",
+                                         talker, c.hh, c.mm, c.ss, angle(e.lat_deg, 2, 'N', 'S'),
+                                         angle(e.lon_deg, 3, 'E', 'W'), static_cast<int>(e.fix), e.satellites, e.hdop,
+                                         e.height_msl_m, e.geoid_separation_m));
 }
 
 std::string rmc_sentence(const GpsEpoch& e, const std::string& talker) {
   const Clock c = split(e.t_ns);
   const double knots = e.speed_mps * 3600.0 / 1852.0;
   return nmea::with_checksum(fmt::format(
-      "{}RMC,{:02d}{:02d}{:05.2f},A,{},{},{:.3f},{:.2f},{:02d}{:02d}{:02d},,,A", talker, c.hh, c.mm,
-      c.ss, angle(e.lat_deg, 2, 'N', 'S'), angle(e.lon_deg, 3, 'E', 'W'), knots, e.course_deg,
-      c.day, c.month, c.year % 100));
+      "{}RMC,{:02d}{:02d}{:05.2f},A,{},{},{:.3f},{:.2f},{:02d}{:02d}{:02d},,,A", talker, c.hh, c.mm, c.ss,
+      angle(e.lat_deg, 2, 'N', 'S'), angle(e.lon_deg, 3, 'E', 'W'), knots, e.course_deg, c.day, c.month, c.year % 100));
 }
-
 
 std::string gst_sentence(TimeNs t_ns, const Eigen::Vector3d& sigma, const std::string& talker) {
   const Clock c = split(t_ns);
-  return nmea::with_checksum(fmt::format("{}GST,{:02d}{:02d}{:05.2f},,,,,{:.3f},{:.3f},{:.3f}", talker, c.hh,
-                                         c.mm, c.ss, sigma.x(), sigma.y(), sigma.z()));
+  return nmea::with_checksum(fmt::format("{}GST,{:02d}{:02d}{:05.2f},,,,,{:.3f},{:.3f},{:.3f}", talker, c.hh, c.mm,
+                                         c.ss, sigma.x(), sigma.y(), sigma.z()));
 }
 
 std::string no_fix_gga(TimeNs t_ns, const std::string& talker) {

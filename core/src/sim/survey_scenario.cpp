@@ -19,8 +19,8 @@ Eigen::Vector3d earth_field_ned(const ScenarioConfig& c) {
 
 const std::vector<std::pair<std::string, std::string>>& sonde_columns() {
   static const std::vector<std::pair<std::string, std::string>> columns{
-      {"Temp", "C"},     {"SpCond", "uS/cm"}, {"ODOsat", "%"},     {"ODO", "mg/L"},
-      {"pH", ""},        {"Turbid+", "NTU"},  {"Depth", "meters"}, {"Battery", "volts"}};
+      {"Temp", "C"}, {"SpCond", "uS/cm"}, {"ODOsat", "%"},     {"ODO", "mg/L"},
+      {"pH", ""},    {"Turbid+", "NTU"},  {"Depth", "meters"}, {"Battery", "volts"}};
   return columns;
 }
 
@@ -34,7 +34,8 @@ namespace {
 // The water the sonde sees: temperature and conductivity rising to the east, DO
 // saturation rising to the north, and a cool, fresh, turbid inflow plume.
 std::vector<double> water_at(const SondeSimConfig& c, double north, double east, double t_s, double depth) {
-  const double d2 = (north - c.plume_north_m) * (north - c.plume_north_m) + (east - c.plume_east_m) * (east - c.plume_east_m);
+  const double d2 =
+      (north - c.plume_north_m) * (north - c.plume_north_m) + (east - c.plume_east_m) * (east - c.plume_east_m);
   const double plume = std::exp(-d2 / (2 * c.plume_radius_m * c.plume_radius_m));
   const double temp = 18.0 + 0.004 * east + 0.2 * std::sin(2 * kPi * north / 300.0) - 1.5 * plume;
   const double spcond = 350.0 + 0.05 * east - 80.0 * plume;
@@ -72,7 +73,8 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
   const double h = c.water_msl_m + c.geoid_separation_m;
   VesselMotion motion(c.path, c.waves, c.origin_lat_deg, c.origin_lon_deg, h);
   ImuErrorConfig imu_config = c.imu;
-  for (double* noise : {&imu_config.gyro_noise_rps_rthz, &imu_config.accel_noise_mps2_rthz, &imu_config.mag_noise_gauss})
+  for (double* noise :
+       {&imu_config.gyro_noise_rps_rthz, &imu_config.accel_noise_mps2_rthz, &imu_config.mag_noise_gauss})
     *noise *= c.noise_scale;
   ImuErrors imu_a(imu_config, c.seed * 7919 + 1), imu_b(imu_config, c.seed * 7919 + 2);
   std::mt19937_64 rng(c.seed);
@@ -130,13 +132,12 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
         offset_ned.y() += c.gps_jump_east_m;
       const double M = wgs84::meridian_radius_m(s.p_llh.x()) + s.p_llh.z();
       const double N = wgs84::prime_vertical_radius_m(s.p_llh.x()) + s.p_llh.z();
-      g.antenna_llh = s.p_llh + Eigen::Vector3d(offset_ned.x() / M, offset_ned.y() / (N * std::cos(s.p_llh.x())),
-                                                -offset_ned.z());
+      g.antenna_llh =
+          s.p_llh + Eigen::Vector3d(offset_ned.x() / M, offset_ned.y() / (N * std::cos(s.p_llh.x())), -offset_ned.z());
       const double sv_mps = c.noise_scale * c.gps.velocity_sigma_mps;
       g.v_ned_mps = s.v_ned_mps + s.C_nb * s.omega_nb_b_rps.cross(l) +
                     sv_mps * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
-      g.valid = !(c.gps_outage_start_s >= 0 && t >= c.gps_outage_start_s &&
-                  t < c.gps_outage_start_s + c.gps_outage_s);
+      g.valid = !(c.gps_outage_start_s >= 0 && t >= c.gps_outage_start_s && t < c.gps_outage_start_s + c.gps_outage_s);
       sink.gps(g);
     }
 
@@ -184,7 +185,8 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
       const double h_bottom = s.p_llh.z() - offset.z();
       const double Mb = wgs84::meridian_radius_m(s.p_llh.x()) + h_bottom;
       const double Nb = wgs84::prime_vertical_radius_m(s.p_llh.x()) + h_bottom;
-      sr.bottom_llh = s.p_llh + Eigen::Vector3d(offset.x() / Mb, offset.y() / (Nb * std::cos(s.p_llh.x())), -offset.z());
+      sr.bottom_llh =
+          s.p_llh + Eigen::Vector3d(offset.x() / Mb, offset.y() / (Nb * std::cos(s.p_llh.x())), -offset.z());
       sr.water_temperature_c = water_at(c.sonde, transducer.x(), transducer.y(), t, transducer.z())[0];
       sink.sounder(sr);
     }
@@ -194,8 +196,8 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
       cr.t_s = t;
       const double true_heading = rad_to_deg(s.rpy_rad.z());
       const double magnetic = true_heading - c.compass.declination_deg;
-      const double sensor = magnetic - compass_deviation_deg(c.compass, magnetic) +
-                            c.noise_scale * c.compass.sigma_deg * gauss(rng);
+      const double sensor =
+          magnetic - compass_deviation_deg(c.compass, magnetic) + c.noise_scale * c.compass.sigma_deg * gauss(rng);
       cr.sensor_heading_deg = std::fmod(std::fmod(sensor, 360.0) + 360.0, 360.0);
       sink.compass(cr);
     }

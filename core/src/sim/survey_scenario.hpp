@@ -11,9 +11,9 @@
 
 #include <Eigen/Geometry>
 
+#include "sf/time.hpp"
 #include "sim/imu_error_model.hpp"
 #include "sim/vessel_motion.hpp"
-#include "sf/time.hpp"
 
 namespace sf::sim {
 
@@ -99,7 +99,7 @@ struct ImuReading {
 
 struct GpsReading {
   double t_s = 0;
-  bool valid = true;  ///< false during an outage (the receiver reports no fix)
+  bool valid = true;            ///< false during an outage (the receiver reports no fix)
   Eigen::Vector3d antenna_llh;  ///< noisy
   Eigen::Vector3d sigma_ned_m;
   double hdop = 1.0;
@@ -111,7 +111,7 @@ struct GpsReading {
 /// sonde reports (noise and the DO probe's lag included), in sonde_columns() order.
 struct SondeReading {
   double t_s = 0;
-  Eigen::Vector3d probe_llh;      ///< the probe's true position
+  Eigen::Vector3d probe_llh;  ///< the probe's true position
   std::vector<double> truth, reported;
 };
 
@@ -122,10 +122,10 @@ const std::vector<int>& sonde_decimals();
 
 struct SounderReading {
   double t_s = 0;
-  double range_m = 0;        ///< measured along the beam, noisy
+  double range_m = 0;  ///< measured along the beam, noisy
   double true_range_m = 0;
-  Eigen::Vector3d bottom_llh;  ///< the bottom point the beam reaches (φ, λ rad, h m)
-  double bottom_depth_m = 0;   ///< that point's depth below the mean water surface
+  Eigen::Vector3d bottom_llh;      ///< the bottom point the beam reaches (φ, λ rad, h m)
+  double bottom_depth_m = 0;       ///< that point's depth below the mean water surface
   double water_temperature_c = 0;  ///< at the transducer
 };
 

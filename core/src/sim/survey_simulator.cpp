@@ -87,11 +87,10 @@ class FileSink : public ScenarioSink {
     // Truth rows at truth_rate_hz (both files share the layout).
     const long every = std::max(1L, std::lround(c_.imu_rate_hz / config_.truth_rate_hz));
     if (truth_tick_++ % every != 0) return;
-    const std::string row = fmt::format(
-        "{:.6f},{:.10f},{:.10f},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f}\n", utc_s(s.t_s),
-        rad_to_deg(s.p_llh.x()), rad_to_deg(s.p_llh.y()), s.p_llh.z(), s.v_ned_mps.x(),
-        s.v_ned_mps.y(), s.v_ned_mps.z(), rad_to_deg(s.rpy_rad.x()), rad_to_deg(s.rpy_rad.y()),
-        rad_to_deg(s.rpy_rad.z()));
+    const std::string row =
+        fmt::format("{:.6f},{:.10f},{:.10f},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f}\n", utc_s(s.t_s),
+                    rad_to_deg(s.p_llh.x()), rad_to_deg(s.p_llh.y()), s.p_llh.z(), s.v_ned_mps.x(), s.v_ned_mps.y(),
+                    s.v_ned_mps.z(), rad_to_deg(s.rpy_rad.x()), rad_to_deg(s.rpy_rad.y()), rad_to_deg(s.rpy_rad.z()));
     truth_ << row;
     if (ds_truth_.is_open()) ds_truth_ << row;
   }
@@ -112,9 +111,8 @@ class FileSink : public ScenarioSink {
     if (r.imu != 0) return;
     ++files_.imu_frames;
     if (ds_imu_.is_open()) {
-      ds_imu_ << fmt::format("{:.6f},{:.6f},{:.6f},{:.6f},{:.7f},{:.7f},{:.7f}\n", utc_s(r.t_s),
-                             r.f_b_mps2.x(), r.f_b_mps2.y(), r.f_b_mps2.z(), r.omega_b_rps.x(),
-                             r.omega_b_rps.y(), r.omega_b_rps.z());
+      ds_imu_ << fmt::format("{:.6f},{:.6f},{:.6f},{:.6f},{:.7f},{:.7f},{:.7f}\n", utc_s(r.t_s), r.f_b_mps2.x(),
+                             r.f_b_mps2.y(), r.f_b_mps2.z(), r.omega_b_rps.x(), r.omega_b_rps.y(), r.omega_b_rps.z());
       // The dataset layout gives the field in µT (1 Gauss = 100 µT), at 10 Hz.
       if (mag_tick_++ % 10 == 0)
         ds_mag_ << fmt::format("{:.6f},{:.4f},{:.4f},{:.4f}\n", utc_s(r.t_s), 100 * r.mag_b_gauss.x(),
@@ -145,9 +143,9 @@ class FileSink : public ScenarioSink {
       sentences.push_back(gst_sentence(e.t_ns, g.sigma_ned_m));
       sentences.push_back(rmc_sentence(e));
       if (ds_gps_.is_open())
-        ds_gps_ << fmt::format("{:.6f},{:.10f},{:.10f},{:.4f},{:.4f},{:.4f},,{:.3f},{:.3f}\n", utc_s(g.t_s),
-                               e.lat_deg, e.lon_deg, g.antenna_llh.z(), g.v_ned_mps.x(), g.v_ned_mps.y(),
-                               g.sigma_ned_m.x(), g.sigma_ned_m.z());
+        ds_gps_ << fmt::format("{:.6f},{:.10f},{:.10f},{:.4f},{:.4f},{:.4f},,{:.3f},{:.3f}\n", utc_s(g.t_s), e.lat_deg,
+                               e.lon_deg, g.antenna_llh.z(), g.v_ned_mps.x(), g.v_ned_mps.y(), g.sigma_ned_m.x(),
+                               g.sigma_ned_m.z());
     }
     for (std::string& s : sentences) {
       if (uniform_(rng_) < config_.corrupt_fraction) {
@@ -164,8 +162,7 @@ class FileSink : public ScenarioSink {
   void sonde(const SondeReading& r) override {
     const TimeNs received = c_.start_ns + seconds_to_ns(r.t_s + c_.sonde.latency_s + 0.01 * uniform_(rng_));
     // The sonde prints its header when the run starts, and again every ten minutes.
-    if (files_.sonde_lines % 600 == 0)
-      sonde_->write(received - 1'000'000, bytes_of(ysi_header_lines(sonde_columns())));
+    if (files_.sonde_lines % 600 == 0) sonde_->write(received - 1'000'000, bytes_of(ysi_header_lines(sonde_columns())));
     const TimeNs sonde_clock = c_.start_ns + seconds_to_ns(r.t_s + 3600.0 * c_.sonde.utc_offset_h);
     sonde_->write(received, bytes_of(ysi_data_line(sonde_clock, r.reported, sonde_decimals())));
     ++files_.sonde_lines;
@@ -181,7 +178,8 @@ class FileSink : public ScenarioSink {
     const TimeNs received = c_.start_ns + seconds_to_ns(r.t_s + c_.sounder.latency_s + 2e-3 * uniform_(sounder_rng_));
     const double range = std::round(r.range_m * 100.0) / 100.0;  // the sounder's 1 cm resolution
     std::string lines = nmea::with_checksum(fmt::format("SDDPT,{:.2f},{:.2f}", range, c_.sounder.lever_arm_b_m.z()));
-    lines += nmea::with_checksum(fmt::format("SDDBT,{:.1f},f,{:.2f},M,{:.1f},F", range / 0.3048, range, range / 1.8288));
+    lines +=
+        nmea::with_checksum(fmt::format("SDDBT,{:.1f},f,{:.2f},M,{:.1f},F", range / 0.3048, range, range / 1.8288));
     if (files_.sounder_pings++ % std::max(1L, std::lround(c_.sounder.rate_hz)) == 0)
       lines += nmea::with_checksum(fmt::format("SDMTW,{:.1f},C", r.water_temperature_c));
     sounder_->write(received, bytes_of(lines));
@@ -205,8 +203,7 @@ class FileSink : public ScenarioSink {
   }
 
  private:
-  static constexpr const char* kTruthHeader =
-      "t_s,lat_deg,lon_deg,h_m,vn,ve,vd,roll_deg,pitch_deg,yaw_deg\n";
+  static constexpr const char* kTruthHeader = "t_s,lat_deg,lon_deg,h_m,vn,ve,vd,roll_deg,pitch_deg,yaw_deg\n";
 
   double utc_s(double t_s) const { return ns_to_seconds(c_.start_ns) + t_s; }
 

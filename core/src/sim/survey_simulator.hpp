@@ -22,8 +22,8 @@ struct SurveyConfig {
 
 struct SurveyFiles {
   std::filesystem::path gps, imu, imu_b, compass, sonde, sonde_truth, sounder, sounder_truth, truth, dataset;
-  std::uint64_t gps_epochs = 0;          ///< with a fix
-  std::uint64_t gps_no_fix_epochs = 0;   ///< during an outage
+  std::uint64_t gps_epochs = 0;         ///< with a fix
+  std::uint64_t gps_no_fix_epochs = 0;  ///< during an outage
   std::uint64_t corrupted_sentences = 0;
   std::uint64_t imu_frames = 0, compass_lines = 0, sonde_lines = 0, sounder_pings = 0;
 };

@@ -17,8 +17,7 @@ Eigen::Vector2d lat_lon_rate(double lat, double h, const Eigen::Vector3d& v) {
 
 }  // namespace
 
-VesselMotion::VesselMotion(LawnmowerConfig path, WaveConfig waves, double lat0_deg, double lon0_deg,
-                           double h_m)
+VesselMotion::VesselMotion(LawnmowerConfig path, WaveConfig waves, double lat0_deg, double lon0_deg, double h_m)
     : track_(path), waves_(waves), h_m_(h_m), lat_(deg_to_rad(lat0_deg)), lon_(deg_to_rad(lon0_deg)) {
   evaluate(0.0);
 }
@@ -66,8 +65,7 @@ void VesselMotion::evaluate(double t) {
   const double M = wgs84::meridian_radius_m(lat_) + h_m_;
   const double N = wgs84::prime_vertical_radius_m(lat_) + h_m_;
   const Eigen::Vector3d& v = s.v_ned_mps;
-  const Eigen::Vector3d omega_ie(wgs84::kEarthRate_rps * std::cos(lat_), 0.0,
-                                 -wgs84::kEarthRate_rps * std::sin(lat_));
+  const Eigen::Vector3d omega_ie(wgs84::kEarthRate_rps * std::cos(lat_), 0.0, -wgs84::kEarthRate_rps * std::sin(lat_));
   const Eigen::Vector3d omega_en(v.y() / N, -v.x() / M, -v.y() * std::tan(lat_) / N);
   const Eigen::Matrix3d C_bn = s.C_nb.transpose();
   s.omega_ib_b_rps = s.omega_nb_b_rps + C_bn * (omega_ie + omega_en);

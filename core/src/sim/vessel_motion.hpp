@@ -19,14 +19,14 @@ struct WaveConfig {
 };
 
 struct TrueState {
-  double t_s = 0;                       ///< since the start of the survey
-  Eigen::Vector3d p_llh;                ///< φ, λ (rad), h (m)
+  double t_s = 0;         ///< since the start of the survey
+  Eigen::Vector3d p_llh;  ///< φ, λ (rad), h (m)
   Eigen::Vector3d v_ned_mps;
-  Eigen::Vector3d rpy_rad;              ///< roll, pitch, yaw (true)
+  Eigen::Vector3d rpy_rad;  ///< roll, pitch, yaw (true)
   Eigen::Matrix3d C_nb;
-  Eigen::Vector3d omega_nb_b_rps;       ///< body rate relative to NED
-  Eigen::Vector3d omega_ib_b_rps;       ///< what an ideal gyro reads
-  Eigen::Vector3d f_b_mps2;             ///< what an ideal accelerometer reads
+  Eigen::Vector3d omega_nb_b_rps;  ///< body rate relative to NED
+  Eigen::Vector3d omega_ib_b_rps;  ///< what an ideal gyro reads
+  Eigen::Vector3d f_b_mps2;        ///< what an ideal accelerometer reads
 };
 
 class VesselMotion {

@@ -21,8 +21,7 @@ std::string right(const std::string& text, std::size_t width) {
 
 }  // namespace
 
-std::string ysi_header_lines(
-    const std::vector<std::pair<std::string, std::string>>& columns_name_unit) {
+std::string ysi_header_lines(const std::vector<std::pair<std::string, std::string>>& columns_name_unit) {
   std::string names = fmt::format("{:>{}}{:>{}}", "Date", kDateWidth, "Time", kTimeWidth);
   std::string units = fmt::format("{:>{}}{:>{}}", "y/m/d", kDateWidth, "hh:mm:ss", kTimeWidth);
   for (const auto& [name, unit] : columns_name_unit) {
@@ -33,14 +32,11 @@ std::string ysi_header_lines(
   return names + "\r\n" + units + "\r\n" + std::string(names.size(), '-') + "\r\n";
 }
 
-std::string ysi_data_line(TimeNs t_local_ns, const std::vector<double>& values,
-                          const std::vector<int>& decimals) {
-  if (values.size() != decimals.size())
-    throw std::invalid_argument("ysi_data_line: one decimals entry per value");
+std::string ysi_data_line(TimeNs t_local_ns, const std::vector<double>& values, const std::vector<int>& decimals) {
+  if (values.size() != decimals.size()) throw std::invalid_argument("ysi_data_line: one decimals entry per value");
   // "YYYY-MM-DDThh:mm:ss.fffffffffZ": the sonde prints whole seconds of its clock.
   const std::string iso = format_iso8601(t_local_ns);
-  std::string line =
-      iso.substr(2, 2) + "/" + iso.substr(5, 2) + "/" + iso.substr(8, 2) + " " + iso.substr(11, 8);
+  std::string line = iso.substr(2, 2) + "/" + iso.substr(5, 2) + "/" + iso.substr(8, 2) + " " + iso.substr(11, 8);
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (decimals[i] < 0) throw std::invalid_argument("ysi_data_line: negative decimals");
     line += right(fmt::format("{:.{}f}", values[i], decimals[i]), kValueWidth);

@@ -24,14 +24,12 @@ namespace sf::sim {
 /// The names line and the units line for Date, Time and then `columns_name_unit`
 /// (the parameters, e.g. {"Temp", "C"}, {"SpCond", "mS/cm"}), then a `---` rule as
 /// wide as the header.
-std::string ysi_header_lines(
-    const std::vector<std::pair<std::string, std::string>>& columns_name_unit);
+std::string ysi_header_lines(const std::vector<std::pair<std::string, std::string>>& columns_name_unit);
 
 /// One data line: the sonde clock's date (yy/mm/dd) and time (hh:mm:ss, seconds
 /// truncated) from `t_local_ns`, then each value with decimals[i] decimals.
 /// Throws std::invalid_argument when the sizes differ or a decimals entry is negative.
-std::string ysi_data_line(TimeNs t_local_ns, const std::vector<double>& values,
-                          const std::vector<int>& decimals);
+std::string ysi_data_line(TimeNs t_local_ns, const std::vector<double>& values, const std::vector<int>& decimals);
 
 /// The `aM!` reply `atttn`: ready in `seconds` (0–999), `count` values (0–9).
 /// Throws std::invalid_argument out of range.

@@ -23,8 +23,8 @@ struct TimedValues {
 };
 
 struct ClockOffsetEstimate {
-  double offset_s = 0;   ///< t_log − t_live: subtract it from the log's times
-  double spread_s = 0;   ///< median absolute deviation of the votes
+  double offset_s = 0;    ///< t_log − t_live: subtract it from the log's times
+  double spread_s = 0;    ///< median absolute deviation of the votes
   std::size_t votes = 0;  ///< logged readings matched to exactly one live sample
 };
 

@@ -30,7 +30,7 @@ struct GeoreferencedSample {
   SurveyRecord record = SurveyRecord::water_quality;
   std::string sensor;
   std::uint64_t seq = 0;
-  TimeNs t_ns = 0;                 ///< time of validity (after the sensor's lag)
+  TimeNs t_ns = 0;  ///< time of validity (after the sensor's lag)
   /// Its values, a column each. A sounding's: depth_below_transducer and
   /// sounder_sigma, and with a known draft depth (below the water surface),
   /// sigma_depth and draft, all in m. A Quantity's: its name (name_0, name_1, … for
@@ -43,9 +43,9 @@ struct GeoreferencedSample {
   /// uncertainty (the position's, the attitude's and the sounder's).
   double lat_deg = 0, lon_deg = 0, height_m = 0;
   double sigma_north_m = 0, sigma_east_m = 0, sigma_down_m = 0;  ///< 1σ
-  double h95_m = 0, v95_m = 0;     ///< 95 % horizontal radius and vertical bound
+  double h95_m = 0, v95_m = 0;                                   ///< 95 % horizontal radius and vertical bound
   std::uint32_t flags = 0;
-  std::string filter;              ///< whose states placed it
+  std::string filter;  ///< whose states placed it
 
   bool has(SampleFlag f) const { return (flags & f) != 0; }
 };

@@ -68,9 +68,11 @@ std::string_view layer_name(SurveyRecord record) {
 }
 
 std::string sample_flags_text(std::uint32_t flags) {
-  static constexpr std::pair<SampleFlag, const char*> kNames[] = {
-      {kSampleNoFix, "no_fix"}, {kSampleExtrapolated, "extrapolated"}, {kSampleDeadReckoning, "dead_reckoning"},
-      {kSampleNoAttitude, "no_attitude"}, {kSampleStateGap, "state_gap"}};
+  static constexpr std::pair<SampleFlag, const char*> kNames[] = {{kSampleNoFix, "no_fix"},
+                                                                  {kSampleExtrapolated, "extrapolated"},
+                                                                  {kSampleDeadReckoning, "dead_reckoning"},
+                                                                  {kSampleNoAttitude, "no_attitude"},
+                                                                  {kSampleStateGap, "state_gap"}};
   std::string s;
   for (const auto& [bit, name] : kNames)
     if (flags & bit) s += (s.empty() ? "" : "|") + std::string(name);
@@ -111,8 +113,8 @@ FusedState carried_back(const FusedState& s, TimeNs t_ns) {
 }
 
 SampleGeoreferencer::SampleGeoreferencer(std::string filter, double max_wait_s, double history_s,
-                                         std::function<Eigen::Vector3d(std::string_view)> lever_arm,
-                                         Predictor predict, Sink sink)
+                                         std::function<Eigen::Vector3d(std::string_view)> lever_arm, Predictor predict,
+                                         Sink sink)
     : filter_(std::move(filter)),
       max_wait_ns_(seconds_to_ns(max_wait_s)),
       history_ns_(seconds_to_ns(history_s)),

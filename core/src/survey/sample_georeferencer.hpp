@@ -1,13 +1,11 @@
 #pragma once
-// Ties each survey record (water-quality sample, depth sounding, Quantity) to the fused position at its time of validity:
-// interpolated between the filter states around it (not the latest state), plus
-// the probe's lever arm rotated by the fused attitude, with the uncertainty of
-// both. A sample waits until a state after it exists; if none comes within
-// `max_wait_s` of data time, it is placed with the filter's prediction and
-// flagged extrapolated; without any valid state it is kept and flagged no-fix. A
-// sample before the first state is carried back from it at its velocity (flagged
-// extrapolated) when within `max_wait_s` of it, else kept and flagged no-fix.
-// Runs on the fusion thread (it may ask the filter for a prediction).
+// Ties each survey record (water-quality sample, depth sounding, Quantity) to the fused position at its time of
+// validity: interpolated between the filter states around it (not the latest state), plus the probe's lever arm rotated
+// by the fused attitude, with the uncertainty of both. A sample waits until a state after it exists; if none comes
+// within `max_wait_s` of data time, it is placed with the filter's prediction and flagged extrapolated; without any
+// valid state it is kept and flagged no-fix. A sample before the first state is carried back from it at its velocity
+// (flagged extrapolated) when within `max_wait_s` of it, else kept and flagged no-fix. Runs on the fusion thread (it
+// may ask the filter for a prediction).
 
 #include <deque>
 #include <functional>

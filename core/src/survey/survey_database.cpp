@@ -27,11 +27,10 @@ struct Column {
   OGRFieldType type;
 };
 constexpr Column kSampleColumns[] = {
-    {"time_utc", OFTString}, {"t_ns", OFTInteger64},      {"sensor", OFTString},
-    {"seq", OFTInteger64},   {"filter", OFTString},       {"lat_deg", OFTReal},
-    {"lon_deg", OFTReal},    {"height_m", OFTReal},       {"sigma_north_m", OFTReal},
-    {"sigma_east_m", OFTReal}, {"sigma_down_m", OFTReal}, {"h95_m", OFTReal},
-    {"v95_m", OFTReal},      {"flags", OFTInteger},       {"flags_text", OFTString},
+    {"time_utc", OFTString},    {"t_ns", OFTInteger64},    {"sensor", OFTString},     {"seq", OFTInteger64},
+    {"filter", OFTString},      {"lat_deg", OFTReal},      {"lon_deg", OFTReal},      {"height_m", OFTReal},
+    {"sigma_north_m", OFTReal}, {"sigma_east_m", OFTReal}, {"sigma_down_m", OFTReal}, {"h95_m", OFTReal},
+    {"v95_m", OFTReal},         {"flags", OFTInteger},     {"flags_text", OFTString},
 };
 
 }  // namespace
@@ -40,9 +39,12 @@ std::string SurveyDatabase::column_name(const WaterQualityParameter& p) {
   // A unit becomes a safe suffix: "%" → "pct", "mg/L" → "mg_per_L", "uS/cm" → "uS_per_cm".
   std::string unit;
   for (const char c : p.unit) {
-    if (c == '%') unit += "pct";
-    else if (c == '/') unit += "_per_";
-    else unit += c;
+    if (c == '%')
+      unit += "pct";
+    else if (c == '/')
+      unit += "_per_";
+    else
+      unit += c;
   }
   std::string name = p.name + (unit.empty() ? "" : "_" + unit);
   std::string out;
@@ -59,8 +61,8 @@ SurveyDatabase::SurveyDatabase(const std::filesystem::path& file, bool overwrite
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
   if (overwrite) std::filesystem::remove(file);
   if (std::filesystem::exists(file)) {
-    dataset_ = static_cast<GDALDataset*>(
-        GDALOpenEx(file.c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, nullptr, nullptr, nullptr));
+    dataset_ =
+        static_cast<GDALDataset*>(GDALOpenEx(file.c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, nullptr, nullptr, nullptr));
     if (!dataset_) fail(file, "cannot open the survey database to append");
   } else {
     GDALDriver* driver = GetGDALDriverManager()->GetDriverByName("GPKG");

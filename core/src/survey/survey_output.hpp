@@ -12,11 +12,11 @@
 namespace sf {
 
 struct SurveyOutputConfig {
-  std::string filter;          ///< whose states make the track and place the samples
+  std::string filter;  ///< whose states make the track and place the samples
   double max_wait_s = 5.0;
-  double history_s = 30.0;     ///< states kept for lagged samples (≥ the longest lag)
+  double history_s = 30.0;  ///< states kept for lagged samples (≥ the longest lag)
   std::filesystem::path geopackage;
-  bool overwrite = false;      ///< replace an existing file (else append to it)
+  bool overwrite = false;              ///< replace an existing file (else append to it)
   std::filesystem::path geojson, csv;  ///< exports written at the end; may be empty
   double track_rate_hz = 1.0;
 };

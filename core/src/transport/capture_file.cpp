@@ -10,7 +10,8 @@ namespace {
 template <class T>
 void put_le(std::ofstream& out, T value) {
   unsigned char b[sizeof(T)];
-  for (std::size_t i = 0; i < sizeof(T); ++i) b[i] = static_cast<unsigned char>(static_cast<std::uint64_t>(value) >> (8 * i));
+  for (std::size_t i = 0; i < sizeof(T); ++i)
+    b[i] = static_cast<unsigned char>(static_cast<std::uint64_t>(value) >> (8 * i));
   out.write(reinterpret_cast<const char*>(b), sizeof b);
 }
 
@@ -32,8 +33,7 @@ bool is_capture_file(const std::filesystem::path& file) {
   return in.read(magic, sizeof magic) && std::memcmp(magic, kCaptureMagic, sizeof magic) == 0;
 }
 
-CaptureWriter::CaptureWriter(const std::filesystem::path& file)
-    : out_(file, std::ios::binary | std::ios::trunc) {
+CaptureWriter::CaptureWriter(const std::filesystem::path& file) : out_(file, std::ios::binary | std::ios::trunc) {
   if (!out_) throw std::runtime_error(file.string() + ": cannot create capture file");
   out_.write(kCaptureMagic, sizeof kCaptureMagic);
 }

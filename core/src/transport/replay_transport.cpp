@@ -4,8 +4,7 @@
 
 namespace sf {
 
-ReplayTransport::ReplayTransport(std::filesystem::path file, double speed,
-                                 std::size_t chunk_bytes)
+ReplayTransport::ReplayTransport(std::filesystem::path file, double speed, std::size_t chunk_bytes)
     : file_(std::move(file)), speed_(speed), buffer_(chunk_bytes) {
   if (is_capture_file(file_)) {
     capture_.emplace(file_);

@@ -1,15 +1,14 @@
 #include "transport/serial_transport.hpp"
 
+#include <spdlog/spdlog.h>
 #include <boost/asio/post.hpp>
 #include <boost/asio/write.hpp>
-#include <spdlog/spdlog.h>
 
 namespace sf {
 
 namespace asio = boost::asio;
 
-SerialTransport::SerialTransport(asio::io_context& io, std::string device, int baud,
-                                 std::chrono::milliseconds retry)
+SerialTransport::SerialTransport(asio::io_context& io, std::string device, int baud, std::chrono::milliseconds retry)
     : io_(io), port_(io), retry_timer_(io), device_(std::move(device)), baud_(baud), retry_(retry) {}
 
 void SerialTransport::start(BytesHandler on_bytes, LinkHandler on_link) {
@@ -25,17 +24,13 @@ void SerialTransport::try_open() {
   if (!ec) port_.set_option(asio::serial_port_base::baud_rate(static_cast<unsigned>(baud_)), ec);
   if (!ec) port_.set_option(asio::serial_port_base::character_size(8), ec);
   if (!ec) port_.set_option(asio::serial_port_base::parity(asio::serial_port_base::parity::none), ec);
-  if (!ec)
-    port_.set_option(asio::serial_port_base::stop_bits(asio::serial_port_base::stop_bits::one), ec);
-  if (!ec)
-    port_.set_option(
-        asio::serial_port_base::flow_control(asio::serial_port_base::flow_control::none), ec);
+  if (!ec) port_.set_option(asio::serial_port_base::stop_bits(asio::serial_port_base::stop_bits::one), ec);
+  if (!ec) port_.set_option(asio::serial_port_base::flow_control(asio::serial_port_base::flow_control::none), ec);
   if (ec) {
     boost::system::error_code ignored;
     port_.close(ignored);
     if (!logged_absent_) {
-      spdlog::warn("{}: cannot open ({}); retrying every {} ms", device_, ec.message(),
-                   retry_.count());
+      spdlog::warn("{}: cannot open ({}); retrying every {} ms", device_, ec.message(), retry_.count());
       logged_absent_ = true;
     }
     retry_timer_.expires_after(retry_);
@@ -53,8 +48,7 @@ void SerialTransport::try_open() {
 }
 
 void SerialTransport::read() {
-  port_.async_read_some(asio::buffer(buffer_), [this](const boost::system::error_code& ec,
-                                                      std::size_t n) {
+  port_.async_read_some(asio::buffer(buffer_), [this](const boost::system::error_code& ec, std::size_t n) {
     if (ec) {
       if (ec != asio::error::operation_aborted) lost(ec.message());
       return;

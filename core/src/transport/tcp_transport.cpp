@@ -1,17 +1,16 @@
 #include "transport/tcp_transport.hpp"
 
-#include <boost/asio/post.hpp>
-#include <boost/asio/connect.hpp>
-#include <boost/asio/write.hpp>
 #include <spdlog/spdlog.h>
+#include <boost/asio/connect.hpp>
+#include <boost/asio/post.hpp>
+#include <boost/asio/write.hpp>
 
 namespace sf {
 
 namespace asio = boost::asio;
 using asio::ip::tcp;
 
-TcpTransport::TcpTransport(asio::io_context& io, std::string host, int port,
-                           std::chrono::milliseconds min_backoff,
+TcpTransport::TcpTransport(asio::io_context& io, std::string host, int port, std::chrono::milliseconds min_backoff,
                            std::chrono::milliseconds max_backoff)
     : io_(io),
       socket_(io),
@@ -23,9 +22,7 @@ TcpTransport::TcpTransport(asio::io_context& io, std::string host, int port,
       max_backoff_(max_backoff),
       backoff_(min_backoff) {}
 
-std::string TcpTransport::describe() const {
-  return "tcp " + host_ + ":" + std::to_string(port_);
-}
+std::string TcpTransport::describe() const { return "tcp " + host_ + ":" + std::to_string(port_); }
 
 void TcpTransport::start(BytesHandler on_bytes, LinkHandler on_link) {
   on_bytes_ = std::move(on_bytes);
@@ -35,29 +32,26 @@ void TcpTransport::start(BytesHandler on_bytes, LinkHandler on_link) {
 
 void TcpTransport::connect() {
   if (stopping_) return;
-  resolver_.async_resolve(
-      host_, std::to_string(port_),
-      [this](const boost::system::error_code& ec, const tcp::resolver::results_type& results) {
-        if (stopping_) return;
-        if (ec) return retry_later("cannot resolve: " + ec.message());
-        asio::async_connect(socket_, results,
-                            [this](const boost::system::error_code& e, const tcp::endpoint&) {
-                              if (stopping_) return;
-                              if (e) return retry_later("cannot connect: " + e.message());
-                              spdlog::info("{}: connected{}", describe(),
-                                           connected_once_ ? " (reconnected)" : "");
-                              const bool first = !connected_once_;
-                              connected_once_ = connected_ = true;
-                              backoff_ = min_backoff_;
-                              if (on_link_) on_link_(first);
-                              read();
-                            });
-      });
+  resolver_.async_resolve(host_, std::to_string(port_),
+                          [this](const boost::system::error_code& ec, const tcp::resolver::results_type& results) {
+                            if (stopping_) return;
+                            if (ec) return retry_later("cannot resolve: " + ec.message());
+                            asio::async_connect(
+                                socket_, results, [this](const boost::system::error_code& e, const tcp::endpoint&) {
+                                  if (stopping_) return;
+                                  if (e) return retry_later("cannot connect: " + e.message());
+                                  spdlog::info("{}: connected{}", describe(), connected_once_ ? " (reconnected)" : "");
+                                  const bool first = !connected_once_;
+                                  connected_once_ = connected_ = true;
+                                  backoff_ = min_backoff_;
+                                  if (on_link_) on_link_(first);
+                                  read();
+                                });
+                          });
 }
 
 void TcpTransport::read() {
-  socket_.async_read_some(asio::buffer(buffer_), [this](const boost::system::error_code& ec,
-                                                        std::size_t n) {
+  socket_.async_read_some(asio::buffer(buffer_), [this](const boost::system::error_code& ec, std::size_t n) {
     if (stopping_ || ec == asio::error::operation_aborted) return;
     if (ec) {
       connected_ = false;

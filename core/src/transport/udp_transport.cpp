@@ -10,8 +10,7 @@ using asio::ip::udp;
 UdpTransport::UdpTransport(asio::io_context& io, std::string bind_address, int port)
     : io_(io), socket_(io), bind_address_(std::move(bind_address)), port_(port) {
   // Bind now, so that a port already in use is an error at start-up, not later.
-  const udp::endpoint endpoint(asio::ip::make_address(bind_address_),
-                               static_cast<unsigned short>(port_));
+  const udp::endpoint endpoint(asio::ip::make_address(bind_address_), static_cast<unsigned short>(port_));
   socket_.open(endpoint.protocol());
   socket_.set_option(asio::socket_base::reuse_address(true));
   socket_.set_option(asio::socket_base::receive_buffer_size(1 << 20));
@@ -19,9 +18,7 @@ UdpTransport::UdpTransport(asio::io_context& io, std::string bind_address, int p
   bound_port_ = socket_.local_endpoint().port();
 }
 
-std::string UdpTransport::describe() const {
-  return "udp " + bind_address_ + ":" + std::to_string(bound_port_);
-}
+std::string UdpTransport::describe() const { return "udp " + bind_address_ + ":" + std::to_string(bound_port_); }
 
 void UdpTransport::start(BytesHandler on_bytes, LinkHandler on_link) {
   on_bytes_ = std::move(on_bytes);
@@ -38,8 +35,7 @@ void UdpTransport::receive() {
                                if (ec) {
                                  spdlog::warn("{}: receive failed: {}", describe(), ec.message());
                                } else {
-                                 on_bytes_(std::span<const std::uint8_t>(buffer_.data(), n),
-                                           host_now_ns());
+                                 on_bytes_(std::span<const std::uint8_t>(buffer_.data(), n), host_now_ns());
                                }
                                receive();
                              });

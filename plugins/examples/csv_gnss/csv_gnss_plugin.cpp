@@ -24,8 +24,7 @@ class CsvGnssPlugin : public sf::SensorPlugin {
     p.finish();
   }
 
-  void on_bytes(std::span<const std::uint8_t> bytes, sf::TimeNs t_receive_ns,
-                sf::SensorContext& context) override {
+  void on_bytes(std::span<const std::uint8_t> bytes, sf::TimeNs t_receive_ns, sf::SensorContext& context) override {
     for (const std::uint8_t b : bytes) {
       if (b != '\n') {
         if (line_.size() < 512) line_ += static_cast<char>(b);

@@ -26,7 +26,9 @@ class CoarseAlignment {
   /// The scatter (1σ per axis) of the specific force across the mean's
   /// direction over the same span: noise at rest, waves or steps otherwise.
   double horizontal_scatter_mps2() const;
-  Vector3 mean_specific_force() const { return count_ ? Vector3(sum_f_ / static_cast<double>(count_)) : Vector3::Zero(); }
+  Vector3 mean_specific_force() const {
+    return count_ ? Vector3(sum_f_ / static_cast<double>(count_)) : Vector3::Zero();
+  }
   /// Tilt-compensated magnetic heading (rad, magnetic north) from a body-frame field.
   double magnetic_heading_rad(const Vector3& mag_b) const;
   void reset();

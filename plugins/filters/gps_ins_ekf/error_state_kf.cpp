@@ -75,7 +75,8 @@ UpdateResult ErrorStateKf::update(const Eigen::Matrix<double, M, 1>& nu,
   if (llt.info() != Eigen::Success) return result;
   result.ok = true;
   result.nis = nu.dot(llt.solve(nu));
-  result.nis_stated = noise_scale == 1.0 ? result.nis : nu.dot(Eigen::Matrix<double, M, M>(HPHt + R_stated).llt().solve(nu));
+  result.nis_stated =
+      noise_scale == 1.0 ? result.nis : nu.dot(Eigen::Matrix<double, M, M>(HPHt + R_stated).llt().solve(nu));
   if (gate > 0 && result.nis > gate) return result;
 
   const Eigen::Matrix<double, kErrorStates, M> K = llt.solve(PHt.transpose()).transpose();

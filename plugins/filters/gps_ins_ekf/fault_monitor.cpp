@@ -54,12 +54,11 @@ void ImuCrossCheck::add(TimeNs t_ns, const Vector3& rate, const Vector3& force) 
   const Vector3 force_dev = sum_force_ / n - slow_force_;
   const double rate_limit = 6.0 * sigma_rate_ / std::sqrt(n);
   const double force_limit = 6.0 * sigma_force_ / std::sqrt(n);
-  const bool now = rate_dev.cwiseAbs().maxCoeff() > rate_limit ||
-                   force_dev.cwiseAbs().maxCoeff() > force_limit;
+  const bool now = rate_dev.cwiseAbs().maxCoeff() > rate_limit || force_dev.cwiseAbs().maxCoeff() > force_limit;
   // Clear with hysteresis at half the limit.
-  if (now) disagree_ = true;
-  else if (rate_dev.cwiseAbs().maxCoeff() < 0.5 * rate_limit &&
-           force_dev.cwiseAbs().maxCoeff() < 0.5 * force_limit)
+  if (now)
+    disagree_ = true;
+  else if (rate_dev.cwiseAbs().maxCoeff() < 0.5 * rate_limit && force_dev.cwiseAbs().maxCoeff() < 0.5 * force_limit)
     disagree_ = false;
 }
 

@@ -22,9 +22,8 @@ ins::GpsInsConfig config_from_yaml(const YamlNode& node) {
   }
   // Both become nanosecond counts: bounded so the conversion stays defined
   // (1e300 was undefined behaviour, as the sensors' latency_ms was before).
-  c.alignment_s = p.get("alignment_s", c.alignment_s, [](const double& v) {
-    return v > 0 && v <= 3600 ? std::string() : "must be in (0, 3600] s";
-  });
+  c.alignment_s = p.get("alignment_s", c.alignment_s,
+                        [](const double& v) { return v > 0 && v <= 3600 ? std::string() : "must be in (0, 3600] s"; });
   {
     Params i(p.at("initial"));
     c.init_sigma_roll_pitch_deg = i.get("sigma_roll_pitch_deg", c.init_sigma_roll_pitch_deg, positive);
@@ -82,7 +81,8 @@ ins::GpsInsConfig config_from_yaml(const YamlNode& node) {
   }
   {
     Params n(p.at("noise_adaptation"));
-    c.noise_window = n.get<int>("window", c.noise_window, [](const int& v) { return v >= 5 ? "" : "must be at least 5"; });
+    c.noise_window =
+        n.get<int>("window", c.noise_window, [](const int& v) { return v >= 5 ? "" : "must be at least 5"; });
     c.noise_max_scale = n.get("max_scale", c.noise_max_scale, [](const double& v) {
       return v >= 1 && v <= 1e6 ? std::string() : "must be in [1, 1e6] (1: no adaptation)";
     });
@@ -115,12 +115,10 @@ class GpsInsEkfPlugin : public FilterPlugin {
                        std::to_string(c.fused_velocity) + " velocities, " + std::to_string(c.fused_heading) +
                        " headings, " + std::to_string(c.fused_magnetometer) + " magnetometer");
     context.log().info("rejected: " + std::to_string(c.rejected_position) + " positions, " +
-                       std::to_string(c.rejected_velocity) + " velocities, " +
-                       std::to_string(c.rejected_heading) + " headings, " +
-                       std::to_string(c.rejected_magnetometer) + " magnetometer; " +
-                       std::to_string(c.gps_resets) + " resets to GPS, " +
-                       std::to_string(c.gps_inflations) + " covariance inflations, " +
-                       std::to_string(c.covariance_repairs) + " covariance repairs, " +
+                       std::to_string(c.rejected_velocity) + " velocities, " + std::to_string(c.rejected_heading) +
+                       " headings, " + std::to_string(c.rejected_magnetometer) + " magnetometer; " +
+                       std::to_string(c.gps_resets) + " resets to GPS, " + std::to_string(c.gps_inflations) +
+                       " covariance inflations, " + std::to_string(c.covariance_repairs) + " covariance repairs, " +
                        std::to_string(c.imu_switches) + " IMU switches");
     if (!filter_.aligned()) context.log().warn("never aligned (needs IMU, a fix, and a heading source)");
   }

@@ -12,9 +12,7 @@ namespace sf::ins {
 
 namespace {
 
-double gate(double probability, int dof) {
-  return probability > 0 ? chi_square_quantile(probability, dof) : 0.0;
-}
+double gate(double probability, int dof) { return probability > 0 ? chi_square_quantile(probability, dof) : 0.0; }
 
 double wrap_pi(double a) { return std::remainder(a, 2.0 * kPi); }
 
@@ -167,12 +165,11 @@ void GpsInsFilter::on_inertial(int index, TimeNs t, const ImuInput& u, PluginLog
     const double sg = deg_to_rad(config_.init_sigma_gyro_bias_dps);
     P.block<3, 3>(kBg, kBg).diagonal().setConstant(sg * sg);
     P.block<3, 3>(kBa, kBa).diagonal().setConstant(config_.init_sigma_accel_bias_mps2 *
-                                                    config_.init_sigma_accel_bias_mps2);
+                                                   config_.init_sigma_accel_bias_mps2);
     last_imu_ = u;
   } else {
     log.warn("IMU " + in.sensor + " disagrees with " + inputs_[primary_].sensor +
-             " while the aiding sensors agree with the filter: " + in.sensor +
-             " judged faulty and isolated");
+             " while the aiding sensors agree with the filter: " + in.sensor + " judged faulty and isolated");
     in.faulty = true;
   }
 }
@@ -235,7 +232,6 @@ void GpsInsFilter::on_fix(int index, const Measurement& m, const GnssFix& f, Plu
   review_gps_test(position_track_, "gps_position", t, r, gate_pos_, noise, nu_m, kPos, log);
 }
 
-
 void GpsInsFilter::review_gps_test(TrackMonitor& monitor, const char* kind, TimeNs t, const UpdateResult& r,
                                    double gate, const NoiseScale& noise, const Vector3& innovation, int block,
                                    PluginLog& log) {
@@ -285,8 +281,8 @@ void GpsInsFilter::restart_from_gps_now(TimeNs t, const std::string& reason, Plu
   }
   RestartInflation add;
   const double srp = deg_to_rad(config_.init_sigma_roll_pitch_deg);
-  add.attitude_ned_rad2 = Vector3(srp * srp, srp * srp, sigma_yaw_at_alignment_rad_ * sigma_yaw_at_alignment_rad_)
-                              .asDiagonal();
+  add.attitude_ned_rad2 =
+      Vector3(srp * srp, srp * srp, sigma_yaw_at_alignment_rad_ * sigma_yaw_at_alignment_rad_).asDiagonal();
   const double sg = deg_to_rad(config_.init_sigma_gyro_bias_dps);
   add.gyro_bias_var = sg * sg;
   add.accel_bias_var = config_.init_sigma_accel_bias_mps2 * config_.init_sigma_accel_bias_mps2;
@@ -298,7 +294,6 @@ void GpsInsFilter::restart_from_gps_now(TimeNs t, const std::string& reason, Plu
   health_.record_reset(t, reason);
   log.warn("lost track of the GPS at " + format_iso8601(t) + ", position and velocity restarted from it: " + reason);
 }
-
 
 void GpsInsFilter::on_velocity(int index, const Measurement& m, const GnssVelocity& v, PluginLog& log) {
   Input& in = inputs_[index];
@@ -318,8 +313,7 @@ void GpsInsFilter::on_velocity(int index, const Measurement& m, const GnssVeloci
   } else {
     gate = gate_vel_2d_;
     const Eigen::Matrix<double, 2, kErrorStates> H2 = h.H.topRows<2>();
-    r = kf_.update<2>(Eigen::Vector2d(nu.head<2>()), H2, Eigen::Matrix2d(R.topLeftCorner<2, 2>()), gate,
-                      noise.value());
+    r = kf_.update<2>(Eigen::Vector2d(nu.head<2>()), H2, Eigen::Matrix2d(R.topLeftCorner<2, 2>()), gate, noise.value());
   }
   if (!r.ok) return;
   if (r.accepted) {
@@ -391,7 +385,7 @@ void GpsInsFilter::review_aiding_faults(PluginLog& log) {
 }
 
 std::optional<GpsInsFilter::HeadingChoice> GpsInsFilter::initial_heading(TimeNs t,
-                                                                        const RecentGps::Velocity* velocity) const {
+                                                                         const RecentGps::Velocity* velocity) const {
   const bool any = config_.heading_source == "auto";
   if ((any || config_.heading_source == "compass") && latest_compass_rad_ &&
       t - latest_compass_rad_->first < 2 * kNsPerSecond)
@@ -405,7 +399,8 @@ std::optional<GpsInsFilter::HeadingChoice> GpsInsFilter::initial_heading(TimeNs 
     // of how far the heading may be from the course.
     const GnssVelocity& v = velocity->velocity;
     const double sigma_course = std::sqrt(v.cov_ned_m2ps2.topLeftCorner<2, 2>().trace() / 2) / v.speed_mps;
-    return HeadingChoice{course_of(v), std::hypot(deg_to_rad(config_.sigma_gps_course_deg), std::min(sigma_course, 1.0)),
+    return HeadingChoice{course_of(v),
+                         std::hypot(deg_to_rad(config_.sigma_gps_course_deg), std::min(sigma_course, 1.0)),
                          velocity->from_fixes ? "GPS course from successive fixes" : "GPS course"};
   }
   return std::nullopt;
@@ -424,8 +419,7 @@ void GpsInsFilter::try_initialise(TimeNs t, PluginLog& log) {
        alignment_.mean_specific_force(), alignment_.averaged_s(),
        velocity ? std::sqrt(velocity->velocity.cov_ned_m2ps2.topLeftCorner<2, 2>().trace()) : 0.0,
        alignment_.horizontal_scatter_mps2()},
-      *fix,
-      inputs_[fix->input].mounting.lever_arm_b_m, velocity ? velocity->velocity.v_ned_mps : Vector3::Zero(), t);
+      *fix, inputs_[fix->input].mounting.lever_arm_b_m, velocity ? velocity->velocity.v_ned_mps : Vector3::Zero(), t);
   kf_.initialise(start.x, start.P);
   t_ns_ = t;
   aligned_ = true;

@@ -14,8 +14,8 @@
 #include "fault_monitor.hpp"
 #include "gps_ins_config.hpp"
 #include "gps_restart.hpp"
-#include "recent_gps.hpp"
 #include "noise_scale.hpp"
+#include "recent_gps.hpp"
 #include "sf/filter_plugin.hpp"
 #include "track_monitor.hpp"
 
@@ -37,8 +37,7 @@ class GpsInsFilter {
   std::uint32_t faulty_inputs() const;
 
   struct Counters {
-    std::uint64_t rejected_position = 0, rejected_velocity = 0, rejected_heading = 0,
-                  rejected_magnetometer = 0;
+    std::uint64_t rejected_position = 0, rejected_velocity = 0, rejected_heading = 0, rejected_magnetometer = 0;
     /// Updates applied, per kind: what proves an aiding path runs at all.
     std::uint64_t fused_position = 0, fused_velocity = 0, fused_heading = 0, fused_magnetometer = 0;
     std::uint64_t gps_resets = 0, gps_inflations = 0, covariance_repairs = 0, imu_switches = 0, imu_gaps = 0;

@@ -14,8 +14,8 @@ namespace sf::ins {
 struct GpsRestart {
   Vector3 antenna_llh = Vector3::Zero();  ///< the fix: φ, λ (rad), h (m)
   Matrix3 fix_cov_ned_m2 = Matrix3::Identity();
-  Vector3 lever_b_m = Vector3::Zero();    ///< the antenna in the body frame
-  double fix_age_s = 0;                   ///< carried forward by the velocity
+  Vector3 lever_b_m = Vector3::Zero();  ///< the antenna in the body frame
+  double fix_age_s = 0;                 ///< carried forward by the velocity
   /// The GPS velocity of the same moment; without one the velocity keeps its
   /// value and takes `fallback_velocity_var` per axis.
   std::optional<Vector3> v_ned_mps;

@@ -30,8 +30,7 @@ void correlate_tilt_with_accel_bias(const InitialAttitude& a, InitialState& s) {
   ErrorStateKf kf;
   kf.initialise(s.x, s.P);
   const Eigen::Matrix<double, 2, kErrorStates> H = F.block<2, kErrorStates>(kVel, 0);
-  const double speed_change =
-      std::max(0.0, s.x.v_ned_mps.head<2>().norm() - 2 * a.speed_sigma_mps) / a.levelling_s;
+  const double speed_change = std::max(0.0, s.x.v_ned_mps.head<2>().norm() - 2 * a.speed_sigma_mps) / a.levelling_s;
   // At least 1e-4 m/s² (an accelerometer's resolution), for a scatter-free input.
   const double var =
       std::max(a.horizontal_scatter_mps2 * a.horizontal_scatter_mps2 + speed_change * speed_change, 1e-8);

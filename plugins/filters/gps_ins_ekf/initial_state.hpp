@@ -16,7 +16,7 @@ struct InitialAttitude {
   /// and how long it was averaged.
   Vector3 levelled_f_b_mps2 = Vector3::Zero();
   double levelling_s = 0;
-  double speed_sigma_mps = 0;  ///< 1σ of the initial velocity's horizontal speed
+  double speed_sigma_mps = 0;          ///< 1σ of the initial velocity's horizontal speed
   double horizontal_scatter_mps2 = 0;  ///< per-axis σ of the horizontal specific force while levelling
 };
 

@@ -33,10 +33,10 @@ struct NavState {
   Eigen::Quaterniond q_nb = Eigen::Quaterniond::Identity();
   Vector3 p_llh = Vector3::Zero();  ///< φ (rad), λ (rad), h (m)
   Vector3 v_ned_mps = Vector3::Zero();
-  Vector3 bias_gyro_rps = Vector3::Zero();     ///< β_g
-  Vector3 bias_accel_mps2 = Vector3::Zero();   ///< β_a
-  Vector3 scale_gyro = Vector3::Zero();        ///< diagonal of K_g
-  Vector3 scale_accel = Vector3::Zero();       ///< diagonal of K_a
+  Vector3 bias_gyro_rps = Vector3::Zero();    ///< β_g
+  Vector3 bias_accel_mps2 = Vector3::Zero();  ///< β_a
+  Vector3 scale_gyro = Vector3::Zero();       ///< diagonal of K_g
+  Vector3 scale_accel = Vector3::Zero();      ///< diagonal of K_a
 
   Matrix3 C_nb() const { return q_nb.toRotationMatrix(); }
 };
@@ -50,10 +50,10 @@ struct ImuInput {
 /// Spectral densities of the sensor noises (σ_gv, σ_gu, σ_av, σ_au of docs/gps_ins_ekf.md,
 /// "IMU error model").
 struct ImuNoise {
-  double gyro_noise_rps_rthz = 1.0e-3;           ///< σ_gv: angle random walk, rad/s/√Hz
-  double gyro_bias_walk_rps2_rthz = 1.0e-5;      ///< σ_gu: rad/s²/√Hz
-  double accel_noise_mps2_rthz = 4.0e-3;         ///< σ_av: velocity random walk, m/s²/√Hz
-  double accel_bias_walk_mps3_rthz = 1.0e-4;     ///< σ_au: m/s³/√Hz
+  double gyro_noise_rps_rthz = 1.0e-3;        ///< σ_gv: angle random walk, rad/s/√Hz
+  double gyro_bias_walk_rps2_rthz = 1.0e-5;   ///< σ_gu: rad/s²/√Hz
+  double accel_noise_mps2_rthz = 4.0e-3;      ///< σ_av: velocity random walk, m/s²/√Hz
+  double accel_bias_walk_mps3_rthz = 1.0e-4;  ///< σ_au: m/s³/√Hz
 };
 
 /// [v×]: the cross-product matrix, [v×] w = v × w.

@@ -23,8 +23,7 @@ Linearised<3> gps_position(const NavState& x, const Vector3& lever_b_m);
 
 /// The antenna velocity (NED) v + C_nb (ω_B/N × l_b), with ω_B/N from the last
 /// gyro sample (bias- and scale-corrected, minus the navigation frame's rate).
-Linearised<3> gps_velocity(const NavState& x, const Vector3& omega_ib_measured_b,
-                           const Vector3& lever_b_m);
+Linearised<3> gps_velocity(const NavState& x, const Vector3& omega_ib_measured_b, const Vector3& lever_b_m);
 
 /// Heading (rad, true) of the sensor's x axis: yaw of C_nb C_bs.
 Linearised<1> heading(const NavState& x, const Matrix3& C_bs);

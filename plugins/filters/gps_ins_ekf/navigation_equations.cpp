@@ -74,10 +74,9 @@ StateRates state_rates(const NavState& x, const ImuInput& u) {
   const double we = wgs84::kEarthRate_rps;
   const double ve_over_ncos = v.y() / (e.N * e.cos_lat);
   r.v_dot.x() = -(ve_over_ncos + 2 * we) * v.y() * e.sin_lat + v.x() * v.z() / e.M + a_n.x();
-  r.v_dot.y() = (ve_over_ncos + 2 * we) * v.x() * e.sin_lat + v.y() * v.z() / e.N +
-                2 * we * v.z() * e.cos_lat + a_n.y();
-  r.v_dot.z() = -v.y() * v.y() / e.N - v.x() * v.x() / e.M - 2 * we * v.y() * e.cos_lat +
-                e.gravity_mps2 + a_n.z();
+  r.v_dot.y() =
+      (ve_over_ncos + 2 * we) * v.x() * e.sin_lat + v.y() * v.z() / e.N + 2 * we * v.z() * e.cos_lat + a_n.y();
+  r.v_dot.z() = -v.y() * v.y() / e.N - v.x() * v.x() / e.M - 2 * we * v.y() * e.cos_lat + e.gravity_mps2 + a_n.z();
   return r;
 }
 
@@ -122,8 +121,7 @@ void error_dynamics(const NavState& x, const ImuInput& u, ErrorMatrix& F,
   const double dtan_over_n = sec2 / N - t * dN / (N * N);  // d(tanφ/N)/dφ
   F(kVel + 0, kPos + 0) = -ve * ve * dtan_over_n - 2 * we * co * ve - vn * vd * dM / (M * M);
   F(kVel + 0, kPos + 2) = ve * ve * t / (N * N) - vn * vd / (M * M);
-  F(kVel + 1, kPos + 0) = ve * vn * dtan_over_n + 2 * we * co * vn - ve * vd * dN / (N * N) -
-                          2 * we * s * vd;
+  F(kVel + 1, kPos + 0) = ve * vn * dtan_over_n + 2 * we * co * vn - ve * vd * dN / (N * N) - 2 * we * s * vd;
   F(kVel + 1, kPos + 2) = -ve * vn * t / (N * N) - ve * vd / (N * N);
   F(kVel + 2, kPos + 0) = ve * ve * dN / (N * N) + vn * vn * dM / (M * M) + 2 * we * s * ve + e.dg_dlat;
   F(kVel + 2, kPos + 2) = ve * ve / (N * N) + vn * vn / (M * M) + e.dg_dh;

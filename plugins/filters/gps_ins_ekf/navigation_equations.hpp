@@ -10,20 +10,19 @@ namespace sf::ins {
 /// Geometry at a position, reused by every term that needs it.
 struct EarthTerms {
   double sin_lat, cos_lat, tan_lat;
-  double M, N;          ///< R_φ + h, R_N + h
+  double M, N;  ///< R_φ + h, R_N + h
   double dM_dlat, dN_dlat;
   double gravity_mps2, dg_dlat, dg_dh;
-  Vector3 omega_ie_n;   ///< Earth rate in NED
-  Vector3 omega_en_n;   ///< transport rate in NED
-  Vector3 omega_in_n;   ///< ω_N/I = ω_ie + ω_en (docs/gps_ins_ekf.md, "Propagation")
+  Vector3 omega_ie_n;  ///< Earth rate in NED
+  Vector3 omega_en_n;  ///< transport rate in NED
+  Vector3 omega_in_n;  ///< ω_N/I = ω_ie + ω_en (docs/gps_ins_ekf.md, "Propagation")
 
   EarthTerms(const Vector3& p_llh, const Vector3& v_ned_mps);
 };
 
 /// ∂ω_N/I/∂p and ∂ω_N/I/∂v at a position and velocity (ω_N/I = [ω_e cosφ + v_E/N,
 /// −v_N/M, −ω_e sinφ − v_E tanφ/N]).
-void navigation_rate_partials(const EarthTerms& e, const Vector3& v_ned_mps, Matrix3& dwin_dp,
-                              Matrix3& dwin_dv);
+void navigation_rate_partials(const EarthTerms& e, const Vector3& v_ned_mps, Matrix3& dwin_dp, Matrix3& dwin_dv);
 
 /// Corrected IMU quantities: ω̂_B/I = (I − K_g)(ω̃ − β_g), â_B = (I − K_a)(ã − β_a).
 struct CorrectedImu {

@@ -17,7 +17,8 @@ TrackMonitor::Verdict TrackMonitor::on_rejected(TimeNs t, double nis, double gat
   const double rejecting_s = ns_to_seconds(t - *rejecting_since_);
   if (rejecting_s >= policy_.reset_after_s) {
     char text[256];
-    std::snprintf(text, sizeof text, "%s: every test rejected for %.1f s (%llu in a row, last NIS %.3g against a gate of %.3g)",
+    std::snprintf(text, sizeof text,
+                  "%s: every test rejected for %.1f s (%llu in a row, last NIS %.3g against a gate of %.3g)",
                   kind_.c_str(), rejecting_s, static_cast<unsigned long long>(streak_), nis, gate);
     return {Action::restart, text};
   }

@@ -36,8 +36,7 @@ class KalmanFilter {
 
   /// The innovation of z = H x + v, v ~ N(0, R), without changing the state.
   template <int M>
-  Innovation<M> innovation(const Eigen::Matrix<double, M, 1>& z,
-                           const Eigen::Matrix<double, M, N>& H,
+  Innovation<M> innovation(const Eigen::Matrix<double, M, 1>& z, const Eigen::Matrix<double, M, N>& H,
                            const Eigen::Matrix<double, M, M>& R) const {
     Innovation<M> in;
     in.nu = z - H * x_;
@@ -50,8 +49,7 @@ class KalmanFilter {
 
   /// K = P⁻ Hᵀ S⁻¹; x⁺ = x⁻ + K ν; P⁺ = (I − K H) P⁻ (I − K H)ᵀ + K R Kᵀ.
   template <int M>
-  void update(const Innovation<M>& in, const Eigen::Matrix<double, M, N>& H,
-              const Eigen::Matrix<double, M, M>& R) {
+  void update(const Innovation<M>& in, const Eigen::Matrix<double, M, N>& H, const Eigen::Matrix<double, M, M>& R) {
     const Eigen::Matrix<double, N, M> PHt = P_ * H.transpose();
     const Eigen::Matrix<double, N, M> K = in.S.llt().solve(PHt.transpose()).transpose();
     x_ += K * in.nu;

@@ -26,8 +26,7 @@ void LinearKf::predict_to(TimeNs t_ns) {
 }
 
 LinearKf::Outcome LinearKf::update_position(TimeNs t_ns, const Eigen::Vector3d& lla_deg,
-                                            const Eigen::Matrix3d& cov_ned_m2,
-                                            const Eigen::Vector3d& lever_arm_b_m) {
+                                            const Eigen::Matrix3d& cov_ned_m2, const Eigen::Vector3d& lever_arm_b_m) {
   if (!plane_) plane_.emplace(lla_deg.x(), lla_deg.y(), lla_deg.z());
   Eigen::Vector3d z = plane_->ned_from_lla_deg(lla_deg.x(), lla_deg.y(), lla_deg.z());
   z.z() -= lever_arm_b_m.z();  // level boat: the antenna's down offset is the lever arm's
@@ -76,8 +75,7 @@ LinearKf::Outcome LinearKf::update_position(TimeNs t_ns, const Eigen::Vector3d& 
 }
 
 LinearKf::Outcome LinearKf::update_velocity(TimeNs t_ns, const Eigen::Vector3d& v_ned_mps,
-                                            const Eigen::Matrix3d& cov_ned_m2ps2,
-                                            bool has_vertical) {
+                                            const Eigen::Matrix3d& cov_ned_m2ps2, bool has_vertical) {
   if (!config_.use_velocity || !started_) return Outcome::ignored;
   predict_to(t_ns);
   if (has_vertical) {
@@ -126,8 +124,7 @@ FusedState LinearKf::to_state(TimeNs t_ns, const cv::Vector6& x, const cv::Matri
   s.status = kPositionValid;
   // Velocity is worth using once it is known to better than 1 m/s per axis.
   if (P.bottomRightCorner<2, 2>().diagonal().maxCoeff() < 1.0) s.status |= kVelocityValid;
-  if (ns_to_seconds(t_ns - last_position_ns_) > config_.dead_reckoning_after_s)
-    s.status |= kDeadReckoning;
+  if (ns_to_seconds(t_ns - last_position_ns_) > config_.dead_reckoning_after_s) s.status |= kDeadReckoning;
   // Heading and attitude are unobserved by this model: their flags stay clear.
   return s;
 }

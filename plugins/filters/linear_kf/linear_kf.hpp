@@ -44,11 +44,11 @@ class LinearKf {
   /// A fix of the antenna at `lla_deg` (lat °, lon °, h m) with NED covariance; the
   /// lever arm's vertical part is removed (its horizontal part needs a heading this
   /// filter does not estimate).
-  Outcome update_position(TimeNs t_ns, const Eigen::Vector3d& lla_deg,
-                          const Eigen::Matrix3d& cov_ned_m2, const Eigen::Vector3d& lever_arm_b_m);
+  Outcome update_position(TimeNs t_ns, const Eigen::Vector3d& lla_deg, const Eigen::Matrix3d& cov_ned_m2,
+                          const Eigen::Vector3d& lever_arm_b_m);
   /// A horizontal (or full, with `has_vertical`) NED velocity.
-  Outcome update_velocity(TimeNs t_ns, const Eigen::Vector3d& v_ned_mps,
-                          const Eigen::Matrix3d& cov_ned_m2ps2, bool has_vertical);
+  Outcome update_velocity(TimeNs t_ns, const Eigen::Vector3d& v_ned_mps, const Eigen::Matrix3d& cov_ned_m2ps2,
+                          bool has_vertical);
 
   bool initialised() const { return plane_.has_value() && started_; }
   /// The state at the last update; nullopt before the first fix.

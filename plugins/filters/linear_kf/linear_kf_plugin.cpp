@@ -43,7 +43,8 @@ PluginConfig config_from_yaml(const YamlNode& node) {
     Params o(origin);
     c.origin_lla_deg = Eigen::Vector3d(
         o.require<double>("lat_deg", [](const double& v) { return std::abs(v) <= 90 ? "" : "must be in [-90, 90]"; }),
-        o.require<double>("lon_deg", [](const double& v) { return std::abs(v) <= 180 ? "" : "must be in [-180, 180]"; }),
+        o.require<double>("lon_deg",
+                          [](const double& v) { return std::abs(v) <= 180 ? "" : "must be in [-180, 180]"; }),
         o.get("height_m", 0.0));
     o.finish();
   }
@@ -93,8 +94,7 @@ class LinearKfPlugin : public FilterPlugin {
     }
     const auto* fix = m.get_if<GnssFix>();
     if (fix == nullptr || fix->fix == FixType::none) return;
-    const auto outcome = kf_.update_position(m.header.t_valid_ns,
-                                             {fix->lat_deg, fix->lon_deg, fix->height_m},
+    const auto outcome = kf_.update_position(m.header.t_valid_ns, {fix->lat_deg, fix->lon_deg, fix->height_m},
                                              fix->cov_ned_m2, lever_arm(m.header.sensor));
     if (outcome == LinearKf::Outcome::initialised) context.log().info("initialised from the first fix");
     if (outcome == LinearKf::Outcome::reset)

@@ -37,9 +37,7 @@ constexpr std::array<std::uint8_t, 256> kReplyLengths = [] {
 
 std::size_t reply_length(std::uint8_t header) { return kReplyLengths[header]; }
 
-bool is_streamable(std::uint8_t command) {
-  return command != kContinuousAck && kReplyLengths[command] != 0;
-}
+bool is_streamable(std::uint8_t command) { return command != kContinuousAck && kReplyLengths[command] != 0; }
 
 }  // namespace gx2
 
@@ -60,8 +58,7 @@ constexpr double kSecondsPerByte = 10.0 / 115200.0;
 
 // Big-endian throughout (docs/microstrain-gx2.md §2.3).
 std::uint32_t be32(const std::uint8_t* p) {
-  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
-         std::uint32_t{p[3]};
+  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | std::uint32_t{p[3]};
 }
 
 std::uint16_t be16(const std::uint8_t* p) { return static_cast<std::uint16_t>((p[0] << 8) | p[1]); }
@@ -85,8 +82,7 @@ Eigen::Vector3d vec3(const Fields& f, std::size_t at) { return {f[at], f[at + 1]
 
 // M11, M12, M13, M21 … M33 (row-major, docs/microstrain-gx2.md §4.1).
 Eigen::Matrix3d mat3(const Fields& f, std::size_t at) {
-  return Eigen::Map<const Eigen::Matrix<float, 3, 3, Eigen::RowMajor>>(f.data() + at)
-      .cast<double>();
+  return Eigen::Map<const Eigen::Matrix<float, 3, 3, Eigen::RowMajor>>(f.data() + at).cast<double>();
 }
 
 // Sum of every byte before the checksum, header included, mod 2¹⁶ (docs/microstrain-gx2.md §2.4).
@@ -165,8 +161,7 @@ Gx2Parser::Gx2Parser(const Gx2Config& config)
     : config_(config),
       C_bs_(config.mounting.C_bs()),
       C_sb_(C_bs_.transpose()),
-      C_tn_mn_(Eigen::AngleAxisd(deg_to_rad(config.declination_deg), Eigen::Vector3d::UnitZ())
-                   .toRotationMatrix()),
+      C_tn_mn_(Eigen::AngleAxisd(deg_to_rad(config.declination_deg), Eigen::Vector3d::UnitZ()).toRotationMatrix()),
       q_sb_(C_sb_),
       q_tn_mn_(C_tn_mn_),
       mounted_(C_bs_ != Eigen::Matrix3d::Identity()),
@@ -179,8 +174,7 @@ TimeNs Gx2Parser::latency_ns(std::size_t reply_bytes) const {
   return seconds_to_ns(static_cast<double>(reply_bytes) * kSecondsPerByte);
 }
 
-void Gx2Parser::feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns,
-                     SensorContext& context) {
+void Gx2Parser::feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context) {
   if (bytes.empty()) return;
   if (pending_size_ > 0) {
     // A reply that starts in pending_ ends within kMaxReplyBytes − 1 further bytes.
@@ -211,8 +205,8 @@ void Gx2Parser::reset(SensorContext& context) {
   clock_.reset();
 }
 
-std::size_t Gx2Parser::scan(const std::uint8_t* data, std::size_t size, std::size_t limit,
-                            TimeNs t_receive_ns, SensorContext& context) {
+std::size_t Gx2Parser::scan(const std::uint8_t* data, std::size_t size, std::size_t limit, TimeNs t_receive_ns,
+                            SensorContext& context) {
   std::size_t p = 0;
   while (p < limit) {
     const std::size_t length = gx2::reply_length(data[p]);
@@ -245,8 +239,7 @@ std::size_t Gx2Parser::scan(const std::uint8_t* data, std::size_t size, std::siz
   return p;
 }
 
-void Gx2Parser::on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t_receive_ns,
-                         SensorContext& context) {
+void Gx2Parser::on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t_receive_ns, SensorContext& context) {
   const std::uint8_t header = reply[0];
   if (header == gx2::kContinuousAck) {
     // 0xC4 · echoed command · timer · checksum (gcangussu/3dmgx2 parse_set_continuous;
@@ -274,9 +267,7 @@ void Gx2Parser::on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t
   Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
   bool has_accel = false, has_mag = false, has_M = false, has_euler = false;
   switch (header) {
-    case gx2::kAccelRate:
-      accel_g = vec3(f, 0), rate_rps = vec3(f, 3), has_accel = true;
-      break;
+    case gx2::kAccelRate: accel_g = vec3(f, 0), rate_rps = vec3(f, 3), has_accel = true; break;
     case gx2::kAccelRateOrientation:
       accel_g = vec3(f, 0), rate_rps = vec3(f, 3), M = mat3(f, 6);
       has_accel = has_M = true;
@@ -290,25 +281,21 @@ void Gx2Parser::on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t
       accel_g = vec3(f, 0), rate_rps = vec3(f, 3), mag_gauss = vec3(f, 6), M = mat3(f, 9);
       has_accel = has_mag = has_M = true;
       break;
-    case gx2::kEuler:
-      euler_rad = vec3(f, 0), has_euler = true;
-      break;
+    case gx2::kEuler: euler_rad = vec3(f, 0), has_euler = true; break;
     case gx2::kEulerRate:
       // roll, pitch, yaw, then rates x, y, z: gcangussu/3dmgx2 i3dmgx2_protocol.h
       // (struct euler_angles_angr, written from the GX2 protocol manual it ships);
       // the order is also in the command's name in every driver seen.
       euler_rad = vec3(f, 0), rate_rps = vec3(f, 3), has_euler = true;
       break;
-    default:
-      return;  // reply_length() admits no other header
+    default: return;  // reply_length() admits no other header
   }
 
-  const bool in_range =
-      (!has_accel || accel_g.squaredNorm() <= kMaxAccel_g * kMaxAccel_g) &&
-      (header == gx2::kEuler || rate_rps.squaredNorm() <= kMaxRate_rps * kMaxRate_rps) &&
-      (!has_mag || mag_gauss.squaredNorm() <= kMaxMag_gauss * kMaxMag_gauss) &&
-      (!has_M || plausible_rotation(M)) &&
-      (!has_euler || euler_rad.cwiseAbs().maxCoeff() <= kMaxAngle_rad);
+  const bool in_range = (!has_accel || accel_g.squaredNorm() <= kMaxAccel_g * kMaxAccel_g) &&
+                        (header == gx2::kEuler || rate_rps.squaredNorm() <= kMaxRate_rps * kMaxRate_rps) &&
+                        (!has_mag || mag_gauss.squaredNorm() <= kMaxMag_gauss * kMaxMag_gauss) &&
+                        (!has_M || plausible_rotation(M)) &&
+                        (!has_euler || euler_rad.cwiseAbs().maxCoeff() <= kMaxAngle_rad);
   if (!in_range) return context.parse_error("value out of range", reply_detail(header).view());
 
   const std::uint32_t ticks = be32(reply + length - 6);
@@ -316,14 +303,14 @@ void Gx2Parser::on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t
 
   if (has_euler) emit_attitude(t_valid_ns, t_receive_ns, euler_rad, context);
   if (header != gx2::kEuler) {
-    emit_imu(t_valid_ns, t_receive_ns, has_accel ? &accel_g : nullptr, rate_rps,
-             has_mag ? &mag_gauss : nullptr, has_M ? &M : nullptr, context);
+    emit_imu(t_valid_ns, t_receive_ns, has_accel ? &accel_g : nullptr, rate_rps, has_mag ? &mag_gauss : nullptr,
+             has_M ? &M : nullptr, context);
   }
 }
 
 void Gx2Parser::emit_imu(TimeNs t_valid_ns, TimeNs t_receive_ns, const Eigen::Vector3d* accel_g,
-                         const Eigen::Vector3d& rate_rps, const Eigen::Vector3d* mag_gauss,
-                         const Eigen::Matrix3d* M, SensorContext& context) const {
+                         const Eigen::Vector3d& rate_rps, const Eigen::Vector3d* mag_gauss, const Eigen::Matrix3d* M,
+                         SensorContext& context) const {
   ImuSample s;  // in the sensor's frame until rotate_into_body
   if (accel_g) {
     s.f_b_mps2 = *accel_g * config_.gravity_mps2;
@@ -344,8 +331,8 @@ void Gx2Parser::emit_imu(TimeNs t_valid_ns, TimeNs t_receive_ns, const Eigen::Ve
   context.emit(Measurement{make_header(t_valid_ns, t_receive_ns), s});
 }
 
-void Gx2Parser::emit_attitude(TimeNs t_valid_ns, TimeNs t_receive_ns,
-                              const Eigen::Vector3d& euler_rad, SensorContext& context) const {
+void Gx2Parser::emit_attitude(TimeNs t_valid_ns, TimeNs t_receive_ns, const Eigen::Vector3d& euler_rad,
+                              SensorContext& context) const {
   // The device's Euler angles are Z-Y-X of C_mn_s (docs/microstrain-gx2.md §4.1:
   // pitch = asin(−M13), roll = atan2(M23, M33), yaw = atan2(M12, M11) with M = C_mn_sᵀ).
   Eigen::Vector3d rpy_rad;

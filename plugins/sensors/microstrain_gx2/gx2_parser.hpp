@@ -71,13 +71,11 @@ class Gx2Parser {
  private:
   /// Scans data[0, size) for replies starting before `limit`; returns where it
   /// stopped: `limit` or beyond, or the start of a reply still incomplete.
-  std::size_t scan(const std::uint8_t* data, std::size_t size, std::size_t limit,
-                   TimeNs t_receive_ns, SensorContext& context);
-  void on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t_receive_ns,
-                SensorContext& context);
-  void emit_imu(TimeNs t_valid_ns, TimeNs t_receive_ns, const Eigen::Vector3d* accel_g,
-                const Eigen::Vector3d& rate_rps, const Eigen::Vector3d* mag_gauss,
-                const Eigen::Matrix3d* M, SensorContext& context) const;
+  std::size_t scan(const std::uint8_t* data, std::size_t size, std::size_t limit, TimeNs t_receive_ns,
+                   SensorContext& context);
+  void on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t_receive_ns, SensorContext& context);
+  void emit_imu(TimeNs t_valid_ns, TimeNs t_receive_ns, const Eigen::Vector3d* accel_g, const Eigen::Vector3d& rate_rps,
+                const Eigen::Vector3d* mag_gauss, const Eigen::Matrix3d* M, SensorContext& context) const;
   void emit_attitude(TimeNs t_valid_ns, TimeNs t_receive_ns, const Eigen::Vector3d& euler_rad,
                      SensorContext& context) const;
 

@@ -8,9 +8,7 @@ namespace sf {
 
 namespace {
 
-std::string within_180(const double& v) {
-  return std::abs(v) <= 180.0 ? "" : "must be between -180 and 180 degrees";
-}
+std::string within_180(const double& v) { return std::abs(v) <= 180.0 ? "" : "must be between -180 and 180 degrees"; }
 
 // `command` as written: 204, 0xCC or "0xCC". The scalar's text is parsed (decimal, or
 // hex after 0x), so quoting makes no difference.
@@ -25,10 +23,8 @@ std::uint8_t command_from_yaml(const YamlNode& node, std::uint8_t fallback) {
     base = 16;
   }
   unsigned value = 0;
-  const auto [end, error] =
-      std::from_chars(digits.data(), digits.data() + digits.size(), value, base);
-  if (digits.empty() || error != std::errc{} || end != digits.data() + digits.size() ||
-      value > 0xFF)
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value, base);
+  if (digits.empty() || error != std::errc{} || end != digits.data() + digits.size() || value > 0xFF)
     node.fail("expected a command byte such as 0xCC, got '" + text + "'");
   const auto command = static_cast<std::uint8_t>(value);
   if (!gx2::is_streamable(command)) {
@@ -70,8 +66,7 @@ void MicrostrainGx2Plugin::start(SensorContext& context) {
   context.write(command);
 }
 
-void MicrostrainGx2Plugin::on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns,
-                                    SensorContext& context) {
+void MicrostrainGx2Plugin::on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context) {
   parser_.feed(bytes, t_receive_ns, context);
 }
 

@@ -19,7 +19,7 @@ namespace sf {
 struct Gx2PluginConfig {
   Gx2Config parser;
   std::uint8_t command = gx2::kAccelRateMagOrientation;  ///< the reply to stream
-  bool send_commands = true;  ///< false: the unit is configured elsewhere (or a replay)
+  bool send_commands = true;                             ///< false: the unit is configured elsewhere (or a replay)
 };
 
 /// Reads a plugin's `params` strictly; throws sf::ConfigError naming file:line:col.
@@ -30,8 +30,7 @@ class MicrostrainGx2Plugin : public SensorPlugin {
   explicit MicrostrainGx2Plugin(const SensorSetup& setup);
 
   void start(SensorContext& context) override;
-  void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns,
-                SensorContext& context) override;
+  void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context) override;
   void on_reconnect(SensorContext& context) override;
   void stop(SensorContext& context) override;
 

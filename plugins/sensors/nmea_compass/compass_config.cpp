@@ -23,16 +23,14 @@ std::string within_180(const double& v) {
 // `deviation_table: [[magnetic_heading_deg, correction_deg], …]`.
 DeviationTable deviation_table_from_yaml(const YamlNode& table) {
   if (!table.defined()) return {};
-  if (!table.node.IsSequence())
-    table.fail("expected a list of [magnetic_heading_deg, correction_deg] pairs");
+  if (!table.node.IsSequence()) table.fail("expected a list of [magnetic_heading_deg, correction_deg] pairs");
   std::vector<DeviationTable::Entry> entries;
   for (std::size_t i = 0; i < table.node.size(); ++i) {
     const YamlNode entry{table.node[i], table.file, table.path + "[" + std::to_string(i) + "]"};
     if (!entry.node.IsSequence() || entry.node.size() != 2)
       entry.fail("expected a pair [magnetic_heading_deg, correction_deg]");
     const auto pair = Params::convert<std::vector<double>>(entry);
-    if (!(pair[0] >= 0.0 && pair[0] < 360.0))
-      entry.fail("magnetic heading must be in [0, 360) degrees");
+    if (!(pair[0] >= 0.0 && pair[0] < 360.0)) entry.fail("magnetic heading must be in [0, 360) degrees");
     // A correction of half a turn or more is no compass deviation but a mistake.
     if (!(std::abs(pair[1]) < 180.0)) entry.fail("correction must be within (-180, 180) degrees");
     for (const auto& earlier : entries) {
@@ -46,9 +44,7 @@ DeviationTable deviation_table_from_yaml(const YamlNode& table) {
 
 }  // namespace
 
-std::string_view to_string(HeadingSource source) {
-  return kSourceNames[static_cast<std::size_t>(source)];
-}
+std::string_view to_string(HeadingSource source) { return kSourceNames[static_cast<std::size_t>(source)]; }
 
 std::optional<HeadingSource> heading_source_from_string(std::string_view name) {
   for (std::size_t i = 0; i < std::size(kSourceNames); ++i) {

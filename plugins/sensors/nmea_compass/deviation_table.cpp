@@ -13,18 +13,16 @@ double wrap_360_deg(double deg) {
 }
 
 DeviationTable::DeviationTable(std::vector<Entry> entries) : entries_(std::move(entries)) {
-  std::sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) {
-    return a.magnetic_heading_deg < b.magnetic_heading_deg;
-  });
+  std::sort(entries_.begin(), entries_.end(),
+            [](const Entry& a, const Entry& b) { return a.magnetic_heading_deg < b.magnetic_heading_deg; });
 }
 
 double DeviationTable::correction_deg(double heading_deg) const {
   if (entries_.empty()) return 0.0;
   if (entries_.size() == 1) return entries_.front().correction_deg;
   const double x = wrap_360_deg(heading_deg);
-  const auto upper =
-      std::upper_bound(entries_.begin(), entries_.end(), x,
-                       [](double value, const Entry& e) { return value < e.magnetic_heading_deg; });
+  const auto upper = std::upper_bound(entries_.begin(), entries_.end(), x,
+                                      [](double value, const Entry& e) { return value < e.magnetic_heading_deg; });
   Entry a, b;
   double x_unwrapped = x;
   if (upper == entries_.begin() || upper == entries_.end()) {
@@ -37,8 +35,7 @@ double DeviationTable::correction_deg(double heading_deg) const {
     a = *(upper - 1);
     b = *upper;
   }
-  const double t =
-      (x_unwrapped - a.magnetic_heading_deg) / (b.magnetic_heading_deg - a.magnetic_heading_deg);
+  const double t = (x_unwrapped - a.magnetic_heading_deg) / (b.magnetic_heading_deg - a.magnetic_heading_deg);
   return a.correction_deg + t * (b.correction_deg - a.correction_deg);
 }
 

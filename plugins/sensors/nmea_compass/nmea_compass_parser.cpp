@@ -53,24 +53,18 @@ bool is_alarm(std::string_view s) { return s == "L" || s == "P"; }
 // The OS5000 "$C" line has no commas and starts with the heading tag followed by a
 // number (docs/compass.md §5), which no NMEA tag does.
 bool is_os5000_line(std::string_view body) {
-  return body.size() >= 2 && body[0] == 'C' && starts_number(body[1]) &&
-         body.find(',') == std::string_view::npos;
+  return body.size() >= 2 && body[0] == 'C' && starts_number(body[1]) && body.find(',') == std::string_view::npos;
 }
 
 }  // namespace
 
 NmeaCompassParser::NmeaCompassParser(CompassConfig config)
-    : config_(std::move(config)),
-      framer_(config_.require_checksum),
-      selected_(config_.heading_from) {}
+    : config_(std::move(config)), framer_(config_.require_checksum), selected_(config_.heading_from) {}
 
-void NmeaCompassParser::feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns,
-                             SensorContext& context) {
+void NmeaCompassParser::feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context) {
   framer_.feed(
       bytes, [&](const nmea::Sentence& s) { on_sentence(s, t_receive_ns, context); },
-      [&](nmea::FrameError e, std::string_view raw) {
-        context.parse_error(nmea::to_string(e), raw);
-      });
+      [&](nmea::FrameError e, std::string_view raw) { context.parse_error(nmea::to_string(e), raw); });
 }
 
 void NmeaCompassParser::reset() {
@@ -79,8 +73,7 @@ void NmeaCompassParser::reset() {
   xdr_roll_.reset();
 }
 
-void NmeaCompassParser::on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns,
-                                    SensorContext& context) {
+void NmeaCompassParser::on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
   if (is_os5000_line(s.body)) return on_os5000(s, t_receive_ns, context);
   if (s.tag == "PTNTHPR") return on_ptnthpr(s, t_receive_ns, context);
   // Other proprietary sentences ($PTNTCCD, $PTNTRCD, $OHPR…) and short tags carry
@@ -94,23 +87,20 @@ void NmeaCompassParser::on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns
   if (type == "XDR") return on_xdr(s, t_receive_ns, context);
 }
 
-void NmeaCompassParser::on_hdg(const nmea::Sentence& s, TimeNs t_receive_ns,
-                               SensorContext& context) {
+void NmeaCompassParser::on_hdg(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
   // 1 sensor heading · 2–3 deviation,E/W · 4–5 variation,E/W (docs/compass.md §3.1).
   nmea::split_fields(s.body, fields_);
   if (fields_.size() < 6) return context.parse_error("HDG with too few fields", text(s.body));
   std::optional<double> sensor_deg, deviation_deg, variation_deg;
   if (!read_number(fields_[1], 0.0, kMaxHeadingDeg, sensor_deg) ||
-      !read_east_west(fields_[2], fields_[3], deviation_deg) ||
-      !read_east_west(fields_[4], fields_[5], variation_deg))
+      !read_east_west(fields_[2], fields_[3], deviation_deg) || !read_east_west(fields_[4], fields_[5], variation_deg))
     return context.parse_error("HDG with a malformed field", text(s.body));
   if (!sensor_deg) return;  // no heading this epoch: nothing to emit, not an error
-  on_heading({HeadingSource::hdg, *sensor_deg, deviation_deg, variation_deg, {}, {}}, t_receive_ns,
-             context);
+  on_heading({HeadingSource::hdg, *sensor_deg, deviation_deg, variation_deg, {}, {}}, t_receive_ns, context);
 }
 
-void NmeaCompassParser::on_hdt_or_hdm(const nmea::Sentence& s, HeadingSource source,
-                                      TimeNs t_receive_ns, SensorContext& context) {
+void NmeaCompassParser::on_hdt_or_hdm(const nmea::Sentence& s, HeadingSource source, TimeNs t_receive_ns,
+                                      SensorContext& context) {
   // `$--HDT,x.x,T` / `$--HDM,x.x,M` (docs/compass.md §3.2).
   const bool is_hdt = source == HeadingSource::hdt;
   const std::string type(s.type());
@@ -118,8 +108,7 @@ void NmeaCompassParser::on_hdt_or_hdm(const nmea::Sentence& s, HeadingSource sou
   if (fields_.size() < 3) return context.parse_error(type + " with too few fields", text(s.body));
   std::optional<double> heading_deg;
   const std::string_view unit = fields_[2];
-  if (!read_number(fields_[1], 0.0, kMaxHeadingDeg, heading_deg) ||
-      !(unit.empty() || unit == (is_hdt ? "T" : "M")))
+  if (!read_number(fields_[1], 0.0, kMaxHeadingDeg, heading_deg) || !(unit.empty() || unit == (is_hdt ? "T" : "M")))
     return context.parse_error(type + " with a malformed field", text(s.body));
   // The HMR3000 sends HDT with a null heading while no variation is programmed
   // (docs/compass.md §4.1): no data, not an error.
@@ -127,8 +116,7 @@ void NmeaCompassParser::on_hdt_or_hdm(const nmea::Sentence& s, HeadingSource sou
   on_heading({source, *heading_deg, {}, {}, {}, {}}, t_receive_ns, context);
 }
 
-void NmeaCompassParser::on_xdr(const nmea::Sentence& s, TimeNs t_receive_ns,
-                               SensorContext& context) {
+void NmeaCompassParser::on_xdr(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
   // Repeated (type, value, unit, name) quadruplets (docs/compass.md §3.3); only angles named
   // PITCH and ROLL are used, the HMR3000's MAGX… and any other transducer are skipped.
   nmea::split_fields(s.body, fields_);
@@ -136,8 +124,7 @@ void NmeaCompassParser::on_xdr(const nmea::Sentence& s, TimeNs t_receive_ns,
     return context.parse_error("XDR with an incomplete quadruplet", text(s.body));
   std::optional<double> pitch_deg, roll_deg;
   for (std::size_t q = 1; q + 3 < fields_.size(); q += 4) {
-    const std::string_view type = fields_[q], value = fields_[q + 1], unit = fields_[q + 2],
-                           name = fields_[q + 3];
+    const std::string_view type = fields_[q], value = fields_[q + 1], unit = fields_[q + 2], name = fields_[q + 3];
     if (name != "PITCH" && name != "ROLL") continue;
     // Type A = angle, unit D = degrees; the HMR3000 in mil mode would not be NMEA
     // (its manual allows only degrees for XDR pitch and roll).
@@ -151,8 +138,7 @@ void NmeaCompassParser::on_xdr(const nmea::Sentence& s, TimeNs t_receive_ns,
   if (roll_deg) xdr_roll_ = PendingAngle{*roll_deg, t_receive_ns};
 }
 
-void NmeaCompassParser::on_ptnthpr(const nmea::Sentence& s, TimeNs t_receive_ns,
-                                   SensorContext& context) {
+void NmeaCompassParser::on_ptnthpr(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
   // heading, magnetic status, pitch, pitch status, roll, roll status (docs/compass.md §4.2).
   nmea::split_fields(s.body, fields_);
   if (fields_.size() < 7) return context.parse_error("PTNTHPR with too few fields", text(s.body));
@@ -187,12 +173,10 @@ void NmeaCompassParser::on_ptnthpr(const nmea::Sentence& s, TimeNs t_receive_ns,
         text(s.body));
     warned_ptnthpr_status_ = true;
   }
-  on_heading({HeadingSource::ptnthpr, *heading_deg, {}, {}, pitch_deg, roll_deg}, t_receive_ns,
-             context);
+  on_heading({HeadingSource::ptnthpr, *heading_deg, {}, {}, pitch_deg, roll_deg}, t_receive_ns, context);
 }
 
-void NmeaCompassParser::on_os5000(const nmea::Sentence& s, TimeNs t_receive_ns,
-                                  SensorContext& context) {
+void NmeaCompassParser::on_os5000(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
   // `C<hdg>P<pitch>R<roll>T<temp>[D…][M…Mx…My…Mz…][A…Ax…Ay…Az…]` (docs/compass.md §5): read by tag,
   // since the fields present depend on the compass's configuration. A tag is an
   // upper-case letter and optional lower-case axis letters; its value runs to the
@@ -201,13 +185,11 @@ void NmeaCompassParser::on_os5000(const nmea::Sentence& s, TimeNs t_receive_ns,
   std::optional<double> heading_deg, pitch_deg, roll_deg;
   std::size_t i = 0;
   while (i < body.size()) {
-    if (!is_upper(body[i]))
-      return context.parse_error("OS5000 line with a malformed field", text(body));
+    if (!is_upper(body[i])) return context.parse_error("OS5000 line with a malformed field", text(body));
     std::size_t tag_end = i + 1;
     while (tag_end < body.size() && is_lower(body[tag_end])) ++tag_end;
     std::size_t value_end = tag_end;
-    while (value_end < body.size() && !is_upper(body[value_end]) && !is_lower(body[value_end]))
-      ++value_end;
+    while (value_end < body.size() && !is_upper(body[value_end]) && !is_lower(body[value_end])) ++value_end;
     const std::string_view tag = body.substr(i, tag_end - i);
     const auto value = nmea::parse_double(body.substr(tag_end, value_end - tag_end));
     i = value_end;
@@ -226,12 +208,10 @@ void NmeaCompassParser::on_os5000(const nmea::Sentence& s, TimeNs t_receive_ns,
   if (!heading_deg) return;  // unreachable: is_os5000_line() saw the C tag first
   // Heading "corrected for Declination if one is entered" (OS5000 manual p. 11): with
   // none entered in the compass, it is magnetic, as assumed here.
-  on_heading({HeadingSource::os5000, *heading_deg, {}, {}, pitch_deg, roll_deg}, t_receive_ns,
-             context);
+  on_heading({HeadingSource::os5000, *heading_deg, {}, {}, pitch_deg, roll_deg}, t_receive_ns, context);
 }
 
-void NmeaCompassParser::on_heading(const HeadingReading& reading, TimeNs t_receive_ns,
-                                   SensorContext& context) {
+void NmeaCompassParser::on_heading(const HeadingReading& reading, TimeNs t_receive_ns, SensorContext& context) {
   if (!selected_) {
     selected_ = reading.source;
     context.log().info("heading from " + std::string(to_string(reading.source)) +
@@ -261,9 +241,8 @@ double NmeaCompassParser::heading_true_deg(const HeadingReading& reading, Sensor
   if (reading.source == HeadingSource::hdt) return wrap_360_deg(reading.heading_deg);
   // magnetic = compass + deviation; true = magnetic + variation, east positive
   // (docs/compass.md §8). HDG's own deviation field wins over the configured table.
-  const double deviation_deg = reading.deviation_deg
-                                   ? *reading.deviation_deg
-                                   : config_.deviation_table.correction_deg(reading.heading_deg);
+  const double deviation_deg =
+      reading.deviation_deg ? *reading.deviation_deg : config_.deviation_table.correction_deg(reading.heading_deg);
   double declination_deg = 0.0;
   if (config_.declination_deg) {
     declination_deg = *config_.declination_deg;
@@ -278,8 +257,7 @@ double NmeaCompassParser::heading_true_deg(const HeadingReading& reading, Sensor
   return wrap_360_deg(reading.heading_deg + deviation_deg + declination_deg);
 }
 
-std::optional<double> NmeaCompassParser::take_xdr(std::optional<PendingAngle>& pending,
-                                                  TimeNs t_receive_ns) {
+std::optional<double> NmeaCompassParser::take_xdr(std::optional<PendingAngle>& pending, TimeNs t_receive_ns) {
   std::optional<double> value;
   if (pending) {
     const TimeNs age_ns = t_receive_ns - pending->t_receive_ns;

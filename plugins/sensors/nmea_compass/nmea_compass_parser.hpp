@@ -59,8 +59,7 @@ class NmeaCompassParser {
 
   void on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
   void on_hdg(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
-  void on_hdt_or_hdm(const nmea::Sentence& s, HeadingSource source, TimeNs t_receive_ns,
-                     SensorContext& context);
+  void on_hdt_or_hdm(const nmea::Sentence& s, HeadingSource source, TimeNs t_receive_ns, SensorContext& context);
   void on_xdr(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
   void on_ptnthpr(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
   void on_os5000(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);

@@ -9,11 +9,9 @@ namespace sf {
 
 class NmeaCompassPlugin : public SensorPlugin {
  public:
-  explicit NmeaCompassPlugin(const SensorSetup& setup)
-      : parser_(compass_config_from_yaml(setup.params)) {}
+  explicit NmeaCompassPlugin(const SensorSetup& setup) : parser_(compass_config_from_yaml(setup.params)) {}
 
-  void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns,
-                SensorContext& context) override {
+  void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context) override {
     parser_.feed(bytes, t_receive_ns, context);
   }
   void on_reconnect(SensorContext&) override { parser_.reset(); }

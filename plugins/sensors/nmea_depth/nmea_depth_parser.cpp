@@ -39,11 +39,16 @@ void NmeaDepthParser::on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns, 
   nmea::split_fields(s.body, fields_);
   const std::string_view type = s.type();
   std::optional<Reading> reading;
-  if (type == "DPT") reading = read_dpt(sink);
-  else if (type == "DBT") reading = read_three_units(DepthSource::dbt, sink);
-  else if (type == "DBS") reading = read_three_units(DepthSource::dbs, sink);
-  else if (type == "MTW") return on_water_temperature(t_receive_ns, sink);
-  else return;  // another instrument's sentence on a shared bus
+  if (type == "DPT")
+    reading = read_dpt(sink);
+  else if (type == "DBT")
+    reading = read_three_units(DepthSource::dbt, sink);
+  else if (type == "DBS")
+    reading = read_three_units(DepthSource::dbs, sink);
+  else if (type == "MTW")
+    return on_water_temperature(t_receive_ns, sink);
+  else
+    return;  // another instrument's sentence on a shared bus
   if (!reading) return;
   learn_draft(*reading, t_receive_ns);
   if (selected(reading->source, t_receive_ns)) emit_sounding(*reading, t_receive_ns, sink);
@@ -75,8 +80,7 @@ std::optional<NmeaDepthParser::Reading> NmeaDepthParser::read_dpt(MeasurementSin
 }
 
 // $--DBT,feet,f,metres,M,fathoms,F (DBS the same): metres when sent, else the others converted.
-std::optional<NmeaDepthParser::Reading> NmeaDepthParser::read_three_units(DepthSource source,
-                                                                           MeasurementSink& sink) {
+std::optional<NmeaDepthParser::Reading> NmeaDepthParser::read_three_units(DepthSource source, MeasurementSink& sink) {
   struct Unit {
     std::size_t field;
     char letter;
@@ -157,8 +161,7 @@ void NmeaDepthParser::emit_sounding(const Reading& r, TimeNs t_receive_ns, Measu
     below_transducer -= *draft;
   }
   if (!(below_transducer >= config_.min_depth_m)) {
-    sink.reject("shallower than min_depth_m (no bottom lock, or inside the blanking distance)",
-                text(below_transducer));
+    sink.reject("shallower than min_depth_m (no bottom lock, or inside the blanking distance)", text(below_transducer));
     return;
   }
   if (r.max_range_m && *r.max_range_m > 0.0 && below_transducer > *r.max_range_m) {

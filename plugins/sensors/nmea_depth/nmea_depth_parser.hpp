@@ -49,9 +49,9 @@ class NmeaDepthParser {
   /// A depth as one sentence states it.
   struct Reading {
     DepthSource source;
-    double depth_m;                      ///< below the transducer (DPT, DBT) or the surface (DBS)
-    std::optional<double> offset_m;      ///< DPT: + transducer to waterline, − to keel
-    std::optional<double> max_range_m;   ///< DPT: the range scale in use
+    double depth_m;                     ///< below the transducer (DPT, DBT) or the surface (DBS)
+    std::optional<double> offset_m;     ///< DPT: + transducer to waterline, − to keel
+    std::optional<double> max_range_m;  ///< DPT: the range scale in use
   };
   struct Timed {
     double depth_m;

@@ -20,7 +20,8 @@ namespace sf {
 
 class FixEpoch {
  public:
-  FixEpoch(TimeNs time_of_day_ns, TimeNs t_receive_ns) : time_of_day_ns_(time_of_day_ns), last_receive_ns_(t_receive_ns) {}
+  FixEpoch(TimeNs time_of_day_ns, TimeNs t_receive_ns)
+      : time_of_day_ns_(time_of_day_ns), last_receive_ns_(t_receive_ns) {}
 
   TimeNs time_of_day_ns() const { return time_of_day_ns_; }
   TimeNs last_receive_ns() const { return last_receive_ns_; }

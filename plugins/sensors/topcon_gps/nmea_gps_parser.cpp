@@ -72,8 +72,9 @@ void NmeaGpsParser::close_if_complete(SensorContext& context) {
   const int rank = static_cast<int>(epoch_->position().sentence);
   // Before any epoch has closed, a GNS or GGA is as good as it gets (an RMC may
   // be followed by its GGA); later, the best the stream has sent.
-  const bool best = closed_epoch_ns_ ? rank == best_position_rank_ && (!combined_position_ || epoch_->position_is_combined())
-                                     : rank <= static_cast<int>(nmea_gps::PositionSentence::gga);
+  const bool best = closed_epoch_ns_
+                        ? rank == best_position_rank_ && (!combined_position_ || epoch_->position_is_combined())
+                        : rank <= static_cast<int>(nmea_gps::PositionSentence::gga);
   if (best && (!epochs_have_statistics_ || epoch_->statistics())) close_epoch(context);
 }
 
@@ -168,8 +169,9 @@ std::optional<GnssFix> NmeaGpsParser::fix_of(const FixEpoch& e, SensorContext& c
     } else {
       const auto [n, source] = separation_at(fix.lat_deg, fix.lon_deg);
       if (!geoid_ && !config_.geoid_separation_m && !warned_no_geoid_) {
-        context.log().warn("the receiver gives no geoid separation and no geoid model is loaded: "
-                           "heights above MSL are taken as ellipsoidal");
+        context.log().warn(
+            "the receiver gives no geoid separation and no geoid model is loaded: "
+            "heights above MSL are taken as ellipsoidal");
         warned_no_geoid_ = true;
       }
       fix.height_m = fix.height_msl_m + n;
@@ -234,17 +236,16 @@ void NmeaGpsParser::on_gst(const nmea::Sentence& s, TimeNs t_receive_ns, SensorC
   const auto sigma_lat = nmea::parse_double(fields_[6]), sigma_lon = nmea::parse_double(fields_[7]);
   const auto sigma_alt = nmea::parse_double(fields_[8]);
   if (!sigma_lat || !sigma_lon || !sigma_alt || !epoch) return;  // no statistics this epoch
-  Eigen::Matrix3d cov = Eigen::Vector3d(*sigma_lat * *sigma_lat, *sigma_lon * *sigma_lon,
-                                        *sigma_alt * *sigma_alt)
-                            .asDiagonal();
+  Eigen::Matrix3d cov =
+      Eigen::Vector3d(*sigma_lat * *sigma_lat, *sigma_lon * *sigma_lon, *sigma_alt * *sigma_alt).asDiagonal();
   if (major && minor && orientation && *major > 0) {
     // σlat and σlon give the variances (receivers fill them more reliably than the
     // ellipse; gpsd's logs show ellipses inconsistent with them); the ellipse's
     // orientation and axis ratio give the north/east correlation they lose.
     const double a = deg_to_rad(*orientation);
     const Eigen::Vector2d along(std::cos(a), std::sin(a)), across(-std::sin(a), std::cos(a));
-    const Eigen::Matrix2d ellipse = *major * *major * along * along.transpose() +
-                                    *minor * *minor * across * across.transpose();
+    const Eigen::Matrix2d ellipse =
+        *major * *major * along * along.transpose() + *minor * *minor * across * across.transpose();
     const double rho = ellipse(0, 1) / std::sqrt(ellipse(0, 0) * ellipse(1, 1));
     if (std::isfinite(rho)) cov(0, 1) = cov(1, 0) = std::clamp(rho, -0.99, 0.99) * *sigma_lat * *sigma_lon;
   }
@@ -380,8 +381,10 @@ std::optional<TimeNs> NmeaGpsParser::date_time_of_day(TimeNs time_of_day_ns) {
   // one: falling back by more than half a day, midnight has passed; jumping on
   // by more than half a day, the date was moved on by a glitch (an epoch dated
   // an hour ahead across midnight) and this one belongs to the day before.
-  if (time_of_day_ns + kHalfDayNs < last_time_of_day_ns_) ++*day_;
-  else if (time_of_day_ns > last_time_of_day_ns_ + kHalfDayNs) --*day_;
+  if (time_of_day_ns + kHalfDayNs < last_time_of_day_ns_)
+    ++*day_;
+  else if (time_of_day_ns > last_time_of_day_ns_ + kHalfDayNs)
+    --*day_;
   last_time_of_day_ns_ = time_of_day_ns;
   return *day_ * kNsPerDay + time_of_day_ns;
 }

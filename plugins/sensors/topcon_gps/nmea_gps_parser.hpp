@@ -92,8 +92,8 @@ class NmeaGpsParser {
   };
 
   void on_sentence(const nmea::Sentence& sentence, TimeNs t_receive_ns, SensorContext& context);
-  void on_position(const nmea_gps::Decoded<nmea_gps::PositionReport>& d, const nmea::Sentence& s,
-                   TimeNs t_receive_ns, SensorContext& context);
+  void on_position(const nmea_gps::Decoded<nmea_gps::PositionReport>& d, const nmea::Sentence& s, TimeNs t_receive_ns,
+                   SensorContext& context);
   void add_position(const nmea_gps::PositionReport& r, std::string_view tag, TimeNs t_receive_ns,
                     SensorContext& context);
   void on_rmc(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
@@ -134,7 +134,7 @@ class NmeaGpsParser {
   std::deque<UndatedFix> undated_;
   bool warned_host_dating_ = false, warned_no_geoid_ = false, warned_simulation_ = false;
   std::optional<FixType> last_fix_type_;
-  std::optional<FixEpoch> epoch_;         ///< being assembled
+  std::optional<FixEpoch> epoch_;          ///< being assembled
   std::optional<TimeNs> closed_epoch_ns_;  ///< time of day of the last epoch closed
   /// What the stream's epochs have held: the best position sentence (rank of
   /// nmea_gps::PositionSentence, and whether a combined "GN" one), a GST.
@@ -142,11 +142,11 @@ class NmeaGpsParser {
   bool combined_position_ = false;
   bool epochs_have_statistics_ = false;
   std::optional<TimeNs> velocity_epoch_ns_;  ///< time of day of the last velocity emitted
-  std::optional<double> last_height_m_;    ///< of the latest 3-D fix: a 2-D fix's placeholder
-  std::optional<double> vdop_;             ///< from the latest GSA
-  std::string velocity_source_;            ///< "RMC" or "VTG" once chosen
-  std::string heading_source_;             ///< "HDT" or "THS" once seen: one heading per epoch
-  std::optional<TimeNs> last_epoch_ns_;    ///< time of day of the latest timed sentence
+  std::optional<double> last_height_m_;      ///< of the latest 3-D fix: a 2-D fix's placeholder
+  std::optional<double> vdop_;               ///< from the latest GSA
+  std::string velocity_source_;              ///< "RMC" or "VTG" once chosen
+  std::string heading_source_;               ///< "HDT" or "THS" once seen: one heading per epoch
+  std::optional<TimeNs> last_epoch_ns_;      ///< time of day of the latest timed sentence
 };
 
 }  // namespace sf

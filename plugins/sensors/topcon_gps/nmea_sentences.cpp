@@ -66,7 +66,8 @@ Decoded<PositionReport> decode_gga(const Fields& f) {
   PositionReport r;
   r.sentence = PositionSentence::gga;
   r.fix = static_cast<FixType>(*quality);
-  if (!position_at(f, 1, 2, r)) return Decoded<PositionReport>::failed("GGA with a missing or malformed time or position");
+  if (!position_at(f, 1, 2, r))
+    return Decoded<PositionReport>::failed("GGA with a missing or malformed time or position");
   r.satellites = nmea::parse_int(field(f, 7));
   if (r.satellites && *r.satellites < kMinSatellites) return {};
   r.hdop = nmea::parse_double(field(f, 8));
@@ -88,7 +89,8 @@ Decoded<PositionReport> decode_gns(const Fields& f) {
   PositionReport r;
   r.sentence = PositionSentence::gns;
   r.fix = best;
-  if (!position_at(f, 1, 2, r)) return Decoded<PositionReport>::failed("GNS with a missing or malformed time or position");
+  if (!position_at(f, 1, 2, r))
+    return Decoded<PositionReport>::failed("GNS with a missing or malformed time or position");
   r.satellites = nmea::parse_int(field(f, 7));
   if (r.satellites && *r.satellites < kMinSatellites) return {};
   r.hdop = nmea::parse_double(field(f, 8));

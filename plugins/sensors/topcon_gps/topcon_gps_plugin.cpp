@@ -20,9 +20,8 @@ PluginConfig config_from_yaml(const YamlNode& node) {
   Params p(node);
   {
     Params uere(p.at("uere_m"));
-    static constexpr FixType kTypes[] = {FixType::gps,       FixType::dgps,
-                                         FixType::pps,       FixType::rtk_fixed,
-                                         FixType::rtk_float, FixType::dead_reckoning,
+    static constexpr FixType kTypes[] = {FixType::gps,       FixType::dgps,      FixType::pps,
+                                         FixType::rtk_fixed, FixType::rtk_float, FixType::dead_reckoning,
                                          FixType::manual,    FixType::simulation};
     for (FixType t : kTypes) {
       auto& value = c.uere_m[static_cast<std::size_t>(t)];
@@ -36,8 +35,7 @@ PluginConfig config_from_yaml(const YamlNode& node) {
   c.geoid_separation_m = p.optional<double>("geoid_separation_m");
   c.accept_simulation = p.get("accept_simulation", c.accept_simulation);
   c.require_checksum = p.get("require_checksum", c.require_checksum);
-  c.velocity_from =
-      p.get<std::string>("velocity_from", c.velocity_from, one_of({"auto", "RMC", "VTG", "none"}));
+  c.velocity_from = p.get<std::string>("velocity_from", c.velocity_from, one_of({"auto", "RMC", "VTG", "none"}));
   c.sigma_heading_deg = p.get("sigma_heading_deg", c.sigma_heading_deg, positive);
   out.geoid_model = p.get<std::string>("geoid_model", GeoidGrid::kEgm96Path);
   p.finish();
@@ -61,8 +59,7 @@ class TopconGpsPlugin : public SensorPlugin {
     }
   }
 
-  void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns,
-                SensorContext& context) override {
+  void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context) override {
     parser_.feed(bytes, t_receive_ns, context);
   }
   void on_reconnect(SensorContext&) override { parser_.reset(); }

@@ -2,9 +2,8 @@
 
 namespace sf {
 
-void LaggedSampleEmitter::emit(const std::vector<WaterQualityParameter>& parameters,
-                               TimeNs t_reading_ns, TimeNs t_receive_ns,
-                               SensorContext& context) const {
+void LaggedSampleEmitter::emit(const std::vector<WaterQualityParameter>& parameters, TimeNs t_reading_ns,
+                               TimeNs t_receive_ns, SensorContext& context) const {
   std::map<TimeNs, WaterQualitySample> by_lag;
   for (const auto& p : parameters) {
     const auto lag = lag_ns_.find(p.name);

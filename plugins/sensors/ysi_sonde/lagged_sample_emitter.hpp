@@ -17,13 +17,12 @@ namespace sf {
 
 class LaggedSampleEmitter {
  public:
-  explicit LaggedSampleEmitter(std::map<std::string, TimeNs, std::less<>> lag_ns)
-      : lag_ns_(std::move(lag_ns)) {}
+  explicit LaggedSampleEmitter(std::map<std::string, TimeNs, std::less<>> lag_ns) : lag_ns_(std::move(lag_ns)) {}
 
   /// `parameters` in column order (kept within each measurement); `t_reading_ns` is
   /// the reading's time of validity before any lag.
-  void emit(const std::vector<WaterQualityParameter>& parameters, TimeNs t_reading_ns,
-            TimeNs t_receive_ns, SensorContext& context) const;
+  void emit(const std::vector<WaterQualityParameter>& parameters, TimeNs t_reading_ns, TimeNs t_receive_ns,
+            SensorContext& context) const;
 
  private:
   std::map<std::string, TimeNs, std::less<>> lag_ns_;

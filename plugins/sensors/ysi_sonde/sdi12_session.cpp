@@ -11,9 +11,7 @@ namespace {
 // aD0! … aD9! (SDI-12 1.3): ten data commands at most per measurement.
 constexpr int kMaxDataCommand = 9;
 
-bool is_address(char c) {
-  return (c >= '0' && c <= '9') || (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z');
-}
+bool is_address(char c) { return (c >= '0' && c <= '9') || (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
 
 bool has_letter(std::string_view s) {
   for (char c : s)
@@ -57,8 +55,7 @@ void Sdi12Session::request_data(SensorContext& context) {
   write(std::string{address_} + "D" + std::to_string(next_data_) + "!", context);
 }
 
-void Sdi12Session::abandon(std::string_view reason, std::string_view detail,
-                           SensorContext& context) {
+void Sdi12Session::abandon(std::string_view reason, std::string_view detail, SensorContext& context) {
   context.parse_error(reason, detail);
   request_measurement(context);
 }
@@ -66,12 +63,10 @@ void Sdi12Session::abandon(std::string_view reason, std::string_view detail,
 void Sdi12Session::on_line(std::string_view raw, TimeNs t_receive_ns, SensorContext& context) {
   std::string_view line = ysi::trim(raw);
   // An echoed command ends with '!'; what follows it on the line is the response.
-  if (const std::size_t bang = line.rfind('!'); bang != std::string_view::npos)
-    line = ysi::trim(line.substr(bang + 1));
+  if (const std::size_t bang = line.rfind('!'); bang != std::string_view::npos) line = ysi::trim(line.substr(bang + 1));
   if (line.empty()) return;
   if (!is_address(line.front())) return context.parse_error("not an SDI-12 response", line);
-  if (line.front() != address_)
-    return context.parse_error("SDI-12 response from another address", line);
+  if (line.front() != address_) return context.parse_error("SDI-12 response from another address", line);
   const std::string_view body = line.substr(1);
 
   if (body.empty()) {
@@ -99,8 +94,7 @@ void Sdi12Session::on_measurement_reply(std::string_view body, SensorContext& co
   next_data_ = 0;
   announced_ = body[3] - '0';
   if (announced_ == 0) {
-    return abandon("SDI-12 measurement without values", std::string{address_} + std::string(body),
-                   context);
+    return abandon("SDI-12 measurement without values", std::string{address_} + std::string(body), context);
   }
   if (seconds > 0) {
     state_ = State::awaiting_service;
@@ -110,17 +104,14 @@ void Sdi12Session::on_measurement_reply(std::string_view body, SensorContext& co
   request_data(context);
 }
 
-void Sdi12Session::on_data(std::string_view line, std::string_view body, TimeNs t_receive_ns,
-                           SensorContext& context) {
+void Sdi12Session::on_data(std::string_view line, std::string_view body, TimeNs t_receive_ns, SensorContext& context) {
   // Data without an announced measurement (a replay starting mid-way, or the rest of
   // a set already dropped) cannot be placed: skipped.
   if (state_ == State::awaiting_measurement) return;
   // Data while the service request is awaited: the request was lost, the data is here.
   state_ = State::collecting;
-  if (!parse_signed_values(body, values_))
-    return abandon("SDI-12 value not a number", line, context);
-  if (static_cast<int>(values_.size()) > announced_)
-    return abandon("SDI-12 more values than announced", line, context);
+  if (!parse_signed_values(body, values_)) return abandon("SDI-12 value not a number", line, context);
+  if (static_cast<int>(values_.size()) > announced_) return abandon("SDI-12 more values than announced", line, context);
   if (static_cast<int>(values_.size()) == announced_) return on_complete(t_receive_ns, context);
   if (++next_data_ > kMaxDataCommand) return abandon("SDI-12 data set incomplete", line, context);
   request_data(context);
@@ -129,13 +120,11 @@ void Sdi12Session::on_data(std::string_view line, std::string_view body, TimeNs 
 void Sdi12Session::on_complete(TimeNs t_receive_ns, SensorContext& context) {
   if (values_.size() != columns_.size()) {
     if (!warned_count_) {
-      context.log().warn("the sonde sends " + std::to_string(values_.size()) +
-                         " SDI-12 values but `columns` lists " + std::to_string(columns_.size()) +
-                         ": set `columns` to the sonde's SDI-12 output order");
+      context.log().warn("the sonde sends " + std::to_string(values_.size()) + " SDI-12 values but `columns` lists " +
+                         std::to_string(columns_.size()) + ": set `columns` to the sonde's SDI-12 output order");
       warned_count_ = true;
     }
-    return abandon("SDI-12 value count differs from columns",
-                   std::to_string(values_.size()) + " values", context);
+    return abandon("SDI-12 value count differs from columns", std::to_string(values_.size()) + " values", context);
   }
   std::vector<WaterQualityParameter> parameters;
   for (std::size_t i = 0; i < values_.size(); ++i) {

@@ -52,8 +52,7 @@ class Sdi12Session {
   };
 
   void on_measurement_reply(std::string_view body, SensorContext& context);
-  void on_data(std::string_view line, std::string_view body, TimeNs t_receive_ns,
-               SensorContext& context);
+  void on_data(std::string_view line, std::string_view body, TimeNs t_receive_ns, SensorContext& context);
   void on_complete(TimeNs t_receive_ns, SensorContext& context);
   void request_measurement(SensorContext& context);
   void request_data(SensorContext& context);

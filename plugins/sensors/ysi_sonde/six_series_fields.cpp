@@ -54,8 +54,7 @@ bool is_rule_line(std::string_view line) {
   return rule_chars >= 3;
 }
 
-std::optional<std::vector<ColumnSpec>> header_with_units_in_names(
-    const std::vector<TextField>& fields) {
+std::optional<std::vector<ColumnSpec>> header_with_units_in_names(const std::vector<TextField>& fields) {
   if (fields.size() < 2) return std::nullopt;
   std::vector<ColumnSpec> specs;
   int known = 0, known_with_unit = 0;
@@ -73,9 +72,8 @@ std::optional<std::vector<ColumnSpec>> header_with_units_in_names(
   return specs;
 }
 
-std::optional<std::vector<ColumnSpec>> pair_header(std::string_view names_line,
-                                                   std::string_view units_line, char separator,
-                                                   std::string& why) {
+std::optional<std::vector<ColumnSpec>> pair_header(std::string_view names_line, std::string_view units_line,
+                                                   char separator, std::string& why) {
   const auto names = split_fields(names_line, separator);
   const auto units = split_fields(units_line, separator);
   std::vector<ColumnSpec> columns;

@@ -34,14 +34,12 @@ bool is_comma_line(std::string_view line);
 bool is_rule_line(std::string_view line);
 
 /// Pairs names and units; nullopt (and `why`) when they do not line up.
-std::optional<std::vector<ColumnSpec>> pair_header(std::string_view names_line,
-                                                   std::string_view units_line, char separator,
-                                                   std::string& why);
+std::optional<std::vector<ColumnSpec>> pair_header(std::string_view names_line, std::string_view units_line,
+                                                   char separator, std::string& why);
 
 /// The columns of a one-line header with units inside the names: every field text,
 /// not a number, at least two the table knows (text columns aside), and a parameter among them with its
 /// unit, or a time column. nullopt for any other line.
-std::optional<std::vector<ColumnSpec>> header_with_units_in_names(
-    const std::vector<TextField>& fields);
+std::optional<std::vector<ColumnSpec>> header_with_units_in_names(const std::vector<TextField>& fields);
 
 }  // namespace sf

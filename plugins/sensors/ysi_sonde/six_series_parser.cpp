@@ -30,8 +30,7 @@ std::string without_prompt(std::string_view line) {
 bool is_error_marker(std::string_view s) {
   if (ysi::contains_ci(s, "error")) return true;
   if (s.size() < 2) return false;
-  return s.find_first_not_of('*') == std::string_view::npos ||
-         s.find_first_not_of('-') == std::string_view::npos;
+  return s.find_first_not_of('*') == std::string_view::npos || s.find_first_not_of('-') == std::string_view::npos;
 }
 
 // An empty field, or KorEXO's "NA": this row has no reading of this parameter.
@@ -51,8 +50,8 @@ bool is_names_line(const std::vector<TextField>& fields) {
   for (const auto& f : fields) {
     if (!is_name_like(f.text)) return false;
     // A text column ("Site", "Station") alone does not make a YSI header.
-    any_known = any_known || (is_known_column_name(f.text) &&
-                              map_column({std::string(f.text), ""}).role != ColumnRole::text);
+    any_known =
+        any_known || (is_known_column_name(f.text) && map_column({std::string(f.text), ""}).role != ColumnRole::text);
   }
   return any_known;
 }
@@ -60,8 +59,8 @@ bool is_names_line(const std::vector<TextField>& fields) {
 bool is_data_line(const std::vector<TextField>& fields) {
   if (fields.empty()) return false;
   const std::string_view first = fields.front().text;
-  return ysi::is_date_shape(first) || ysi::is_time_shape(first) ||
-         ysi::is_datetime_shape(first) || ysi::parse_decimal(first).has_value();
+  return ysi::is_date_shape(first) || ysi::is_time_shape(first) || ysi::is_datetime_shape(first) ||
+         ysi::parse_decimal(first).has_value();
 }
 
 bool has_any_unit(const std::vector<ColumnSpec>& specs) {
@@ -70,8 +69,7 @@ bool has_any_unit(const std::vector<ColumnSpec>& specs) {
   return false;
 }
 
-std::string describe(const std::vector<ColumnMapping>& columns,
-                     const std::vector<ColumnSpec>& specs) {
+std::string describe(const std::vector<ColumnMapping>& columns, const std::vector<ColumnSpec>& specs) {
   std::string text;
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (i > 0) text += ", ";
@@ -97,8 +95,7 @@ SixSeriesParser::SixSeriesParser(const YsiConfig& config)
   warned_text_in_column_.assign(columns_.size(), false);
 }
 
-void SixSeriesParser::reject(std::string_view reason, std::string_view line,
-                             SensorContext& context) {
+void SixSeriesParser::reject(std::string_view reason, std::string_view line, SensorContext& context) {
   tally_.reject(reason);
   context.parse_error(reason, line);
 }
@@ -128,8 +125,7 @@ void SixSeriesParser::on_line(std::string_view raw, TimeNs t_receive_ns, SensorC
   tally_.text(line);
 }
 
-bool SixSeriesParser::on_preamble_line(std::string_view line,
-                                       const std::vector<TextField>& fields) {
+bool SixSeriesParser::on_preamble_line(std::string_view line, const std::vector<TextField>& fields) {
   // Excel's separator declaration, which European exports carry: with ';' the
   // values may use a decimal comma.
   const std::string lower = ysi::to_lower(ysi::trim(line));
@@ -166,8 +162,8 @@ void SixSeriesParser::on_units_line(std::string_view line, SensorContext& contex
   std::string why;
   auto specs = pair_header(names, line, separator_, why);
   if (!specs) {
-    return reject("header units do not line up with its names",
-                  why + ": " + names + " / " + std::string(line), context);
+    return reject("header units do not line up with its names", why + ": " + names + " / " + std::string(line),
+                  context);
   }
   ++tally_.header_lines;
   set_columns(std::move(*specs), "the sonde's header", context);
@@ -183,16 +179,15 @@ void SixSeriesParser::on_pending_names_then_data(SensorContext& context) {
   set_columns(std::move(*specs), "the file's header", context);
 }
 
-void SixSeriesParser::set_columns(std::vector<ColumnSpec> specs, std::string_view origin,
-                                  SensorContext& context) {
+void SixSeriesParser::set_columns(std::vector<ColumnSpec> specs, std::string_view origin, SensorContext& context) {
   if (specs == specs_) return;  // the same header again (a run restarted): nothing new
   const bool replacing = !specs_.empty();
   specs_ = std::move(specs);
   columns_.clear();
   for (const auto& c : specs_) columns_.push_back(map_column(c));
   warned_text_in_column_.assign(columns_.size(), false);
-  context.log().info(std::string(replacing ? "column map replaced by " : "columns from ") +
-                     std::string(origin) + ": " + describe(columns_, specs_));
+  context.log().info(std::string(replacing ? "column map replaced by " : "columns from ") + std::string(origin) + ": " +
+                     describe(columns_, specs_));
 }
 
 std::optional<DateOrder> SixSeriesParser::date_order(std::size_t column) const {
@@ -207,8 +202,8 @@ std::optional<double> SixSeriesParser::number(std::string_view text) {
   return ysi::parse_decimal(decimal_point_text_);
 }
 
-void SixSeriesParser::on_data_line(std::string_view line, const std::vector<TextField>& fields,
-                                   TimeNs t_receive_ns, SensorContext& context) {
+void SixSeriesParser::on_data_line(std::string_view line, const std::vector<TextField>& fields, TimeNs t_receive_ns,
+                                   SensorContext& context) {
   if (columns_.empty()) {
     if (!warned_no_columns_) {
       context.log().warn(
@@ -252,16 +247,14 @@ void SixSeriesParser::on_data_line(std::string_view line, const std::vector<Text
         if (const auto other = ysi::order_that_reads(date_text); other && *other != *order) {
           return reject("date not in the header's order",
                         date_text + " reads as " + std::string(to_string(*other)) + ", not as " +
-                            std::string(to_string(*order)) + ": set date_order: " +
-                            std::string(to_string(*other)) +
+                            std::string(to_string(*order)) + ": set date_order: " + std::string(to_string(*other)) +
                             " (KorEXO writes dates in the exporting computer's locale)",
                         context);
         }
         return reject(joint ? "malformed date and time" : "malformed date", line, context);
       }
       case ColumnRole::time:
-        if (!(seconds_of_day = ysi::parse_time_of_day(text)))
-          return reject("malformed time", line, context);
+        if (!(seconds_of_day = ysi::parse_time_of_day(text))) return reject("malformed time", line, context);
         break;
       case ColumnRole::time_fraction: {
         const auto f = text.empty() ? std::optional<double>(0.0) : number(text);
@@ -269,8 +262,7 @@ void SixSeriesParser::on_data_line(std::string_view line, const std::vector<Text
         fraction = *f;
         break;
       }
-      case ColumnRole::text:
-        break;
+      case ColumnRole::text: break;
       case ColumnRole::parameter: {
         if (is_no_reading(text)) break;  // e.g. a sensor added mid-file
         if (is_error_marker(text)) return reject("sonde error value", line, context);
@@ -278,8 +270,8 @@ void SixSeriesParser::on_data_line(std::string_view line, const std::vector<Text
         if (!value && !c.known) {
           // A column the table does not know, holding text: not a parameter.
           if (!warned_text_in_column_[i]) {
-            context.log().warn("column '" + specs_[i].name + "' holds text ('" +
-                               std::string(text) + "'): not read as a parameter");
+            context.log().warn("column '" + specs_[i].name + "' holds text ('" + std::string(text) +
+                               "'): not read as a parameter");
             warned_text_in_column_[i] = true;
           }
           break;
@@ -301,9 +293,8 @@ void SixSeriesParser::on_data_line(std::string_view line, const std::vector<Text
     if (!datetime_ns && !order_unknown && (!date_seen || !seconds_of_day))
       return reject("no sonde date and time columns for time_source: sonde", line, context);
     if (order_unknown) return reject("sonde date order unknown: set date_order", line, context);
-    const auto t_local_ns =
-        datetime_ns ? std::optional<TimeNs>(*datetime_ns + seconds_to_ns(fraction))
-                    : ysi::to_time_ns(*date, *seconds_of_day + fraction);
+    const auto t_local_ns = datetime_ns ? std::optional<TimeNs>(*datetime_ns + seconds_to_ns(fraction))
+                                        : ysi::to_time_ns(*date, *seconds_of_day + fraction);
     if (!t_local_ns) return reject("malformed date", line, context);
     t_reading_ns = *t_local_ns - utc_offset_ns_;
   }

@@ -45,9 +45,7 @@ class SixSeriesParser {
 
   void on_line(std::string_view line, TimeNs t_receive_ns, SensorContext& context);
   /// A line the framer cut off as too long (`start`: its first characters).
-  void on_overlong_line(std::string_view start, SensorContext& context) {
-    reject("line too long", start, context);
-  }
+  void on_overlong_line(std::string_view start, SensorContext& context) { reject("line too long", start, context); }
   /// After a reconnect: forgets a names line waiting for its units line. The column
   /// map stays: the sonde prints its header only when a run starts.
   void reset() { pending_names_.reset(); }
@@ -58,13 +56,12 @@ class SixSeriesParser {
 
  private:
   bool on_preamble_line(std::string_view line, const std::vector<TextField>& fields);
-  bool on_header_line(std::string_view line, const std::vector<TextField>& fields,
-                      SensorContext& context);
+  bool on_header_line(std::string_view line, const std::vector<TextField>& fields, SensorContext& context);
   void on_units_line(std::string_view line, SensorContext& context);
   void on_pending_names_then_data(SensorContext& context);
   void set_columns(std::vector<ColumnSpec> specs, std::string_view origin, SensorContext& context);
-  void on_data_line(std::string_view line, const std::vector<TextField>& fields,
-                    TimeNs t_receive_ns, SensorContext& context);
+  void on_data_line(std::string_view line, const std::vector<TextField>& fields, TimeNs t_receive_ns,
+                    SensorContext& context);
   std::optional<DateOrder> date_order(std::size_t column) const;
   std::optional<double> number(std::string_view text);
   void reject(std::string_view reason, std::string_view line, SensorContext& context);

@@ -13,16 +13,11 @@ bool is_low_surrogate(std::uint32_t u) { return u >= 0xDC00 && u <= 0xDFFF; }
 
 std::string_view to_string(TextEncoding encoding) {
   switch (encoding) {
-    case TextEncoding::undecided:
-      return "undecided";
-    case TextEncoding::bytes:
-      return "ASCII/UTF-8";
-    case TextEncoding::utf8_bom:
-      return "UTF-8";
-    case TextEncoding::utf16le:
-      return "UTF-16LE";
-    case TextEncoding::utf16be:
-      return "UTF-16BE";
+    case TextEncoding::undecided: return "undecided";
+    case TextEncoding::bytes: return "ASCII/UTF-8";
+    case TextEncoding::utf8_bom: return "UTF-8";
+    case TextEncoding::utf16le: return "UTF-16LE";
+    case TextEncoding::utf16be: return "UTF-16BE";
   }
   return "?";
 }

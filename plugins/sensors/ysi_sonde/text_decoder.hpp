@@ -51,8 +51,8 @@ class TextDecoder {
 
   TextEncoding encoding_ = TextEncoding::undecided;
   bool bom_ = false;
-  std::string head_;       ///< bytes held while the encoding is undecided
-  std::string partial_;    ///< an incomplete UTF-16 code unit (one byte)
+  std::string head_;     ///< bytes held while the encoding is undecided
+  std::string partial_;  ///< an incomplete UTF-16 code unit (one byte)
   std::uint32_t high_surrogate_ = 0;
   std::uint64_t invalid_units_ = 0;
 };

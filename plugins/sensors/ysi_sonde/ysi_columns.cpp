@@ -33,8 +33,8 @@ constexpr double kFeetToMetres = 0.3048;  // international foot
 // Adds one row per (name, unit row) pair: the parameter families whose columns have
 // several spellings (docs/ysi-sonde.md §2, §5).
 // `out_name`, when given, names the parameter of every unit row.
-void add_family(std::vector<Row>& out, std::initializer_list<std::string_view> names,
-                std::initializer_list<Row> units, std::string_view out_name = {}) {
+void add_family(std::vector<Row>& out, std::initializer_list<std::string_view> names, std::initializer_list<Row> units,
+                std::string_view out_name = {}) {
   for (const auto name : names) {
     for (Row r : units) {
       r.name = name;
@@ -73,9 +73,10 @@ const std::vector<Row>& rows() {
                 {"", "degf", "temperature", "degC", kFahrenheitScale, kFahrenheitOffset},
                 {"", "k", "temperature", "degC", 1.0, kKelvinOffset}});
     // EcoWatch writes conductivity units without the "/cm" ("uS", "mS").
-    const std::initializer_list<Row> conductivity_units = {
-        {"", "ms/cm", "", "uS/cm", kMilliToMicro}, {"", "ms", "", "uS/cm", kMilliToMicro},
-        {"", "us/cm", "", "uS/cm"}, {"", "us", "", "uS/cm"}};
+    const std::initializer_list<Row> conductivity_units = {{"", "ms/cm", "", "uS/cm", kMilliToMicro},
+                                                           {"", "ms", "", "uS/cm", kMilliToMicro},
+                                                           {"", "us/cm", "", "uS/cm"},
+                                                           {"", "us", "", "uS/cm"}};
     add_family(out, {"spcond", "spc", "specificconductance"}, conductivity_units, "specific_conductance");
     add_family(out, {"cond", "conductivity"}, conductivity_units, "conductivity");
     // EXO's non-linear-function conductivity (temperature-compensated another way).
@@ -88,9 +89,7 @@ const std::vector<Row>& rows() {
                 {"", "kohm-cm", "resistivity", "ohm*cm", kKiloToUnit},
                 {"", "mohm*cm", "resistivity", "ohm*cm", kMegaToUnit}});
     add_family(out, {"sal", "salinity"},
-               {{"", "ppt", "salinity", "PSU"},
-                {"", "psu", "salinity", "PSU"},
-                {"", "ppt(psu)", "salinity", "PSU"}});
+               {{"", "ppt", "salinity", "PSU"}, {"", "psu", "salinity", "PSU"}, {"", "ppt(psu)", "salinity", "PSU"}});
     // psia: absolute (the sonde's own depth reference); psir / psig: relative to the
     // air (a vented sensor, or corrected with the barometer). Not the same quantity.
     add_family(out, {"press", "pressure"},
@@ -121,14 +120,16 @@ const std::vector<Row>& rows() {
                {{"", "ug/l", "phycoerythrin", "ug/L"},
                 {"", "rfu", "phycoerythrin_rfu", "RFU"},
                 {"", "cells/ml", "phycoerythrin_cells", "cells/mL"}});
-    const std::initializer_list<Row> length_units = {
-        {"", "m", "", "m"},      {"", "meters", "", "m"}, {"", "meter", "", "m"},
-        {"", "metres", "", "m"}, {"", "ft", "", "m", kFeetToMetres}, {"", "feet", "", "m", kFeetToMetres}};
+    const std::initializer_list<Row> length_units = {{"", "m", "", "m"},
+                                                     {"", "meters", "", "m"},
+                                                     {"", "meter", "", "m"},
+                                                     {"", "metres", "", "m"},
+                                                     {"", "ft", "", "m", kFeetToMetres},
+                                                     {"", "feet", "", "m", kFeetToMetres}};
     add_family(out, {"depth"}, length_units, "depth");
     // EXO profiling systems: the sonde's height in the water column.
     add_family(out, {"verticalposition", "vpos"}, length_units, "vertical_position");
-    const std::initializer_list<Row> volt_units = {
-        {"", "v", "", "V"}, {"", "volt", "", "V"}, {"", "volts", "", "V"}};
+    const std::initializer_list<Row> volt_units = {{"", "v", "", "V"}, {"", "volt", "", "V"}, {"", "volts", "", "V"}};
     add_family(out, {"battery", "batt", "bat"}, volt_units, "battery");
     add_family(out, {"wiper", "wiperposition", "wiperpos"}, volt_units, "wiper");
     add_family(out, {"cablepwr", "cablepower", "externalpower", "extpwr"}, volt_units, "cable_power");
@@ -143,9 +144,9 @@ std::string unit_key(std::string_view unit);
 // The table keyed for lookups: a header is matched field by field, cut by cut
 // (split_name_and_unit), and a fuzzed or garbled stream sends many such lines.
 struct Index {
-  std::unordered_map<std::string, const Row*> by_name_unit;    // "name\x1Funit"
-  std::unordered_map<std::string, const Row*> by_output;       // normalised name and unit
-  std::unordered_set<std::string> names;                       // every name key, either form
+  std::unordered_map<std::string, const Row*> by_name_unit;  // "name\x1Funit"
+  std::unordered_map<std::string, const Row*> by_output;     // normalised name and unit
+  std::unordered_set<std::string> names;                     // every name key, either form
 };
 
 std::string pair_key(std::string_view name, std::string_view unit) {
@@ -207,8 +208,7 @@ bool is_date_name(const std::string& key) { return key == "date" || key == "datu
 bool is_time_name(const std::string& key) { return key == "time" || key == "zeit"; }
 // One column holding both (a spreadsheet's re-save, a processed sheet).
 bool is_datetime_name(const std::string& key) {
-  return key == "datetime" || key == "date/time" || key == "date&time" || key == "timestamp" ||
-         key == "dateandtime";
+  return key == "datetime" || key == "date/time" || key == "date&time" || key == "timestamp" || key == "dateandtime";
 }
 // KorEXO's "Time (Fract. Sec)": the fraction of the second its Time column truncates.
 bool is_time_fraction(const std::string& name, const std::string& unit) {
@@ -216,20 +216,17 @@ bool is_time_fraction(const std::string& name, const std::string& unit) {
 }
 // Text columns of exported files (KorEXO's "Site Name"): no number, not a parameter.
 bool is_text_name(const std::string& key) {
-  return key == "sitename" || key == "site" || key == "station" || key == "comment" ||
-         key == "comments" || key == "notes" || key == "userid";
+  return key == "sitename" || key == "site" || key == "station" || key == "comment" || key == "comments" ||
+         key == "notes" || key == "userid";
 }
 
 }  // namespace
 
 std::string_view to_string(DateOrder order) {
   switch (order) {
-    case DateOrder::ymd:
-      return "y/m/d";
-    case DateOrder::mdy:
-      return "m/d/y";
-    case DateOrder::dmy:
-      return "d/m/y";
+    case DateOrder::ymd: return "y/m/d";
+    case DateOrder::mdy: return "m/d/y";
+    case DateOrder::dmy: return "d/m/y";
   }
   return "?";
 }
@@ -304,8 +301,7 @@ ColumnMapping map_column(const ColumnSpec& column) {
 
 bool is_known_column_name(std::string_view name) {
   const std::string key = name_key(name);
-  if (is_date_name(key) || is_time_name(key) || is_datetime_name(key) || is_text_name(key))
-    return true;
+  if (is_date_name(key) || is_time_name(key) || is_datetime_name(key) || is_text_name(key)) return true;
   return index().names.count(key) > 0;
 }
 
@@ -340,10 +336,8 @@ ColumnSpec split_name_and_unit(std::string_view field) {
   // ("ODO" / "% sat", not "ODO %" / "sat").
   ColumnSpec whole{std::string(field), ""};
   if (map_column(whole).known) return whole;
-  for (std::size_t cut = field.find(' '); cut != std::string_view::npos;
-       cut = field.find(' ', cut + 1)) {
-    ColumnSpec c{std::string(ysi::trim(field.substr(0, cut))),
-                 std::string(ysi::trim(field.substr(cut + 1)))};
+  for (std::size_t cut = field.find(' '); cut != std::string_view::npos; cut = field.find(' ', cut + 1)) {
+    ColumnSpec c{std::string(ysi::trim(field.substr(0, cut))), std::string(ysi::trim(field.substr(cut + 1)))};
     if (map_column(c).known) return c;
   }
   return whole;

@@ -13,17 +13,16 @@ constexpr std::size_t kMaxSdi12Values = 9;
 constexpr double kMaxUtcOffsetH = 14.0;
 
 std::string one_of_date_orders(const std::string& v) {
-  return v == "auto" || date_order_from_text(v)
-             ? ""
-             : "must be auto, y/m/d, m/d/y or d/m/y (or spelt as a header does: "
-               "MM/DD/YYYY, yyyy-mm-dd; got '" + v + "')";
+  return v == "auto" || date_order_from_text(v) ? ""
+                                                : "must be auto, y/m/d, m/d/y or d/m/y (or spelt as a header does: "
+                                                  "MM/DD/YYYY, yyyy-mm-dd; got '" +
+                                                      v + "')";
 }
 
 // SDI-12 addresses are one printable character: 0–9, then A–Z and a–z.
 std::string sdi12_address(const std::string& v) {
   const char a = v.empty() ? '\0' : v[0];
-  const bool ok =
-      v.size() == 1 && ((a >= '0' && a <= '9') || (a >= 'A' && a <= 'Z') || (a >= 'a' && a <= 'z'));
+  const bool ok = v.size() == 1 && ((a >= '0' && a <= '9') || (a >= 'A' && a <= 'Z') || (a >= 'a' && a <= 'z'));
   return ok ? "" : "must be one character 0-9, A-Z or a-z (got '" + v + "')";
 }
 
@@ -34,8 +33,7 @@ YamlNode element(const YamlNode& list, std::size_t i) {
 // `columns: [{name: Temp, unit: C}, …]`; the unit may be left out (pH has none).
 std::vector<ColumnSpec> columns_from_yaml(const YamlNode& list) {
   if (!list.defined()) return {};
-  if (!list.node.IsSequence() || list.node.size() == 0)
-    list.fail("expected a non-empty list of {name, unit}");
+  if (!list.node.IsSequence() || list.node.size() == 0) list.fail("expected a non-empty list of {name, unit}");
   std::vector<ColumnSpec> columns;
   for (std::size_t i = 0; i < list.node.size(); ++i) {
     const YamlNode entry = element(list, i);
@@ -68,8 +66,7 @@ std::map<std::string, TimeNs, std::less<>> lags_from_yaml(const YamlNode& node,
       const std::string hint = closest_match(key, names);
       YamlNode{it->first, node.file, node.path}.fail(
           "unknown parameter '" + key + "'" +
-          (hint.empty() ? " (use the normalised names, e.g. do_concentration)"
-                        : " (did you mean '" + hint + "'?)"));
+          (hint.empty() ? " (use the normalised names, e.g. do_concentration)" : " (did you mean '" + hint + "'?)"));
     }
     lags[key] = seconds_to_ns(p.require<double>(key, delay_s));
   }
@@ -94,8 +91,7 @@ YsiConfig ysi_config_from_yaml(const YamlNode& params) {
   const YamlNode columns = p.at("columns");
   c.columns = columns_from_yaml(columns);
   if (sdi12 && c.columns.empty()) p.missing("columns");  // D responses carry values only
-  if (sdi12 && c.columns.size() > kMaxSdi12Values)
-    columns.fail("an aM! measurement returns at most 9 values");
+  if (sdi12 && c.columns.size() > kMaxSdi12Values) columns.fail("an aM! measurement returns at most 9 values");
   std::vector<std::string> seen;
   bool has_date = false, has_time = false;
   for (std::size_t i = 0; i < c.columns.size(); ++i) {
@@ -104,8 +100,7 @@ YsiConfig ysi_config_from_yaml(const YamlNode& params) {
     has_time = has_time || m.role == ColumnRole::time || m.role == ColumnRole::datetime;
     if (sdi12 && m.role != ColumnRole::parameter)
       element(columns, i).fail("SDI-12 values are numbers: no Date or Time column");
-    if (m.role == ColumnRole::parameter &&
-        std::find(seen.begin(), seen.end(), m.name) != seen.end())
+    if (m.role == ColumnRole::parameter && std::find(seen.begin(), seen.end(), m.name) != seen.end())
       element(columns, i).fail("a second column for parameter '" + m.name + "'");
     seen.push_back(m.name);
   }
@@ -116,8 +111,7 @@ YsiConfig ysi_config_from_yaml(const YamlNode& params) {
   if (order != "auto") c.date_order = date_order_from_text(order);
 
   const YamlNode time_source = p.at("time_source");
-  const bool sonde_time =
-      p.get<std::string>("time_source", "receive", one_of({"receive", "sonde"})) == "sonde";
+  const bool sonde_time = p.get<std::string>("time_source", "receive", one_of({"receive", "sonde"})) == "sonde";
   if (sonde_time && sdi12) time_source.fail("sonde time needs Date/Time columns: six_series only");
   c.time_source = sonde_time ? TimeSource::sonde : TimeSource::receive;
   if (sonde_time && !c.columns.empty() && !(has_date && has_time))
@@ -125,7 +119,8 @@ YsiConfig ysi_config_from_yaml(const YamlNode& params) {
 
   const YamlNode offset = p.at("utc_offset_h");
   if (offset.defined() && !sonde_time) offset.fail("applies to time_source: sonde only");
-  c.utc_offset_ns = seconds_to_ns(p.get("utc_offset_h", 0.0, in_range(-kMaxUtcOffsetH, kMaxUtcOffsetH, "hours")) * 3600.0);
+  c.utc_offset_ns =
+      seconds_to_ns(p.get("utc_offset_h", 0.0, in_range(-kMaxUtcOffsetH, kMaxUtcOffsetH, "hours")) * 3600.0);
 
   // The sonde's own time stamps the sample itself: no output delay to take off.
   const YamlNode latency = p.at("latency_ms");

@@ -48,8 +48,7 @@ std::uint64_t YsiLineTally::rejected_lines() const {
 }
 
 std::uint64_t YsiLineTally::lines() const {
-  return sample_lines + header_lines + preamble_lines + rule_lines + stabilizing_lines +
-         text_lines + rejected_lines();
+  return sample_lines + header_lines + preamble_lines + rule_lines + stabilizing_lines + text_lines + rejected_lines();
 }
 
 std::string summary(const YsiLineTally& tally) {
@@ -78,23 +77,22 @@ std::optional<std::string> no_sample_hint(const YsiLineTally& tally, TextEncodin
     std::string hint = std::to_string(n) +
                        " data lines came before any header seafuse recognised: set `columns` "
                        "in the vessel file, or check the file's header";
-    if (!tally.first_text_line.empty())
-      hint += " (the first line not read: \"" + tally.first_text_line + "\")";
+    if (!tally.first_text_line.empty()) hint += " (the first line not read: \"" + tally.first_text_line + "\")";
     return hint;
   }
   if (tally.rejected_lines() > 0) {
     const auto [reason, count] = most_common(tally);
-    return "every data line was rejected, most often for \"" + reason + "\" (" +
-           std::to_string(count) + " lines); docs/ysi-sonde.md says what each reason means";
+    return "every data line was rejected, most often for \"" + reason + "\" (" + std::to_string(count) +
+           " lines); docs/ysi-sonde.md says what each reason means";
   }
-  if (tally.header_lines > 0)
-    return "a header but no data lines: the file holds no samples";
+  if (tally.header_lines > 0) return "a header but no data lines: the file holds no samples";
   std::string hint = "no line looked like a YSI header or sample";
   if (encoding == TextEncoding::utf16le || encoding == TextEncoding::utf16be)
     hint += " (read as " + std::string(to_string(encoding)) + ")";
   if (!tally.first_text_line.empty()) hint += "; the first line: \"" + tally.first_text_line + "\"";
-  return hint + ". seafuse reads the 6-series output, EcoWatch CSV and KorEXO CSV "
-                "(docs/ysi-sonde.md §4)";
+  return hint +
+         ". seafuse reads the 6-series output, EcoWatch CSV and KorEXO CSV "
+         "(docs/ysi-sonde.md §4)";
 }
 
 }  // namespace sf

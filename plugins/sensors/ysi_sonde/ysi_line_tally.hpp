@@ -21,9 +21,9 @@ struct YsiLineTally {
   std::uint64_t preamble_lines = 0;  ///< `sep=`, KorEXO's title, serial numbers, statistics
   std::uint64_t rule_lines = 0;
   std::uint64_t stabilizing_lines = 0;
-  std::uint64_t text_lines = 0;  ///< menus, prompts, anything not recognised
+  std::uint64_t text_lines = 0;                                ///< menus, prompts, anything not recognised
   std::map<std::string, std::uint64_t, std::less<>> rejected;  ///< reason → lines
-  std::string first_text_line;  ///< the first unrecognised line, for the hint
+  std::string first_text_line;                                 ///< the first unrecognised line, for the hint
 
   void reject(std::string_view reason);
   void text(std::string_view line);

@@ -9,8 +9,7 @@ constexpr std::size_t kDetailChars = 80;
 
 }  // namespace
 
-YsiSondePlugin::YsiSondePlugin(const SensorSetup& setup)
-    : YsiSondePlugin(ysi_config_from_yaml(setup.params)) {}
+YsiSondePlugin::YsiSondePlugin(const SensorSetup& setup) : YsiSondePlugin(ysi_config_from_yaml(setup.params)) {}
 
 YsiSondePlugin::YsiSondePlugin(const YsiConfig& config) {
   if (config.format == YsiFormat::sdi12) {
@@ -24,8 +23,7 @@ void YsiSondePlugin::start(SensorContext& context) {
   if (sdi12_) sdi12_->start(context);
 }
 
-void YsiSondePlugin::on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns,
-                              SensorContext& context) {
+void YsiSondePlugin::on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context) {
   last_receive_ns_ = t_receive_ns;
   text_.clear();
   decoder_.decode(bytes, text_);

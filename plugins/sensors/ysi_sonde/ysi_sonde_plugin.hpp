@@ -16,8 +16,8 @@
 #include "line_framer.hpp"
 #include "sdi12_session.hpp"
 #include "sf/sensor_plugin.hpp"
-#include "text_decoder.hpp"
 #include "six_series_parser.hpp"
+#include "text_decoder.hpp"
 #include "ysi_config.hpp"
 
 namespace sf {
@@ -28,8 +28,7 @@ class YsiSondePlugin : public SensorPlugin {
   explicit YsiSondePlugin(const YsiConfig& config);
 
   void start(SensorContext& context) override;
-  void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns,
-                SensorContext& context) override;
+  void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context) override;
   void on_reconnect(SensorContext& context) override;
   void stop(SensorContext& context) override;
 

@@ -52,8 +52,7 @@ std::optional<double> parse_decimal(std::string_view s) {
   }
   if (digits == 0 || points > 1) return std::nullopt;
   double value = 0;
-  const auto [end, error] =
-      std::from_chars(s.data(), s.data() + s.size(), value, std::chars_format::fixed);
+  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), value, std::chars_format::fixed);
   if (error != std::errc{} || end != s.data() + s.size()) return std::nullopt;
   return negative ? -value : value;
 }

@@ -22,7 +22,7 @@ sim::ScenarioConfig scenario(std::uint64_t seed, double duration_s) {
 TEST(GpsInsConsistency, MonteCarloNeesStaysInsideItsChiSquareBand) {
   // Given N seeded runs of a 5-minute survey with a noise model matching the filter's,
   constexpr int kRuns = 8;
-  constexpr double kSettle = 60.0;  // alignment transients are not the steady state
+  constexpr double kSettle = 60.0;               // alignment transients are not the steady state
   std::vector<std::vector<double>> nees(kRuns);  // per run, at 1 Hz
   double h_sq = 0, heading_sq = 0, raw_count = 0;
   for (int run = 0; run < kRuns; ++run) {
@@ -50,10 +50,11 @@ TEST(GpsInsConsistency, MonteCarloNeesStaysInsideItsChiSquareBand) {
     total += mean;
   }
   const double fraction = static_cast<double>(inside) / steps, average = total / steps;
-  std::printf("NEES: %d runs, %zu steps: average %.2f (9 expected), %.1f %% inside [%.2f, %.2f]; "
-              "horizontal RMS %.2f m, heading RMS %.2f°\n",
-              kRuns, steps, average, 100 * fraction, lo, hi, std::sqrt(h_sq / raw_count),
-              rad_to_deg(std::sqrt(heading_sq / raw_count)));
+  std::printf(
+      "NEES: %d runs, %zu steps: average %.2f (9 expected), %.1f %% inside [%.2f, %.2f]; "
+      "horizontal RMS %.2f m, heading RMS %.2f°\n",
+      kRuns, steps, average, 100 * fraction, lo, hi, std::sqrt(h_sq / raw_count),
+      rad_to_deg(std::sqrt(heading_sq / raw_count)));
   EXPECT_GE(fraction, 0.90);  // the evaluation aim of the navigation issue
   EXPECT_GT(average, 9 * 0.8);
   EXPECT_LT(average, 9 * 1.2);

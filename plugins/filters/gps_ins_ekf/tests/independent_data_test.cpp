@@ -46,7 +46,8 @@ class IndependentStrapdown : public ::testing::Test {
     NavState x;
     x.p_llh = {deg_to_rad(v("lat_deg")), deg_to_rad(v("lon_deg")), v("h_m")};
     x.v_ned_mps = {v("vn"), v("ve"), v("vd")};
-    x.q_nb = Eigen::Quaterniond(dcm_from_rpy(deg_to_rad(v("roll_deg")), deg_to_rad(v("pitch_deg")), deg_to_rad(v("yaw_deg"))));
+    x.q_nb = Eigen::Quaterniond(
+        dcm_from_rpy(deg_to_rad(v("roll_deg")), deg_to_rad(v("pitch_deg")), deg_to_rad(v("yaw_deg"))));
     x.bias_gyro_rps = Vector3(-0.0915077, 0.0967160, -0.0624064) * (kPi / 180);
     x.bias_accel_mps2 = {-0.1548915, -0.1227769, 0.1192973};
     return x;
@@ -101,7 +102,8 @@ TEST_F(IndependentStrapdown, TheAttitudeRateIsTheTrueRotationToTheGyrosNoise) {
   const Residuals r = over_the_survey([](const NavState& x0, const NavState& x1, std::size_t i) {
     NavState x = x0;
     for (std::size_t j = 0; j < 5; ++j)
-      x.q_nb = (x.q_nb * quaternion_from_rotation_vector(state_rates(x, imu_row(i + j)).omega_nb_b * 0.01)).normalized();
+      x.q_nb =
+          (x.q_nb * quaternion_from_rotation_vector(state_rates(x, imu_row(i + j)).omega_nb_b * 0.01)).normalized();
     const Eigen::AngleAxisd aa(Eigen::Quaterniond(x1.q_nb.conjugate() * x.q_nb));
     return Vector3(aa.angle() * aa.axis() / 0.05);
   });

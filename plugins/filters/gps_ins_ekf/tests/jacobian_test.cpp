@@ -37,11 +37,11 @@ struct RandomStates {
 // The step used for each error component: big enough that rounding is negligible
 // against the derivative, small enough that the model's curvature is too.
 double step(int j) {
-  if (j < kPos) return 1e-5;            // attitude, rad
-  if (j < kPos + 2) return 1e-6;        // latitude, longitude, rad (≈ 6 m)
-  if (j == kPos + 2) return 1.0;        // height, m
-  if (j < kBg) return 1e-3;             // velocity, m/s
-  return 1e-6;                          // biases, scale factors
+  if (j < kPos) return 1e-5;      // attitude, rad
+  if (j < kPos + 2) return 1e-6;  // latitude, longitude, rad (≈ 6 m)
+  if (j == kPos + 2) return 1.0;  // height, m
+  if (j < kBg) return 1e-3;       // velocity, m/s
+  return 1e-6;                    // biases, scale factors
 }
 
 // d/dt of the error Δx = x ⊖ x̂ when the true state is x = x̂ ⊕ Δx, both driven by u.
@@ -68,7 +68,9 @@ void expect_blocks_match(const Eigen::MatrixXd& analytic, const Eigen::MatrixXd&
       const double scale = n.cwiseAbs().maxCoeff();
       const double error = (a - n).cwiseAbs().maxCoeff();
       if (scale > 1e-12) {
-        EXPECT_LT(error / scale, 1e-6) << what << " block (" << bi << "," << bj << ")\nanalytic\n" << a << "\nnumeric\n" << n;
+        EXPECT_LT(error / scale, 1e-6) << what << " block (" << bi << "," << bj << ")\nanalytic\n"
+                                       << a << "\nnumeric\n"
+                                       << n;
       } else {
         EXPECT_LT(error, 1e-12) << what << " block (" << bi << "," << bj << ") should be zero\n" << a;
       }

@@ -28,7 +28,8 @@ Outcome run(const GpsInsConfig& config, const sim::ScenarioConfig& c) {
   });
   const auto& k = f.counters();
   Outcome o;
-  o.rejected_share = static_cast<double>(k.rejected_position) / static_cast<double>(k.rejected_position + k.fused_position);
+  o.rejected_share =
+      static_cast<double>(k.rejected_position) / static_cast<double>(k.rejected_position + k.fused_position);
   o.horizontal_rms_m = std::sqrt(sum_sq / n);
   o.resets = k.gps_resets;
   o.inflations = k.gps_inflations;
@@ -63,11 +64,12 @@ TEST(GpsInsRecovery, AnOverconfidentFilterWithCentimetreFixesKeepsTracking) {
   const GpsInsConfig defended = overconfident(c);
   // when both run the same centimetre survey,
   const Outcome before = run(bare, c), after = run(defended, c);
-  std::printf("without recovery: %.1f %% of fixes rejected, %.3f m RMS, %llu restarts; with it: %.1f %%, %.3f m, "
-              "%llu restarts, %llu inflations\n",
-              100 * before.rejected_share, before.horizontal_rms_m, static_cast<unsigned long long>(before.resets),
-              100 * after.rejected_share, after.horizontal_rms_m, static_cast<unsigned long long>(after.resets),
-              static_cast<unsigned long long>(after.inflations));
+  std::printf(
+      "without recovery: %.1f %% of fixes rejected, %.3f m RMS, %llu restarts; with it: %.1f %%, %.3f m, "
+      "%llu restarts, %llu inflations\n",
+      100 * before.rejected_share, before.horizontal_rms_m, static_cast<unsigned long long>(before.resets),
+      100 * after.rejected_share, after.horizontal_rms_m, static_cast<unsigned long long>(after.resets),
+      static_cast<unsigned long long>(after.inflations));
   // then the bare filter loses the fixes, and the defended one keeps them.
   EXPECT_GT(before.rejected_share, 0.05);
   EXPECT_LT(after.rejected_share, 0.01);

@@ -27,11 +27,7 @@ class FilterSink : public sim::ScenarioSink {
  public:
   FilterSink(const sim::ScenarioConfig& c, GpsInsFilter& f, double rate_hz,
              const std::function<void(const StateError&)>& each, const RunOptions& options)
-      : c_(c),
-        filter_(f),
-        every_(std::max(1L, std::lround(c.imu_rate_hz / rate_hz))),
-        each_(each),
-        options_(options) {}
+      : c_(c), filter_(f), every_(std::max(1L, std::lround(c.imu_rate_hz / rate_hz))), each_(each), options_(options) {}
 
   void truth(const sim::TrueState& s) override { truth_ = s; }
 

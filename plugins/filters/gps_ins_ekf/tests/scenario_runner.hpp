@@ -41,8 +41,7 @@ struct RunOptions {
 
 /// Runs the scenario; `each` sees every published state's error (at `rate_hz`).
 /// Returns the filter for inspection.
-GpsInsFilter run_filter(const sim::ScenarioConfig& scenario, const GpsInsConfig& config,
-                        double rate_hz, const std::function<void(const StateError&)>& each,
-                        const RunOptions& options = {});
+GpsInsFilter run_filter(const sim::ScenarioConfig& scenario, const GpsInsConfig& config, double rate_hz,
+                        const std::function<void(const StateError&)>& each, const RunOptions& options = {});
 
 }  // namespace sf::ins::test

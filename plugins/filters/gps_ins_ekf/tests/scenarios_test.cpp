@@ -35,8 +35,10 @@ TEST(GpsInsScenarios, ASixtySecondGpsOutageIsBridgedWithHonestCovarianceGrowth) 
     }
     if (e.t_s > 300) error_after = std::max(error_after, h);
   });
-  std::printf("60 s outage: largest horizontal error %.2f m; σ_h %.2f m before, %.2f m at its end; "
-              "largest error 40–70 s after it %.2f m\n", max_drift, sigma_before, sigma_at_end, error_after);
+  std::printf(
+      "60 s outage: largest horizontal error %.2f m; σ_h %.2f m before, %.2f m at its end; "
+      "largest error 40–70 s after it %.2f m\n",
+      max_drift, sigma_before, sigma_at_end, error_after);
   // then states keep flowing flagged dead reckoning, their uncertainty grows, the
   // error stays within it, and the filter recovers once GPS returns.
   EXPECT_GT(during, 550);
@@ -96,8 +98,8 @@ TEST(GpsInsScenarios, AFaultySecondImuIsIdentifiedAndIsolated) {
     if (flagged_at < 0 && (e.status & kSensorFault)) flagged_at = e.t_s;
     if (e.t_s > 60) worst_heading = std::max(worst_heading, std::abs(e.error(8)));
   });
-  std::printf("faulty IMU: flagged %.1f s after its drift began; largest heading error %.2f°\n",
-              flagged_at - 150, rad_to_deg(worst_heading));
+  std::printf("faulty IMU: flagged %.1f s after its drift began; largest heading error %.2f°\n", flagged_at - 150,
+              rad_to_deg(worst_heading));
   // then it is flagged (bit 3: the fourth input), the primary stays in charge, and
   // the estimate is unharmed.
   EXPECT_GT(flagged_at, 150);

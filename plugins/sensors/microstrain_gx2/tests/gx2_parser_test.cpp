@@ -50,9 +50,7 @@ class Frame {
     bytes_.push_back(v);
     return *this;
   }
-  Frame& u32(std::uint32_t v) {
-    return u8(v >> 24).u8((v >> 16) & 0xFF).u8((v >> 8) & 0xFF).u8(v & 0xFF);
-  }
+  Frame& u32(std::uint32_t v) { return u8(v >> 24).u8((v >> 16) & 0xFF).u8((v >> 8) & 0xFF).u8(v & 0xFF); }
   Frame& f(float v) { return u32(std::bit_cast<std::uint32_t>(v)); }
   Frame& v3(double x, double y, double z) {
     return f(static_cast<float>(x)).f(static_cast<float>(y)).f(static_cast<float>(z));
@@ -98,12 +96,9 @@ Gx2Config mounted(double roll_deg, double pitch_deg, double yaw_deg) {
   return c;
 }
 
-void feed(Gx2Parser& parser, const Bytes& bytes, TimeNs t, RecordingContext& ctx) {
-  parser.feed(bytes, t, ctx);
-}
+void feed(Gx2Parser& parser, const Bytes& bytes, TimeNs t, RecordingContext& ctx) { parser.feed(bytes, t, ctx); }
 
-void expect_vec_near(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected,
-                     double scale = 1.0) {
+void expect_vec_near(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, double scale = 1.0) {
   for (int i = 0; i < 3; ++i)
     EXPECT_NEAR(actual[i], expected[i], f32_tol(expected[i]) * scale + 1e-12) << "component " << i;
 }
@@ -215,9 +210,7 @@ TEST(Gx2Parser, CcCarriesEveryField) {
   Gx2Parser parser{Gx2Config{}};
   RecordingContext ctx;
   const Eigen::Matrix3d C_ns = dcm_from_rpy(0.05, -0.1, 2.5);
-  feed(parser,
-       Frame(0xCC).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).rows(C_ns.transpose()).u32(7).done(),
-       kT0, ctx);
+  feed(parser, Frame(0xCC).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).rows(C_ns.transpose()).u32(7).done(), kT0, ctx);
   EXPECT_EQ(ctx.error_count(), 0);
   const auto imu = ctx.all<ImuSample>();
   ASSERT_EQ(imu.size(), 1u);
@@ -303,8 +296,7 @@ TEST(Gx2Parser, SensorMountedYaw90RotatesVectorsIntoBody) {
   // Yawed +90°: the sensor's x axis points to starboard (body y).
   Gx2Parser parser{mounted(0, 0, 90)};
   RecordingContext ctx;
-  feed(parser, Frame(0xCB).v3(1.0, 0.0, -1.0).v3(0.1, 0.0, 0.3).v3(0.2, 0.0, 0.4).u32(7).done(),
-       kT0, ctx);
+  feed(parser, Frame(0xCB).v3(1.0, 0.0, -1.0).v3(0.1, 0.0, 0.3).v3(0.2, 0.0, 0.4).u32(7).done(), kT0, ctx);
   const auto imu = ctx.all<ImuSample>();
   ASSERT_EQ(imu.size(), 1u);
   EXPECT_LT((imu[0].f_b_mps2 - Eigen::Vector3d(0.0, kG, -kG)).norm(), 1e-12);
@@ -317,9 +309,7 @@ TEST(Gx2Parser, SensorMountedYaw90OrientationGivesTheBodyHeading) {
   // bow points west.
   Gx2Parser parser{mounted(0, 0, 90)};
   RecordingContext ctx;
-  feed(parser,
-       Frame(0xC8).v3(kAccel_g).v3(kRate_rps).rows(Eigen::Matrix3d::Identity()).u32(7).done(), kT0,
-       ctx);
+  feed(parser, Frame(0xC8).v3(kAccel_g).v3(kRate_rps).rows(Eigen::Matrix3d::Identity()).u32(7).done(), kT0, ctx);
   const auto imu = ctx.all<ImuSample>();
   ASSERT_EQ(imu.size(), 1u);
   const Eigen::Matrix3d C_nb = imu[0].q_nb->toRotationMatrix();
@@ -348,8 +338,7 @@ TEST(Gx2Parser, UpsideDownSensorGivesALevelBody) {
   config.declination_deg = -5.0;
   Gx2Parser parser{config};
   RecordingContext ctx;
-  feed(parser, Frame(0xCF).v3(kPi, 0.0, deg_to_rad(30.0)).v3(0.0, 0.0, 0.2).u32(7).done(), kT0,
-       ctx);
+  feed(parser, Frame(0xCF).v3(kPi, 0.0, deg_to_rad(30.0)).v3(0.0, 0.0, 0.2).u32(7).done(), kT0, ctx);
   const auto att = ctx.all<Attitude>();
   const auto imu = ctx.all<ImuSample>();
   ASSERT_EQ(att.size(), 1u);
@@ -368,18 +357,10 @@ TEST(Gx2Parser, UpsideDownSensorOrientationMatrixGivesTheBodyAttitude) {
   config.declination_deg = 10.0;
   Gx2Parser parser{config};
   RecordingContext ctx;
-  const Eigen::Matrix3d C_mn_s =
-      Rz_deg(30.0) * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d C_mn_s = Rz_deg(30.0) * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).toRotationMatrix();
   // At rest the sensor, z up, reads +1 g on z.
-  feed(parser,
-       Frame(0xCC)
-           .v3(0.0, 0.0, 1.0)
-           .v3(kRate_rps)
-           .v3(kMag_gauss)
-           .rows(C_mn_s.transpose())
-           .u32(7)
-           .done(),
-       kT0, ctx);
+  feed(parser, Frame(0xCC).v3(0.0, 0.0, 1.0).v3(kRate_rps).v3(kMag_gauss).rows(C_mn_s.transpose()).u32(7).done(), kT0,
+       ctx);
   const auto imu = ctx.all<ImuSample>();
   ASSERT_EQ(imu.size(), 1u);
   ASSERT_TRUE(imu[0].q_nb);
@@ -399,8 +380,7 @@ TEST(Gx2Parser, UnmountedEulerShortcutAgreesWithTheRotationRoute) {
   for (double roll : {-179.0, -30.0, 0.0, 45.0, 179.5})
     for (double pitch : {-89.0, -10.0, 0.0, 60.0})
       for (double yaw : {-179.0, -90.0, 0.0, 120.0, 178.0}) {
-        const Bytes frame =
-            Frame(0xCE).v3(deg_to_rad(roll), deg_to_rad(pitch), deg_to_rad(yaw)).u32(1).done();
+        const Bytes frame = Frame(0xCE).v3(deg_to_rad(roll), deg_to_rad(pitch), deg_to_rad(yaw)).u32(1).done();
         shortcut.feed(frame, kT0, a);
         general.feed(frame, kT0, b);
       }
@@ -429,9 +409,8 @@ TEST(Gx2Parser, TimerGivesRelativeTimesAndTheLatencyIsTheWireTime) {
   feed(parser, c2(t0_ticks + kTicksPerSecond), kT0 + kNsPerSecond + 4'000'000, ctx);
   ASSERT_EQ(ctx.measurements.size(), 2u);
   EXPECT_EQ(ctx.measurements[0].header.t_valid_ns, kT0 - wire_ns(31));
-  EXPECT_NEAR(static_cast<double>(ctx.measurements[1].header.t_valid_ns -
-                                  ctx.measurements[0].header.t_valid_ns),
-              1e9, 1.0);
+  EXPECT_NEAR(static_cast<double>(ctx.measurements[1].header.t_valid_ns - ctx.measurements[0].header.t_valid_ns), 1e9,
+              1.0);
   EXPECT_EQ(ctx.measurements[1].header.t_receive_ns, kT0 + kNsPerSecond + 4'000'000);
 }
 
@@ -453,9 +432,8 @@ TEST(Gx2Parser, TimerWrapAroundKeepsTimeGoingForward) {
   feed(parser, c2(std::numeric_limits<std::uint32_t>::max() - half_step + 1), kT0, ctx);
   feed(parser, c2(half_step), kT0 + 10'000'000, ctx);
   ASSERT_EQ(ctx.measurements.size(), 2u);
-  EXPECT_NEAR(static_cast<double>(ctx.measurements[1].header.t_valid_ns -
-                                  ctx.measurements[0].header.t_valid_ns),
-              1e7, 1.0);
+  EXPECT_NEAR(static_cast<double>(ctx.measurements[1].header.t_valid_ns - ctx.measurements[0].header.t_valid_ns), 1e7,
+              1.0);
 }
 
 // ---------------------------------------------------------------------------
@@ -498,8 +476,7 @@ TEST(Gx2Parser, GarbageCountsOncePerRunOfUnknownBytes) {
 TEST(Gx2Parser, StreamJoinedMidFrameSyncsOnTheFirstGoodReply) {
   Gx2Parser parser{Gx2Config{}};
   RecordingContext ctx;
-  const Bytes first =
-      Frame(0xCC).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).rows(heading30_M()).u32(1).done();
+  const Bytes first = Frame(0xCC).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).rows(heading30_M()).u32(1).done();
   const Bytes tail(first.begin() + 23, first.end());
   feed(parser, cat({tail, c2(2), c2(3)}), kT0, ctx);
   EXPECT_EQ(ctx.measurements.size(), 2u);
@@ -542,8 +519,7 @@ TEST(Gx2Parser, NonFiniteValuesWithAValidChecksumAreRejected) {
   Eigen::Matrix3d M_inf = Eigen::Matrix3d::Identity();
   M_inf(2, 1) = inf;
   feed(parser, Frame(0xC2).v3(0.0, nan, -1.0).v3(kRate_rps).u32(1).done(), kT0, ctx);
-  feed(parser, Frame(0xCC).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).rows(M_inf).u32(2).done(), kT0,
-       ctx);
+  feed(parser, Frame(0xCC).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).rows(M_inf).u32(2).done(), kT0, ctx);
   feed(parser, Frame(0xCE).v3(0.0, 0.0, -inf).u32(3).done(), kT0, ctx);
   EXPECT_EQ(ctx.errors["non-finite value"], 3);
   EXPECT_EQ(ctx.errors["bad checksum"], 0);
@@ -566,8 +542,7 @@ TEST(Gx2Parser, AbsurdValuesAreRejectedPlausibleOnesKept) {
   EXPECT_EQ(ctx.errors["value out of range"], 6);
   EXPECT_TRUE(ctx.measurements.empty());
   // Just inside the limits: a hard slam, a fast spin, a strong local field.
-  feed(parser, Frame(0xCB).v3(49.0, 0.0, 0.0).v3(0.0, 0.0, 49.0).v3(9.0, 0.0, 0.0).u32(7).done(),
-       kT0, ctx);
+  feed(parser, Frame(0xCB).v3(49.0, 0.0, 0.0).v3(0.0, 0.0, 49.0).v3(9.0, 0.0, 0.0).u32(7).done(), kT0, ctx);
   EXPECT_EQ(ctx.measurements.size(), 1u);
 }
 
@@ -576,20 +551,19 @@ Bytes mixed_stream() {
   Bytes bad = Frame(0xC8).v3(kAccel_g).v3(kRate_rps).rows(heading30_M()).u32(60).done();
   bad[30] ^= 0x04;
   const Bytes last = c2(90);
-  return cat(
-      {{0x01, 0x02, 0xC2, 0x03},  // 0xC2 here is a false header
-       c2(10),
-       Frame(0xCC).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).rows(heading30_M()).u32(20).done(),
-       Frame(0xCE).v3(kEuler_rad).u32(30).done(),
-       {0x00},
-       Frame(0xCF).v3(kEuler_rad).v3(kRate_rps).u32(40).done(),
-       bad,
-       Frame(0xD2).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).u32(50).done(),
-       Frame(0xC4).u8(0xCC).u32(55).done(),
-       Frame(0xC8).v3(kAccel_g).v3(kRate_rps).rows(heading30_M()).u32(70).done(),
-       Frame(0xCB).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).u32(80).done(),
-       {0x10, 0x11},
-       Bytes(last.begin(), last.begin() + 12)});  // cut off at the end
+  return cat({{0x01, 0x02, 0xC2, 0x03},  // 0xC2 here is a false header
+              c2(10),
+              Frame(0xCC).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).rows(heading30_M()).u32(20).done(),
+              Frame(0xCE).v3(kEuler_rad).u32(30).done(),
+              {0x00},
+              Frame(0xCF).v3(kEuler_rad).v3(kRate_rps).u32(40).done(),
+              bad,
+              Frame(0xD2).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).u32(50).done(),
+              Frame(0xC4).u8(0xCC).u32(55).done(),
+              Frame(0xC8).v3(kAccel_g).v3(kRate_rps).rows(heading30_M()).u32(70).done(),
+              Frame(0xCB).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).u32(80).done(),
+              {0x10, 0x11},
+              Bytes(last.begin(), last.begin() + 12)});  // cut off at the end
 }
 
 void expect_same(const RecordingContext& a, const RecordingContext& b, const std::string& what) {
@@ -719,12 +693,11 @@ TEST(Gx2Plugin, WritesStartOnStartAndStopOnStop) {
 }
 
 TEST(Gx2Plugin, CommandMayBeAnIntOrAHexString) {
-  for (const auto& [yaml, expected] :
-       std::vector<std::pair<std::string, std::uint8_t>>{{"", 0xCC},
-                                                         {"command: 206\n", 0xCE},
-                                                         {"command: \"0xCB\"\n", 0xCB},
-                                                         {"command: 0xc2\n", 0xC2},
-                                                         {"command: 0xD2\n", 0xD2}}) {
+  for (const auto& [yaml, expected] : std::vector<std::pair<std::string, std::uint8_t>>{{"", 0xCC},
+                                                                                        {"command: 206\n", 0xCE},
+                                                                                        {"command: \"0xCB\"\n", 0xCB},
+                                                                                        {"command: 0xc2\n", 0xC2},
+                                                                                        {"command: 0xD2\n", 0xD2}}) {
     MicrostrainGx2Plugin plugin(setup_from(yaml));
     RecordingContext ctx;
     plugin.start(ctx);
@@ -744,10 +717,9 @@ TEST(Gx2Plugin, SendCommandsFalseWritesNothing) {
 
 TEST(Gx2Plugin, BadParamsAreConfigErrors) {
   for (const std::string yaml :
-       {"gravity: 9.81\n", "command: 0xC4\n", "command: 0xFA\n", "command: 0xC1\n",
-        "command: \"0xZZ\"\n", "command: 300\n", "command: [1, 2]\n", "gravity_mps2: -1\n",
-        "declination_deg: 200\n", "latency_ms: -2\n", "sigma_heading_deg: 0\n",
-        "send_commands: maybe\n"}) {
+       {"gravity: 9.81\n", "command: 0xC4\n", "command: 0xFA\n", "command: 0xC1\n", "command: \"0xZZ\"\n",
+        "command: 300\n", "command: [1, 2]\n", "gravity_mps2: -1\n", "declination_deg: 200\n", "latency_ms: -2\n",
+        "sigma_heading_deg: 0\n", "send_commands: maybe\n"}) {
     EXPECT_THROW(MicrostrainGx2Plugin{setup_from(yaml)}, ConfigError) << yaml;
   }
   try {
@@ -762,8 +734,7 @@ TEST(Gx2Plugin, BadParamsAreConfigErrors) {
 TEST(Gx2Plugin, ParsesWithItsParamsAndMounting) {
   Mounting mounting;
   mounting.rpy_deg = {0, 0, 90};
-  MicrostrainGx2Plugin plugin(
-      setup_from("gravity_mps2: 9.81\ndeclination_deg: 5\nlatency_ms: 1\n", mounting));
+  MicrostrainGx2Plugin plugin(setup_from("gravity_mps2: 9.81\ndeclination_deg: 5\nlatency_ms: 1\n", mounting));
   RecordingContext ctx;
   plugin.on_bytes(cat({Frame(0xC2).v3(1.0, 0.0, 0.0).v3(kRate_rps).u32(1).done(),
                        Frame(0xCE).v3(0.0, 0.0, deg_to_rad(100.0)).u32(2).done()}),
@@ -805,20 +776,14 @@ TEST(Gx2Writer, MatchesTheHandBuiltFramesAndParsesBack) {
   v.M = heading30_M();
   v.euler_rad = kEuler_rad;
   v.timer_ticks = 0x01020304;
-  EXPECT_EQ(sim::gx2_reply(0xC2, v),
-            Frame(0xC2).v3(kAccel_g).v3(kRate_rps).u32(v.timer_ticks).done());
-  EXPECT_EQ(sim::gx2_reply(0xC8, v),
-            Frame(0xC8).v3(kAccel_g).v3(kRate_rps).rows(v.M).u32(v.timer_ticks).done());
-  EXPECT_EQ(sim::gx2_reply(0xCB, v),
-            Frame(0xCB).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).u32(v.timer_ticks).done());
-  EXPECT_EQ(
-      sim::gx2_reply(0xCC, v),
-      Frame(0xCC).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).rows(v.M).u32(v.timer_ticks).done());
+  EXPECT_EQ(sim::gx2_reply(0xC2, v), Frame(0xC2).v3(kAccel_g).v3(kRate_rps).u32(v.timer_ticks).done());
+  EXPECT_EQ(sim::gx2_reply(0xC8, v), Frame(0xC8).v3(kAccel_g).v3(kRate_rps).rows(v.M).u32(v.timer_ticks).done());
+  EXPECT_EQ(sim::gx2_reply(0xCB, v), Frame(0xCB).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).u32(v.timer_ticks).done());
+  EXPECT_EQ(sim::gx2_reply(0xCC, v),
+            Frame(0xCC).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).rows(v.M).u32(v.timer_ticks).done());
   EXPECT_EQ(sim::gx2_reply(0xCE, v), Frame(0xCE).v3(kEuler_rad).u32(v.timer_ticks).done());
-  EXPECT_EQ(sim::gx2_reply(0xCF, v),
-            Frame(0xCF).v3(kEuler_rad).v3(kRate_rps).u32(v.timer_ticks).done());
-  EXPECT_EQ(sim::gx2_reply(0xD2, v),
-            Frame(0xD2).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).u32(v.timer_ticks).done());
+  EXPECT_EQ(sim::gx2_reply(0xCF, v), Frame(0xCF).v3(kEuler_rad).v3(kRate_rps).u32(v.timer_ticks).done());
+  EXPECT_EQ(sim::gx2_reply(0xD2, v), Frame(0xD2).v3(kAccel_g).v3(kRate_rps).v3(kMag_gauss).u32(v.timer_ticks).done());
 
   Gx2Parser parser{Gx2Config{}};
   RecordingContext ctx;
@@ -839,16 +804,14 @@ TEST(Gx2Writer, MatchesTheHandBuiltFramesAndParsesBack) {
       EXPECT_NEAR(rad_to_deg(rpy_from_dcm(s.q_nb->toRotationMatrix()).z()), 30.0, 1e-5);
     }
   }
-  for (const Attitude& a : att)
-    EXPECT_NEAR(a.heading_true_deg, rad_to_deg(1.5), rad_to_deg(f32_tol(1.5)));
+  for (const Attitude& a : att) EXPECT_NEAR(a.heading_true_deg, rad_to_deg(1.5), rad_to_deg(f32_tol(1.5)));
 }
 
 TEST(Gx2Writer, ReproducesTheDocumentVectors) {
   sim::Gx2Values ce;
   ce.euler_rad = kEuler_rad;
   ce.timer_ticks = 123456;
-  EXPECT_EQ(sim::gx2_reply(0xCE, ce),
-            hex("CE 3D CC CC CD BE 4C CC CD 3F C0 00 00 00 01 E2 40 08 35"));
+  EXPECT_EQ(sim::gx2_reply(0xCE, ce), hex("CE 3D CC CC CD BE 4C CC CD 3F C0 00 00 00 01 E2 40 08 35"));
   sim::Gx2Values c2v;
   c2v.accel_g = {0, 0, -1};
   c2v.rate_rps = kRate_rps;

@@ -26,8 +26,7 @@ constexpr const char* kHcHdg = "$HCHDG,271.1,10.7,E,12.2,W*52\r\n";
 constexpr const char* kSdHdg = "$SDHDG,234.6,,,1.3,E*34\r\n";
 constexpr const char* kGpHdt = "$GPHDT,274.07,T*03\r\n";
 constexpr const char* kHcHdt = "$HCHDT,86.2,T*15\r\n";
-constexpr const char* kHcXdr =
-    "$HCXDR,A,171,D,PITCH,A,-37,D,ROLL,G,367,,MAGX,G,2420,,MAGY,G,-8984,,MAGZ*41\r\n";
+constexpr const char* kHcXdr = "$HCXDR,A,171,D,PITCH,A,-37,D,ROLL,G,367,,MAGX,G,2420,,MAGY,G,-8984,,MAGZ*41\r\n";
 constexpr const char* kHpr = "$PTNTHPR,85.9,N,-0.9,N,0.8,N*2C\r\n";
 constexpr const char* kOs5000 = "$C320.5P0.2R-18.3T19.0*3C\r\n";
 
@@ -48,9 +47,7 @@ std::string config_error_of(F f) {
 
 struct Compass {
   explicit Compass(const std::string& yaml = "") : parser(config_of(yaml)) {}
-  void feed(std::string_view line, TimeNs t_receive_ns = 0) {
-    parser.feed(bytes_of(line), t_receive_ns, ctx);
-  }
+  void feed(std::string_view line, TimeNs t_receive_ns = 0) { parser.feed(bytes_of(line), t_receive_ns, ctx); }
   std::vector<Attitude> attitudes() const { return ctx.all<Attitude>(); }
   int log_lines_containing(std::string_view word) const {
     int n = 0;
@@ -181,8 +178,7 @@ TEST(NmeaCompass, AutoTakesTheFirstHeadingTypeAndIgnoresTheOthers) {
   EXPECT_EQ(run.parser.heading_source(), HeadingSource::hdg);
   const auto a = run.attitudes();
   ASSERT_EQ(a.size(), 3u);  // one per epoch, not three
-  for (int epoch = 0; epoch < 3; ++epoch)
-    EXPECT_NEAR(a[epoch].heading_true_deg, 10.0 * epoch + 1.0, 1e-6);
+  for (int epoch = 0; epoch < 3; ++epoch) EXPECT_NEAR(a[epoch].heading_true_deg, 10.0 * epoch + 1.0, 1e-6);
   EXPECT_EQ(run.log_lines_containing("heading from HDG"), 1);
   EXPECT_EQ(run.ctx.error_count(), 0);
 }
@@ -249,8 +245,8 @@ TEST(NmeaCompass, PtnthprGivesHeadingPitchAndRoll) {
 
 TEST(NmeaCompass, PtnthprAlarmsAreCountedAndSkipped) {
   Compass run("declination_deg: 0");
-  run.feed("$PTNTHPR,,N,-1.5,N,,P*03\r\n");    // roll high alarm (HMR3000 manual §3.12)
-  run.feed("$PTNTHPR,,P,0.3,N,0.1,N*06\r\n");  // magnetometer high alarm
+  run.feed("$PTNTHPR,,N,-1.5,N,,P*03\r\n");                     // roll high alarm (HMR3000 manual §3.12)
+  run.feed("$PTNTHPR,,P,0.3,N,0.1,N*06\r\n");                   // magnetometer high alarm
   run.feed(nmea::with_checksum("PTNTHPR,85.0,L,0.3,N,0.1,N"));  // low alarm, heading sent anyway
   run.feed(kHpr);
   EXPECT_EQ(run.ctx.errors["PTNTHPR alarm"], 3);
@@ -263,7 +259,7 @@ TEST(NmeaCompass, PtnthprWarningsStillEmitAreNotErrorsAndLogOnce) {
   // Decision (see on_ptnthpr): a warning is a disturbed but working compass, so the
   // heading is used and no parse error is counted; one warning goes to the log.
   Compass run("declination_deg: 0");
-  run.feed("$PTNTHPR,72.9,N,-1.6,N,-29.6,O*33\r\n");  // roll high warning (manual §3.12)
+  run.feed("$PTNTHPR,72.9,N,-1.6,N,-29.6,O*33\r\n");               // roll high warning (manual §3.12)
   run.feed(nmea::with_checksum("PTNTHPR,73.0,M,-1.6,N,-29.6,N"));  // magnetic low warning
   const auto a = run.attitudes();
   ASSERT_EQ(a.size(), 2u);
@@ -278,8 +274,7 @@ TEST(NmeaCompass, Os5000LineIsReadByTag) {
   Compass run("declination_deg: 2.0");
   run.feed(kOs5000);
   // The manual's full-format example, and tags in another order with a depth tag.
-  run.feed(nmea::with_checksum(
-      "C212.4P2.5R-14.0T28.4Mx107977.90My-79422.00Mz173.27Ax0.045Ay-0.245Az0.977"));
+  run.feed(nmea::with_checksum("C212.4P2.5R-14.0T28.4Mx107977.90My-79422.00Mz173.27Ax0.045Ay-0.245Az0.977"));
   run.feed(nmea::with_checksum("C10.0T21.1D21.01R-1.5P3.0"));
   const auto a = run.attitudes();
   ASSERT_EQ(a.size(), 3u);
@@ -424,36 +419,25 @@ TEST(NmeaCompassConfig, ReadsEveryKey) {
 
 TEST(NmeaCompassConfig, BadValuesThrowConfigErrorNamingTheKey) {
   auto error = [](const std::string& yaml) { return config_error_of([&] { config_of(yaml); }); };
-  EXPECT_NE(error("heading_from: GYRO").find("params.heading_from: must be one of"),
-            std::string::npos);
+  EXPECT_NE(error("heading_from: GYRO").find("params.heading_from: must be one of"), std::string::npos);
   EXPECT_NE(error("heading_from: hdg").find("heading_from"), std::string::npos);
   EXPECT_NE(error("declination_deg: 200").find("params.declination_deg"), std::string::npos);
   EXPECT_NE(error("sigma_heading_deg: 0").find("params.sigma_heading_deg"), std::string::npos);
-  EXPECT_NE(error("sigma_roll_pitch_deg: -1").find("params.sigma_roll_pitch_deg"),
-            std::string::npos);
+  EXPECT_NE(error("sigma_roll_pitch_deg: -1").find("params.sigma_roll_pitch_deg"), std::string::npos);
   EXPECT_NE(error("latency_ms: -5").find("params.latency_ms"), std::string::npos);
-  EXPECT_NE(error("deviation_table: 3").find("params.deviation_table: expected a list"),
+  EXPECT_NE(error("deviation_table: 3").find("params.deviation_table: expected a list"), std::string::npos);
+  EXPECT_NE(error("deviation_table: [[0, 1], [90, 1, 2]]").find("params.deviation_table[1]: expected a pair"),
             std::string::npos);
-  EXPECT_NE(error("deviation_table: [[0, 1], [90, 1, 2]]")
-                .find("params.deviation_table[1]: expected a pair"),
-            std::string::npos);
-  EXPECT_NE(error("deviation_table: [[0, 1], 5]").find("params.deviation_table[1]"),
-            std::string::npos);
-  EXPECT_NE(error("deviation_table: [[360, 1]]")
-                .find("params.deviation_table[0]: magnetic heading must be in [0, 360)"),
-            std::string::npos);
-  EXPECT_NE(error("deviation_table: [[-1, 1]]").find("params.deviation_table[0]"),
-            std::string::npos);
-  EXPECT_NE(error("deviation_table: [[10, 1], [10, 2]]").find("params.deviation_table[1]"),
-            std::string::npos);
-  EXPECT_NE(error("deviation_table: [[10, abc]]").find("params.deviation_table[0][1]"),
-            std::string::npos);
-  EXPECT_NE(error("declinaton_deg: 3").find("unknown key 'declinaton_deg' (did you mean"),
-            std::string::npos);
+  EXPECT_NE(error("deviation_table: [[0, 1], 5]").find("params.deviation_table[1]"), std::string::npos);
+  EXPECT_NE(
+      error("deviation_table: [[360, 1]]").find("params.deviation_table[0]: magnetic heading must be in [0, 360)"),
+      std::string::npos);
+  EXPECT_NE(error("deviation_table: [[-1, 1]]").find("params.deviation_table[0]"), std::string::npos);
+  EXPECT_NE(error("deviation_table: [[10, 1], [10, 2]]").find("params.deviation_table[1]"), std::string::npos);
+  EXPECT_NE(error("deviation_table: [[10, abc]]").find("params.deviation_table[0][1]"), std::string::npos);
+  EXPECT_NE(error("declinaton_deg: 3").find("unknown key 'declinaton_deg' (did you mean"), std::string::npos);
   // The line and column of the offending node are named too.
-  EXPECT_EQ(error("sigma_heading_deg: 1\ndeviation_table: [[0, 1], [400, 1]]")
-                .rfind("compass.yaml:2:", 0),
-            0u);
+  EXPECT_EQ(error("sigma_heading_deg: 1\ndeviation_table: [[0, 1], [400, 1]]").rfind("compass.yaml:2:", 0), 0u);
 }
 
 }  // namespace

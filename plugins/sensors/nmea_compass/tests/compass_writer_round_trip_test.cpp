@@ -19,10 +19,8 @@ using test::RecordingContext;
 // One decimal printed: a value is off by at most half a unit of the last digit.
 constexpr double kPrintedTolDeg = 0.05 + 1e-9;
 
-std::vector<Attitude> parse(const std::string& yaml, const std::vector<std::string>& lines,
-                            RecordingContext& ctx) {
-  NmeaCompassParser parser(
-      compass_config_from_yaml(YamlNode{YAML::Load(yaml), "compass.yaml", "params"}));
+std::vector<Attitude> parse(const std::string& yaml, const std::vector<std::string>& lines, RecordingContext& ctx) {
+  NmeaCompassParser parser(compass_config_from_yaml(YamlNode{YAML::Load(yaml), "compass.yaml", "params"}));
   for (const auto& line : lines) {
     EXPECT_TRUE(line.ends_with("\r\n")) << line;
     parser.feed(bytes_of(line), 0, ctx);
@@ -44,16 +42,14 @@ TEST(CompassWriter, EveryLineParsesBackToTheValuesWritten) {
   const double heading_deg = 123.456, pitch_deg = -4.321, roll_deg = 7.654;
 
   RecordingContext hdg_ctx;
-  const auto hdg =
-      parse("heading_from: HDG", {sim::hdg_sentence(heading_deg, 2.34, -5.67, "HE")}, hdg_ctx);
+  const auto hdg = parse("heading_from: HDG", {sim::hdg_sentence(heading_deg, 2.34, -5.67, "HE")}, hdg_ctx);
   ASSERT_EQ(hdg.size(), 1u);
   // Three printed values, each within half a unit of the last digit.
   EXPECT_NEAR(hdg[0].heading_true_deg, heading_deg + 2.34 - 5.67, 3 * kPrintedTolDeg);
 
   RecordingContext hdt_ctx;
-  const auto hdt = parse(
-      "heading_from: HDT",
-      {sim::xdr_pitch_roll_sentence(pitch_deg, roll_deg), sim::hdt_sentence(heading_deg)}, hdt_ctx);
+  const auto hdt = parse("heading_from: HDT",
+                         {sim::xdr_pitch_roll_sentence(pitch_deg, roll_deg), sim::hdt_sentence(heading_deg)}, hdt_ctx);
   ASSERT_EQ(hdt.size(), 1u);
   EXPECT_NEAR(hdt[0].heading_true_deg, heading_deg, kPrintedTolDeg);
   ASSERT_TRUE(hdt[0].pitch_deg && hdt[0].roll_deg);
@@ -67,23 +63,20 @@ TEST(CompassWriter, EveryLineParsesBackToTheValuesWritten) {
 
   RecordingContext hpr_ctx;
   const auto hpr =
-      parse("declination_deg: 0",
-            {sim::ptnthpr_sentence(heading_deg, pitch_deg, roll_deg, 'N', 'O', 'N')}, hpr_ctx);
+      parse("declination_deg: 0", {sim::ptnthpr_sentence(heading_deg, pitch_deg, roll_deg, 'N', 'O', 'N')}, hpr_ctx);
   ASSERT_EQ(hpr.size(), 1u);
   EXPECT_NEAR(hpr[0].heading_true_deg, heading_deg, kPrintedTolDeg);
   EXPECT_NEAR(*hpr[0].pitch_deg, pitch_deg, kPrintedTolDeg);
   EXPECT_NEAR(*hpr[0].roll_deg, roll_deg, kPrintedTolDeg);
 
   RecordingContext os_ctx;
-  const auto os = parse("declination_deg: 0",
-                        {sim::os5000_line(heading_deg, pitch_deg, roll_deg, 21.5)}, os_ctx);
+  const auto os = parse("declination_deg: 0", {sim::os5000_line(heading_deg, pitch_deg, roll_deg, 21.5)}, os_ctx);
   ASSERT_EQ(os.size(), 1u);
   EXPECT_NEAR(os[0].heading_true_deg, heading_deg, kPrintedTolDeg);
   EXPECT_NEAR(*os[0].pitch_deg, pitch_deg, kPrintedTolDeg);
   EXPECT_NEAR(*os[0].roll_deg, roll_deg, kPrintedTolDeg);
 
-  for (const auto* ctx : {&hdg_ctx, &hdt_ctx, &hdm_ctx, &hpr_ctx, &os_ctx})
-    EXPECT_EQ(ctx->error_count(), 0);
+  for (const auto* ctx : {&hdg_ctx, &hdt_ctx, &hdm_ctx, &hpr_ctx, &os_ctx}) EXPECT_EQ(ctx->error_count(), 0);
 }
 
 TEST(CompassWriter, HeadingsNearNorthStayInRange) {

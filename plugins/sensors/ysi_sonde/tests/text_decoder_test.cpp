@@ -63,15 +63,28 @@ TEST(TextDecoder, LoneSurrogatesBecomeReplacementCharactersAndAreCounted) {
   TextDecoder d;
   std::string out;
   // A high surrogate followed by 'A', then a lone low surrogate.
-  d.decode(bytes_of(std::string("\xFF\xFE\x3D\xD8" "A\0\x00\xDE" "B\0", 10)), out);
-  EXPECT_EQ(out, "\xEF\xBF\xBD" "A" "\xEF\xBF\xBD" "B");
+  d.decode(bytes_of(std::string("\xFF\xFE\x3D\xD8"
+                                "A\0\x00\xDE"
+                                "B\0",
+                                10)),
+           out);
+  EXPECT_EQ(out,
+            "\xEF\xBF\xBD"
+            "A"
+            "\xEF\xBF\xBD"
+            "B");
   EXPECT_EQ(d.invalid_units(), 2u);
 }
 
 TEST(TextDecoder, LatinOneAndSerialNoiseArePassedThrough) {
   // The sondes' Latin-1 µ (B5), and a break (00) in serial data: not UTF-16.
   EXPECT_EQ(decode_whole("uS\xB5"), "uS\xB5");
-  EXPECT_EQ(decode_whole(std::string("\0\x01" "abc", 5)), std::string("\0\x01" "abc", 5));
+  EXPECT_EQ(decode_whole(std::string("\0\x01"
+                                     "abc",
+                                     5)),
+            std::string("\0\x01"
+                        "abc",
+                        5));
   EXPECT_EQ(decode_whole(std::string("a\0\x01\0", 4)), std::string("a\0\x01\0", 4));
   // Fewer bytes than it takes to decide: passed on at the end.
   EXPECT_EQ(decode_whole("a"), "a");
@@ -80,7 +93,10 @@ TEST(TextDecoder, LatinOneAndSerialNoiseArePassedThrough) {
 TEST(TextDecoder, ResetStartsANewStream) {
   TextDecoder d;
   std::string out;
-  d.decode(bytes_of(std::string("\xFF\xFE" "a\0", 4)), out);
+  d.decode(bytes_of(std::string("\xFF\xFE"
+                                "a\0",
+                                4)),
+           out);
   d.reset();
   d.decode(bytes_of("abcd"), out);
   EXPECT_EQ(out, "aabcd");

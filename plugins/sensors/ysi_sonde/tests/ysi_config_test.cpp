@@ -44,15 +44,12 @@ TEST(YsiConfig, DefaultsWithNoParams) {
 }
 
 TEST(YsiConfig, UnknownKeysAndBadValuesNameFileLineAndColumn) {
-  auto error = [](const std::string& yaml) {
-    return config_error_of([&] { ysi_config_of(yaml); });
-  };
+  auto error = [](const std::string& yaml) { return config_error_of([&] { ysi_config_of(yaml); }); };
   EXPECT_NE(error("latency_ms: 5\nlagg_s: {}").find("sonde.yaml:2:1"), std::string::npos);
   EXPECT_NE(error("latency_ms: 5\nlagg_s: {}").find("did you mean 'lag_s'"), std::string::npos);
   EXPECT_NE(error("format: nmea").find("six_series or sdi12"), std::string::npos);
   EXPECT_NE(error("latency_ms: -1").find("must not be negative"), std::string::npos);
-  EXPECT_NE(error("lag_s: {do_concentation: 8}").find("did you mean 'do_concentration'"),
-            std::string::npos);
+  EXPECT_NE(error("lag_s: {do_concentation: 8}").find("did you mean 'do_concentration'"), std::string::npos);
   EXPECT_NE(error("lag_s: {do_concentration: -8}").find("must not be negative"), std::string::npos);
   EXPECT_NE(error("date_order: ymd").find("y/m/d"), std::string::npos);
   EXPECT_NE(error("date_order: y/y/d").find("y/m/d"), std::string::npos);
@@ -60,37 +57,29 @@ TEST(YsiConfig, UnknownKeysAndBadValuesNameFileLineAndColumn) {
   EXPECT_NE(error("time_source: gps").find("receive or sonde"), std::string::npos);
   EXPECT_NE(error("utc_offset_h: 2").find("time_source: sonde only"), std::string::npos);
   EXPECT_NE(error("time_source: sonde\nutc_offset_h: 15").find("[-14, 14]"), std::string::npos);
-  EXPECT_NE(error("time_source: sonde\nlatency_ms: 5").find("time_source: receive only"),
-            std::string::npos);
+  EXPECT_NE(error("time_source: sonde\nlatency_ms: 5").find("time_source: receive only"), std::string::npos);
   EXPECT_NE(error("address: 1").find("format: sdi12 only"), std::string::npos);
   EXPECT_NE(error("columns:\n  - {name: Temp, unti: C}").find("sonde.yaml:2:"), std::string::npos);
   EXPECT_NE(error("columns: [{name: Temp, unit: C}, {name: Temp, unit: F}]")
                 .find("a second column for parameter 'temperature'"),
             std::string::npos);
-  EXPECT_NE(error("time_source: sonde\ncolumns: [{name: Temp, unit: C}]").find("a Date and a Time"),
-            std::string::npos);
+  EXPECT_NE(error("time_source: sonde\ncolumns: [{name: Temp, unit: C}]").find("a Date and a Time"), std::string::npos);
   // A configured unknown column can be lagged under its normalised name.
   EXPECT_EQ(error("columns: [{name: DO Charge, unit: counts}]\nlag_s: {do_charge: 3}"), "");
 }
 
 TEST(YsiConfig, Sdi12NeedsItsColumnsAndAValidAddress) {
-  auto error = [](const std::string& yaml) {
-    return config_error_of([&] { ysi_config_of(yaml); });
-  };
+  auto error = [](const std::string& yaml) { return config_error_of([&] { ysi_config_of(yaml); }); };
   EXPECT_NE(error("format: sdi12").find("missing required key 'columns'"), std::string::npos);
-  EXPECT_NE(error("format: sdi12\ncolums: [{name: Temp, unit: C}]").find("did you mean"),
-            std::string::npos);
+  EXPECT_NE(error("format: sdi12\ncolums: [{name: Temp, unit: C}]").find("did you mean"), std::string::npos);
   const std::string ten =
       "format: sdi12\ncolumns: [{name: a}, {name: b}, {name: c}, {name: d}, {name: e}, "
       "{name: f}, {name: g}, {name: h}, {name: i}, {name: j}]";
   EXPECT_NE(error(ten).find("at most 9"), std::string::npos);
-  EXPECT_NE(
-      error("format: sdi12\naddress: '#'\ncolumns: [{name: Temp, unit: C}]").find("one character"),
-      std::string::npos);
-  EXPECT_NE(error("format: sdi12\ncolumns: [{name: Date, unit: y/m/d}]").find("no Date"),
+  EXPECT_NE(error("format: sdi12\naddress: '#'\ncolumns: [{name: Temp, unit: C}]").find("one character"),
             std::string::npos);
-  EXPECT_NE(error("format: sdi12\ntime_source: sonde\ncolumns: [{name: Temp, unit: C}]")
-                .find("six_series only"),
+  EXPECT_NE(error("format: sdi12\ncolumns: [{name: Date, unit: y/m/d}]").find("no Date"), std::string::npos);
+  EXPECT_NE(error("format: sdi12\ntime_source: sonde\ncolumns: [{name: Temp, unit: C}]").find("six_series only"),
             std::string::npos);
   const YsiConfig c = ysi_config_of("format: sdi12\naddress: 3\ncolumns: [{name: Temp, unit: C}]");
   EXPECT_EQ(c.format, YsiFormat::sdi12);

@@ -49,11 +49,9 @@ TEST(YsiFiles, EcoWatchCsvExportGivesEveryValueInCanonicalUnits) {
   EXPECT_EQ(run.ctx.measurements[0].header.t_valid_ns, *utc_to_ns(2021, 6, 14, 13, 15, 0));
   EXPECT_EQ(run.ctx.measurements[3].header.t_valid_ns, *utc_to_ns(2021, 6, 14, 13, 15, 30));
   EXPECT_EQ(names_of(s[0]),
-            (std::vector<std::string>{"temperature", "specific_conductance", "conductivity",
-                                      "resistivity", "tds", "salinity", "pressure_relative",
-                                      "depth", "ph", "ph_mv", "chlorophyll", "chlorophyll_rfu",
-                                      "turbidity", "do_saturation", "do_concentration",
-                                      "battery"}));
+            (std::vector<std::string>{"temperature", "specific_conductance", "conductivity", "resistivity", "tds",
+                                      "salinity", "pressure_relative", "depth", "ph", "ph_mv", "chlorophyll",
+                                      "chlorophyll_rfu", "turbidity", "do_saturation", "do_concentration", "battery"}));
   EXPECT_NEAR(param(s[0], "specific_conductance").value, 412.0, kTol);  // "uS"
   EXPECT_EQ(param(s[0], "specific_conductance").unit, "uS/cm");
   EXPECT_NEAR(param(s[0], "conductivity").value, 372.0, kTolMicro);  // 0.372 "mS"
@@ -78,13 +76,31 @@ void expect_korexo_values(const Sonde& run) {
   EXPECT_EQ(run.ctx.measurements[0].header.t_valid_ns, *utc_to_ns(2021, 6, 14, 9, 15, 0.0));
   EXPECT_EQ(run.ctx.measurements[1].header.t_valid_ns, *utc_to_ns(2021, 6, 14, 9, 15, 0.5));
   EXPECT_EQ(run.ctx.measurements[5].header.t_valid_ns, *utc_to_ns(2021, 6, 14, 9, 15, 2.5));
-  EXPECT_EQ(names_of(s[0]),
-            (std::vector<std::string>{
-                "chlorophyll_rfu", "chlorophyll", "conductivity", "depth", "fdom_qsu", "fdom_rfu",
-                "nlf_conductivity", "do_saturation", "do_local", "do_concentration", "pressure",
-                "salinity", "specific_conductance", "phycocyanin_rfu", "phycocyanin", "tds",
-                "turbidity_fnu", "tss", "wiper", "ph", "ph_mv", "temperature",
-                "vertical_position", "battery", "cable_power"}));
+  EXPECT_EQ(names_of(s[0]), (std::vector<std::string>{"chlorophyll_rfu",
+                                                      "chlorophyll",
+                                                      "conductivity",
+                                                      "depth",
+                                                      "fdom_qsu",
+                                                      "fdom_rfu",
+                                                      "nlf_conductivity",
+                                                      "do_saturation",
+                                                      "do_local",
+                                                      "do_concentration",
+                                                      "pressure",
+                                                      "salinity",
+                                                      "specific_conductance",
+                                                      "phycocyanin_rfu",
+                                                      "phycocyanin",
+                                                      "tds",
+                                                      "turbidity_fnu",
+                                                      "tss",
+                                                      "wiper",
+                                                      "ph",
+                                                      "ph_mv",
+                                                      "temperature",
+                                                      "vertical_position",
+                                                      "battery",
+                                                      "cable_power"}));
   const auto& first = s[0];
   EXPECT_NEAR(param(first, "chlorophyll").value, 4.25, kTol);
   EXPECT_EQ(param(first, "chlorophyll").unit, "ug/L");  // from "µg/L" in UTF-16
@@ -127,8 +143,8 @@ TEST(YsiFiles, TheSameExportInUtf8WithOrWithoutBomAndUtf16BigEndian) {
   const std::string bytes = file_bytes("korexo_export_utf16le.csv");
   std::u16string units;
   for (std::size_t i = 2; i + 1 < bytes.size(); i += 2)
-    units += static_cast<char16_t>(static_cast<unsigned char>(bytes[i]) |
-                                   static_cast<unsigned char>(bytes[i + 1]) << 8);
+    units +=
+        static_cast<char16_t>(static_cast<unsigned char>(bytes[i]) | static_cast<unsigned char>(bytes[i + 1]) << 8);
   std::string utf8, be = "\xFE\xFF";
   for (const char16_t u : units) {
     be += static_cast<char>(u >> 8);
@@ -153,8 +169,7 @@ TEST(YsiFiles, KorExoDateInTheOtherLocaleNamesTheOrderThatReadsIt) {
   EXPECT_TRUE(run.samples().empty());
   EXPECT_EQ(run.ctx.errors["date not in the header's order"], 1);
   ASSERT_EQ(run.ctx.error_details.size(), 1u);
-  EXPECT_NE(run.ctx.error_details[0].find("reads as d/m/y, not as m/d/y: set date_order: d/m/y"),
-            std::string::npos);
+  EXPECT_NE(run.ctx.error_details[0].find("reads as d/m/y, not as m/d/y: set date_order: d/m/y"), std::string::npos);
   // With date_order set as the message says, the same line reads.
   Sonde fixed("time_source: sonde\ndate_order: d/m/y");
   fixed.feed("Date (MM/DD/YYYY),Time (HH:mm:ss),Temp °C\r\n13/11/2019,08:40:30,14.354\r\n");
@@ -166,15 +181,15 @@ TEST(YsiFiles, SpreadsheetResaveWithOneDateTimeColumnAndABom) {
   Sonde run("time_source: sonde");
   run.feed(
       "\xEF\xBB\xBF"
-      "DateTime,Temp (\xC2\xB0" "C),SpCond (\xC2\xB5S/cm),ODO (mg/L),Notes\r\n"
+      "DateTime,Temp (\xC2\xB0"
+      "C),SpCond (\xC2\xB5S/cm),ODO (mg/L),Notes\r\n"
       "2021-06-14 09:15:00,18.42,417.2,9.17,\r\n"
       "2021-06-14T09:15:10Z,18.44,417.5,9.16,start of transect\r\n");
   const auto s = run.samples();
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(run.ctx.error_count(), 0);
   EXPECT_EQ(run.ctx.measurements[1].header.t_valid_ns, *utc_to_ns(2021, 6, 14, 9, 15, 10));
-  EXPECT_EQ(names_of(s[1]), (std::vector<std::string>{"temperature", "specific_conductance",
-                                                      "do_concentration"}));
+  EXPECT_EQ(names_of(s[1]), (std::vector<std::string>{"temperature", "specific_conductance", "do_concentration"}));
   EXPECT_NEAR(param(s[1], "specific_conductance").value, 417.5, kTol);
 }
 
@@ -206,7 +221,8 @@ TEST(YsiFiles, SemicolonSeparatorWithDecimalCommas) {
   Sonde run("time_source: sonde");
   run.feed(
       "sep=;\r\n"
-      "Date (DD.MM.YYYY);Time (HH:mm:ss);Temp \xC2\xB0" "C;Cond \xC2\xB5S/cm;ODO % sat\r\n"
+      "Date (DD.MM.YYYY);Time (HH:mm:ss);Temp \xC2\xB0"
+      "C;Cond \xC2\xB5S/cm;ODO % sat\r\n"
       "14.06.2021;09:15:00;18,42;401,1;97,3\r\n");
   const auto s = run.samples();
   ASSERT_EQ(s.size(), 1u);
@@ -219,7 +235,8 @@ TEST(YsiFiles, SemicolonSeparatorWithDecimalCommas) {
 TEST(YsiFiles, NaAndEmptyFieldsAreMissingReadingsAndTextColumnsAreSkipped) {
   Sonde run;
   run.feed(
-      "Date (MM/DD/YYYY),Time (HH:mm:ss),Site Name,Temp \xC2\xB0" "C,ODO mg/L,Probe ID\r\n"
+      "Date (MM/DD/YYYY),Time (HH:mm:ss),Site Name,Temp \xC2\xB0"
+      "C,ODO mg/L,Probe ID\r\n"
       "06/14/2021,09:15:00,Lake Pier,18.42,NA,A1\r\n"
       "06/14/2021,09:15:01,,,9.17,A1\r\n"
       "06/14/2021,09:15:02,Lake Pier,NA,NA,A1\r\n");
@@ -252,8 +269,7 @@ TEST(YsiFiles, AFileThatGivesNothingSaysWhy) {
   EXPECT_NE(hint_for("06/14/21 09:15:00 18.42 9.17\r\n06/14/21 09:15:01 18.42 9.17\r\n")
                 .find("2 data lines came before any header"),
             std::string::npos);
-  EXPECT_NE(hint_for("Date,Time,Temp\r\nm/d/y,hh:mm:ss,C\r\n").find("a header but no data"),
-            std::string::npos);
+  EXPECT_NE(hint_for("Date,Time,Temp\r\nm/d/y,hh:mm:ss,C\r\n").find("a header but no data"), std::string::npos);
   EXPECT_NE(hint_for("Date,Time,Temp\r\nm/d/y,hh:mm:ss,C\r\n06/14/21,09:15:00,hot\r\n")
                 .find("every data line was rejected, most often for \"non-numeric value\""),
             std::string::npos);

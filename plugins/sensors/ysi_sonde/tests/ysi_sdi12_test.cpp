@@ -44,9 +44,8 @@ constexpr const char* kD0 = "1+17.5+12.05+98.7+8.25+6.45\r\n";
 constexpr const char* kD1 = "1-325+10\r\n";
 
 void expect_example_values(const WaterQualitySample& s) {
-  EXPECT_EQ(names_of(s),
-            (std::vector<std::string>{"temperature", "specific_conductance", "do_saturation",
-                                      "do_concentration", "ph", "orp", "depth"}));
+  EXPECT_EQ(names_of(s), (std::vector<std::string>{"temperature", "specific_conductance", "do_saturation",
+                                                   "do_concentration", "ph", "orp", "depth"}));
   EXPECT_NEAR(param(s, "temperature").value, 17.5, kTol);
   EXPECT_NEAR(param(s, "specific_conductance").value, 12050.0, kTolMicro);
   EXPECT_EQ(param(s, "specific_conductance").unit, "uS/cm");
@@ -90,9 +89,8 @@ TEST(YsiSdi12, ReadyAtOnceMeansNoServiceRequest) {
 }
 
 TEST(YsiSdi12, ReplayOfARecordedConversationWithoutCommands) {
-  const std::string conversation = std::string(kMeasurement) + kServiceRequest + kD0 + kD1 +
-                                   kMeasurement + kServiceRequest +
-                                   "1+18.0+12.10+97.9+8.11+6.50\r\n" + "1-300+11\r\n";
+  const std::string conversation = std::string(kMeasurement) + kServiceRequest + kD0 + kD1 + kMeasurement +
+                                   kServiceRequest + "1+18.0+12.10+97.9+8.11+6.50\r\n" + "1-300+11\r\n";
   Sonde run(kSixSeries);
   run.feed(conversation, kT0);
   const auto s = run.samples();
@@ -104,8 +102,7 @@ TEST(YsiSdi12, ReplayOfARecordedConversationWithoutCommands) {
 
   // The same with the host's commands echoed on the line, alone or before a reply.
   Sonde echoed(kSixSeries);
-  echoed.feed(std::string("1M!") + kMeasurement + kServiceRequest + "1D0!\r\n" + kD0 + "1D1!" +
-              kD1);
+  echoed.feed(std::string("1M!") + kMeasurement + kServiceRequest + "1D0!\r\n" + kD0 + "1D1!" + kD1);
   ASSERT_EQ(echoed.samples().size(), 1u);
   expect_example_values(echoed.samples()[0]);
   EXPECT_EQ(echoed.ctx.error_count(), 0);
@@ -121,8 +118,7 @@ TEST(YsiSdi12, AReplayStartingMidExchangeWaitsForTheNextMeasurement) {
 
 TEST(YsiSdi12, ResponsesFromAnotherAddressAreCountedAndSkipped) {
   Sonde run(kSixSeries);
-  run.feed(std::string(kMeasurement) + "20617\r\n" + kServiceRequest + "2+1.0+2.0\r\n" + kD0 +
-           "2\r\n" + kD1);
+  run.feed(std::string(kMeasurement) + "20617\r\n" + kServiceRequest + "2+1.0+2.0\r\n" + kD0 + "2\r\n" + kD1);
   EXPECT_EQ(run.ctx.errors["SDI-12 response from another address"], 3);
   ASSERT_EQ(run.samples().size(), 1u);  // the exchange went on
   expect_example_values(run.samples()[0]);
@@ -221,8 +217,7 @@ TEST(YsiSdi12, ByteAtATimeGivesTheSameSamplesAndCommands) {
       EXPECT_EQ(a[k].name, b[k].name);
       EXPECT_EQ(a[k].value, b[k].value);
     }
-    EXPECT_EQ(whole.ctx.measurements[i].header.t_valid_ns,
-              bytewise.ctx.measurements[i].header.t_valid_ns);
+    EXPECT_EQ(whole.ctx.measurements[i].header.t_valid_ns, bytewise.ctx.measurements[i].header.t_valid_ns);
   }
   EXPECT_EQ(whole.written(), bytewise.written());
   EXPECT_EQ(whole.ctx.errors, bytewise.ctx.errors);

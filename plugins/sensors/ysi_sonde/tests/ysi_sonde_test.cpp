@@ -28,10 +28,8 @@ constexpr const char* kLavcHeader =
     "    Date     Time  Temp SpCond  Cond    Sal   Depth ODOsat    ODO Battery\r\n"
     "   y/m/d hh:mm:ss     C  mS/cm mS/cm    ppt  meters      %   mg/L   volts\r\n"
     "-------------------------------------------------------------------------\r\n";
-constexpr const char* kLavcLine =
-    "10/10/04 15:00:31 23.76  20.19 19.71  12.05   0.870  101.5   8.01     5.4\r\n";
-constexpr const char* kLavcLine2 =
-    "10/10/04 16:00:31 23.99  20.19 19.80  12.05   0.875  100.0   7.86     5.4\r\n";
+constexpr const char* kLavcLine = "10/10/04 15:00:31 23.76  20.19 19.71  12.05   0.870  101.5   8.01     5.4\r\n";
+constexpr const char* kLavcLine2 = "10/10/04 16:00:31 23.99  20.19 19.80  12.05   0.875  100.0   7.86     5.4\r\n";
 
 // docs/ysi-sonde.md §2 (0610SB6W.txt), with the file's quoted rule lines.
 constexpr const char* kCommaBlock =
@@ -46,9 +44,8 @@ constexpr const char* kCommaBlock =
     "2010/06/24,16:05:08,33.39,44.65,51.80,28.60,0.042,6.4\r\n";
 
 void expect_lavc_values(const WaterQualitySample& s) {
-  EXPECT_EQ(names_of(s), (std::vector<std::string>{
-                             "temperature", "specific_conductance", "conductivity", "salinity",
-                             "depth", "do_saturation", "do_concentration", "battery"}));
+  EXPECT_EQ(names_of(s), (std::vector<std::string>{"temperature", "specific_conductance", "conductivity", "salinity",
+                                                   "depth", "do_saturation", "do_concentration", "battery"}));
   EXPECT_NEAR(param(s, "temperature").value, 23.76, kTol);
   EXPECT_EQ(param(s, "temperature").unit, "degC");
   EXPECT_NEAR(param(s, "specific_conductance").value, 20190.0, kTolMicro);
@@ -85,9 +82,8 @@ TEST(YsiSixSeries, CommaQuotedVariantWithFourDigitYear) {
   run.feed(kCommaBlock, kT0);
   const auto s = run.samples();
   ASSERT_EQ(s.size(), 1u);
-  EXPECT_EQ(names_of(s[0]),
-            (std::vector<std::string>{"temperature", "specific_conductance", "conductivity",
-                                      "salinity", "depth", "battery"}));
+  EXPECT_EQ(names_of(s[0]), (std::vector<std::string>{"temperature", "specific_conductance", "conductivity", "salinity",
+                                                      "depth", "battery"}));
   EXPECT_NEAR(param(s[0], "temperature").value, 33.39, kTol);
   EXPECT_NEAR(param(s[0], "specific_conductance").value, 44650.0, kTolMicro);
   EXPECT_NEAR(param(s[0], "conductivity").value, 51800.0, kTolMicro);
@@ -189,8 +185,7 @@ TEST(YsiSixSeries, ANewHeaderMidStreamReplacesTheColumnMap) {
   const auto s = run.samples();
   ASSERT_EQ(s.size(), 2u);
   expect_lavc_values(s[0]);
-  EXPECT_EQ(names_of(s[1]),
-            (std::vector<std::string>{"temperature", "ph", "ph_mv", "orp", "turbidity_fnu"}));
+  EXPECT_EQ(names_of(s[1]), (std::vector<std::string>{"temperature", "ph", "ph_mv", "orp", "turbidity_fnu"}));
   EXPECT_NEAR(param(s[1], "orp").value, 187.3, kTol);
   EXPECT_NEAR(param(s[1], "turbidity_fnu").value, 1.2, kTol);
   EXPECT_EQ(param(s[1], "turbidity_fnu").unit, "FNU");
@@ -224,9 +219,8 @@ columns:
   run.feed("06/16/06 12:45:35 28.39  53.23  35.03  98.6   6.31   0.220    10.6\r\n");
   const auto s = run.samples();
   ASSERT_EQ(s.size(), 1u);
-  EXPECT_EQ(names_of(s[0]),
-            (std::vector<std::string>{"temperature", "specific_conductance", "salinity",
-                                      "do_saturation", "do_concentration", "depth", "battery"}));
+  EXPECT_EQ(names_of(s[0]), (std::vector<std::string>{"temperature", "specific_conductance", "salinity",
+                                                      "do_saturation", "do_concentration", "depth", "battery"}));
   EXPECT_NEAR(param(s[0], "specific_conductance").value, 53230.0, kTolMicro);
   EXPECT_NEAR(param(s[0], "do_saturation").value, 98.6, kTol);
   EXPECT_NEAR(param(s[0], "do_concentration").value, 6.31, kTol);
@@ -294,11 +288,9 @@ lag_s: {do_concentration: 8, do_saturation: 8, temperature: 2.5, battery: 0}
   for (const auto& m : ms) EXPECT_EQ(m.header.t_receive_ns, kT0);
   EXPECT_EQ(names_of(*ms[0].get_if<WaterQualitySample>()),
             (std::vector<std::string>{"do_saturation", "do_concentration"}));
-  EXPECT_EQ(names_of(*ms[1].get_if<WaterQualitySample>()),
-            (std::vector<std::string>{"temperature"}));
+  EXPECT_EQ(names_of(*ms[1].get_if<WaterQualitySample>()), (std::vector<std::string>{"temperature"}));
   EXPECT_EQ(names_of(*ms[2].get_if<WaterQualitySample>()),
-            (std::vector<std::string>{"specific_conductance", "conductivity", "salinity", "depth",
-                                      "battery"}));
+            (std::vector<std::string>{"specific_conductance", "conductivity", "salinity", "depth", "battery"}));
   EXPECT_NEAR(param(*ms[0].get_if<WaterQualitySample>(), "do_concentration").value, 8.01, kTol);
 }
 

@@ -33,9 +33,7 @@ std::string config_error_of(F f) {
 struct Sonde {
   explicit Sonde(const std::string& yaml = "") : plugin(ysi_config_of(yaml)) { plugin.start(ctx); }
 
-  void feed(std::string_view text, TimeNs t_receive_ns = 0) {
-    plugin.on_bytes(bytes_of(text), t_receive_ns, ctx);
-  }
+  void feed(std::string_view text, TimeNs t_receive_ns = 0) { plugin.on_bytes(bytes_of(text), t_receive_ns, ctx); }
   void feed_bytewise(std::string_view text, TimeNs t_receive_ns = 0) {
     for (std::size_t i = 0; i < text.size(); ++i) feed(text.substr(i, 1), t_receive_ns);
   }

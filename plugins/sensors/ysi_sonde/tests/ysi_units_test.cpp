@@ -28,11 +28,17 @@ constexpr double kFeet = 0.3048;
 // µ is written as U+00B5 (UTF-8 C2 B5) by KorEXO; EcoWatch and the sondes write "u".
 const std::vector<Spelling> kSpellings = {
     {"Temp", "C", 18.5, "temperature", "degC", 18.5},
-    {"Temp", "\xC2\xB0" "C", 18.5, "temperature", "degC", 18.5},
+    {"Temp",
+     "\xC2\xB0"
+     "C",
+     18.5, "temperature", "degC", 18.5},
     {"Temp", "degC", 18.5, "temperature", "degC", 18.5},
     {"Temperature", "C", 18.5, "temperature", "degC", 18.5},
     {"Temp", "F", 65.3, "temperature", "degC", (65.3 - 32.0) * 5.0 / 9.0},
-    {"Temp", "\xC2\xB0" "F", 65.3, "temperature", "degC", (65.3 - 32.0) * 5.0 / 9.0},
+    {"Temp",
+     "\xC2\xB0"
+     "F",
+     65.3, "temperature", "degC", (65.3 - 32.0) * 5.0 / 9.0},
     {"Temp", "K", 291.65, "temperature", "degC", 291.65 - 273.15},
     {"SpCond", "uS/cm", 417.2, "specific_conductance", "uS/cm", 417.2},
     {"SpCond", "\xC2\xB5S/cm", 417.2, "specific_conductance", "uS/cm", 417.2},
@@ -131,8 +137,7 @@ std::string test_name(const ::testing::TestParamInfo<Spelling>& info) {
   return out;
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryYsiSpelling, YsiUnitSpelling, ::testing::ValuesIn(kSpellings),
-                         test_name);
+INSTANTIATE_TEST_SUITE_P(EveryYsiSpelling, YsiUnitSpelling, ::testing::ValuesIn(kSpellings), test_name);
 
 TEST(YsiUnits, EveryCanonicalParameterHasASpellingTested) {
   std::set<std::string> tested;

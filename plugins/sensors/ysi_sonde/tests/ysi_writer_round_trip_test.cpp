@@ -42,12 +42,10 @@ TEST(YsiWriter, HeaderAlignsEachNameWithItsUnit) {
 
 TEST(YsiWriter, SixSeriesLinesParseBackToTheValuesWritten) {
   const std::vector<std::pair<std::string, std::string>> columns = {
-      {"Temp", "C"},      {"SpCond", "mS/cm"}, {"Sal", "ppt"}, {"ODOsat", "%"},
-      {"ODO", "mg/L"},    {"Depth", "meters"}, {"pH", ""},     {"pH", "mV"},
-      {"Turbid+", "NTU"}, {"Battery", "volts"}};
+      {"Temp", "C"},       {"SpCond", "mS/cm"}, {"Sal", "ppt"}, {"ODOsat", "%"},    {"ODO", "mg/L"},
+      {"Depth", "meters"}, {"pH", ""},          {"pH", "mV"},   {"Turbid+", "NTU"}, {"Battery", "volts"}};
   const std::vector<int> decimals = {2, 3, 2, 1, 2, 3, 2, 1, 1, 1};
-  const std::vector<double> values = {23.456, 20.1937, 12.049, 101.46, 8.014,
-                                      0.8704, 7.951,   -42.06, 1.25,   5.43};
+  const std::vector<double> values = {23.456, 20.1937, 12.049, 101.46, 8.014, 0.8704, 7.951, -42.06, 1.25, 5.43};
   const TimeNs t_local_ns = *utc_to_ns(2024, 3, 9, 7, 5, 59) + 700'000'000;  // .7 s: truncated
 
   Sonde run("time_source: sonde\nutc_offset_h: 1");
@@ -58,9 +56,8 @@ TEST(YsiWriter, SixSeriesLinesParseBackToTheValuesWritten) {
   ASSERT_EQ(s.size(), 1u);
   EXPECT_EQ(run.ctx.measurements[0].header.t_valid_ns, *utc_to_ns(2024, 3, 9, 6, 5, 59));
   EXPECT_EQ(names_of(s[0]),
-            (std::vector<std::string>{"temperature", "specific_conductance", "salinity",
-                                      "do_saturation", "do_concentration", "depth", "ph", "ph_mv",
-                                      "turbidity", "battery"}));
+            (std::vector<std::string>{"temperature", "specific_conductance", "salinity", "do_saturation",
+                                      "do_concentration", "depth", "ph", "ph_mv", "turbidity", "battery"}));
   for (std::size_t i = 0; i < values.size(); ++i) {
     const double scale = i == 1 ? 1000.0 : 1.0;  // mS/cm → uS/cm
     EXPECT_NEAR(s[0].parameters[i].value, values[i] * scale, printed_tol(decimals[i]) * scale)
