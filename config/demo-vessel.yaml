@@ -1,8 +1,8 @@
 # The demo vessel: replays the synthetic survey that `scripts/demo` writes with
 # `seafuse sim` (into build/demo-survey/) — a Topcon GPS (NMEA), a MicroStrain
 # 3DM-GX2 IMU (binary frames), a digital compass (NMEA HDG), a YSI 6-series
-# water-quality sonde (its RS-232 run output) and an echo sounder (NMEA DPT, DBT,
-# MTW) — through the GPS/INS extended Kalman filter and, side by side, the linear
+# water-quality sonde (its RS-232 run output), an echo sounder (NMEA DPT, DBT,
+# MTW) and a speed log (NMEA VBW, VHW) — through the GPS/INS extended Kalman filter and, side by side, the linear
 # Kalman filter; places every water-quality sample and every sounding where and
 # when it was taken, in a GeoPackage survey database; publishes states and samples on DDS (loopback only), and prints the
 # filters' accuracy against the simulated truth. Every key is documented in
@@ -58,6 +58,11 @@ sensors:
       latency_ms: 50
       sigma_m: 0.03             # one ping's noise, and 0.2 % of the depth for the sound speed
       sigma_fraction: 0.002
+
+  - name: log
+    plugin: nmea_speed_log
+    transport: {type: replay, file: ../build/demo-survey/speed_log.sfcap, speed: 20}
+    params: {latency_ms: 100, sigma_mps: 0.03, sigma_fraction: 0.0}
 
 filters:
   - name: ekf

@@ -126,6 +126,17 @@ sensors:                      # required, at least one
       latency_ms: 0
       require_checksum: true
 
+  - name: log
+    plugin: nmea_speed_log    # a speed log's speed through the water: VBW, VHW (docs/nmea-speed-log.md)
+    transport: {type: serial, device: /dev/ttyUSB5, baud: 4800}
+    params:
+      source: auto            # auto (VBW, else VHW) | VBW | VHW: the one sentence that makes measurements
+      calibration_factor: 1.0 # multiplies every speed (from runs over a measured distance)
+      sigma_mps: 0.05         # 1σ of each component: √(sigma_mps² + (sigma_fraction · speed)²)
+      sigma_fraction: 0.02
+      latency_ms: 0
+      require_checksum: true
+
 filters:                      # optional
   - name: ekf
     plugin: gps_ins_ekf       # the 21-error-state GPS/INS EKF of the source document (docs/gps_ins_ekf.md)

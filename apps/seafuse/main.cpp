@@ -252,9 +252,9 @@ int main(int argc, char** argv) {
       const auto files = sf::sim::write_survey(sim_config, sim_dir);
       spdlog::info(
           "wrote {}: {} GPS epochs ({} without a fix, {} corrupted sentences), {} IMU frames, "
-          "{} compass lines, {} sonde lines, {} sounder pings, truth and dataset/",
+          "{} compass lines, {} sonde lines, {} sounder pings, {} speed-log readings, truth and dataset/",
           sim_dir, files.gps_epochs, files.gps_no_fix_epochs, files.corrupted_sentences, files.imu_frames,
-          files.compass_lines, files.sonde_lines, files.sounder_pings);
+          files.compass_lines, files.sonde_lines, files.sounder_pings, files.speed_log_readings);
       return 0;
     }
     if (*topics) {

@@ -54,12 +54,12 @@ TEST(ShippedVesselFiles, TheCommentedExampleIsValidAndSetsEveryKey) {
   const VesselConfig v = load_vessel_config(file);
   EXPECT_EQ(v.vessel, "example-boat");
   ASSERT_EQ(v.dds.size(), 2u);
-  EXPECT_EQ(v.dds[0].topics.size(), 10u);
+  EXPECT_EQ(v.dds[0].topics.size(), 11u);
   EXPECT_EQ(v.dds[1].profile, DdsLinkConfig::Profile::shore);
   ASSERT_EQ(v.files.size(), 4u);
   EXPECT_EQ(v.files[2].filter, "ekf");
   EXPECT_EQ(v.files[2].rate_hz, 10.0);
-  EXPECT_EQ(v.sensors.size(), 4u);
+  EXPECT_EQ(v.sensors.size(), 6u);  // GPS, IMU, compass, sonde, sounder, speed log
   ASSERT_TRUE(v.survey);
   EXPECT_EQ(v.survey->filter, "ekf");
   EXPECT_EQ(v.filters.size(), 2u);

@@ -35,5 +35,10 @@ soundings=$(sed -n 's/.*survey: \([0-9]*\) depth soundings georeferenced.*/\1/p'
 sounding_rows=$(ogrinfo -so "$build/demo-out/survey.gpkg" soundings | sed -n 's/^Feature Count: //p')
 [[ -n $pings && $pings -gt 1000 && $soundings -eq $pings && $sounding_rows -eq $pings ]] ||
   fail "sounder: $pings pings, $soundings placed, $sounding_rows in the GeoPackage"
+# Every speed-log reading one measurement (its VBW; the VHW of the same reading is not one).
+readings=$(sed -n 's/.* \([0-9]*\) speed-log readings.*/\1/p' "$log")
+log_measurements=$(sed -n 's/.*sensor log: [0-9]* bytes, \([0-9]*\) measurements.*/\1/p' "$log")
+[[ -n $readings && $readings -gt 500 && $log_measurements -eq $readings ]] ||
+  fail "speed log: $readings readings, $log_measurements measurements"
 grep -q '<svg' "$build/demo-out/survey.svg" || fail "no picture"
 echo "demo: raw GPS $raw m, linear KF $fused m, EKF $ekf m; $received of $states states received over DDS; $rows samples and $sounding_rows soundings in the survey"

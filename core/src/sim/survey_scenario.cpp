@@ -81,6 +81,7 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
   // The sounder draws from a stream of its own, so that adding it left every other
   // sensor's noise as it was for a seed.
   std::mt19937_64 sounder_rng(c.seed * 7919 + 3);
+  std::mt19937_64 speed_log_rng(c.seed * 7919 + 4);
   std::normal_distribution<double> gauss(0.0, 1.0);
   const Eigen::Vector3d field_n = earth_field_ned(c);
 
@@ -90,6 +91,7 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
   const long compass_every = std::max(1L, std::lround(c.imu_rate_hz / c.compass.rate_hz));
   const long sonde_every = std::max(1L, std::lround(c.imu_rate_hz / c.sonde.rate_hz));
   const long sounder_every = std::max(1L, std::lround(c.imu_rate_hz / c.sounder.rate_hz));
+  const long speed_log_every = std::max(1L, std::lround(c.imu_rate_hz / c.speed_log.rate_hz));
   static const std::vector<double> kSondeNoise{0.01, 0.5, 0.2, 0.02, 0.01, 0.3, 0.005, 0.02};
   std::vector<double> do_lagged;  // the DO probe's first-order response state
   const double lat0 = deg_to_rad(c.origin_lat_deg), lon0 = deg_to_rad(c.origin_lon_deg);
@@ -189,6 +191,19 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
           s.p_llh + Eigen::Vector3d(offset.x() / Mb, offset.y() / (Nb * std::cos(s.p_llh.x())), -offset.z());
       sr.water_temperature_c = water_at(c.sonde, transducer.x(), transducer.y(), t, transducer.z())[0];
       sink.sounder(sr);
+    }
+
+    if (c.speed_log.enabled && k % speed_log_every == 0) {
+      SpeedLogReading lr;
+      lr.t_s = t;
+      const Eigen::Vector3d water_b = s.C_nb.transpose() * (s.v_ned_mps - c.speed_log.current_ned_mps);
+      const Eigen::Vector3d ground_b = s.C_nb.transpose() * s.v_ned_mps;
+      const double sigma = c.noise_scale * c.speed_log.sigma_mps;
+      const Eigen::Vector2d noise(gauss(speed_log_rng), gauss(speed_log_rng));
+      lr.water_b_mps = water_b.head<2>() + sigma * noise;
+      lr.ground_b_mps = ground_b.head<2>() + sigma * noise;
+      lr.heading_true_deg = std::fmod(rad_to_deg(s.rpy_rad.z()) + 360.0, 360.0);
+      sink.speed_log(lr);
     }
 
     if (k % compass_every == 0) {

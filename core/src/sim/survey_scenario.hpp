@@ -61,6 +61,16 @@ struct SounderSimConfig {
   double latency_s = 0.05;
 };
 
+/// A speed log (through the water) in a steady current.
+struct SpeedLogSimConfig {
+  bool enabled = true;
+  double rate_hz = 1.0;
+  /// The water's velocity over ground: a weak lake current, 0.16 m/s to the ENE.
+  Eigen::Vector3d current_ned_mps{0.05, 0.15, 0.0};
+  double sigma_mps = 0.03;
+  double latency_s = 0.1;
+};
+
 struct ScenarioConfig {
   std::uint64_t seed = 1;
   TimeNs start_ns = 0;
@@ -78,6 +88,7 @@ struct ScenarioConfig {
   CompassSimConfig compass;
   SondeSimConfig sonde;
   SounderSimConfig sounder;
+  SpeedLogSimConfig speed_log;
   /// The Earth's field: inclination (down positive) and strength at the lake.
   double field_inclination_deg = 63.0;
   double field_strength_gauss = 0.47;
@@ -129,6 +140,13 @@ struct SounderReading {
   double water_temperature_c = 0;  ///< at the transducer
 };
 
+struct SpeedLogReading {
+  double t_s = 0;
+  Eigen::Vector2d water_b_mps;   ///< through the water, forward and starboard, noisy
+  Eigen::Vector2d ground_b_mps;  ///< over ground, forward and starboard, noisy
+  double heading_true_deg = 0;
+};
+
 /// The simulated lake's depth below its mean surface at a point of the local
 /// plane around the origin: a 5 m swell every 300 m north, sloping down to the east.
 double bottom_depth_m(double north_m, double east_m);
@@ -147,6 +165,7 @@ class ScenarioSink {
   virtual void compass(const CompassReading&) {}
   virtual void sonde(const SondeReading&) {}
   virtual void sounder(const SounderReading&) {}
+  virtual void speed_log(const SpeedLogReading&) {}
 };
 
 /// The deviation the simulated compass has, degrees (magnetic − sensor), at a

@@ -63,6 +63,10 @@ class FileSink : public ScenarioSink {
       sounder_truth_ = create(files_.sounder_truth);
       sounder_truth_ << "t_s,bottom_lat_deg,bottom_lon_deg,bottom_h_m,bottom_depth_m,range_m\n";
     }
+    if (c_.speed_log.enabled) {
+      files_.speed_log = dir / "speed_log.sfcap";
+      speed_log_.emplace(files_.speed_log);
+    }
     if (c_.second_imu) {
       files_.imu_b = dir / "imu_b.sfcap";
       imu_b_.emplace(files_.imu_b);
@@ -188,6 +192,23 @@ class FileSink : public ScenarioSink {
                                   r.bottom_depth_m, r.true_range_m);
   }
 
+  // VBW (water and ground speed, both axes) and VHW (forward water speed with the
+  // heading), as a Doppler or electromagnetic log sends them.
+  void speed_log(const SpeedLogReading& r) override {
+    constexpr double kKnotsPerMps = 3600.0 / 1852.0;
+    const TimeNs received = c_.start_ns + seconds_to_ns(r.t_s + c_.speed_log.latency_s);
+    const Eigen::Vector2d w = r.water_b_mps * kKnotsPerMps, g = r.ground_b_mps * kKnotsPerMps;
+    std::string lines =
+        nmea::with_checksum(fmt::format("VWVBW,{:.2f},{:.2f},A,{:.2f},{:.2f},A", w.x(), w.y(), g.x(), g.y()));
+    // Headings to 0.1°, kept in [0, 360) after rounding (359.96 would print 360.0).
+    const auto tenth = [](double deg) { return std::fmod(std::round(deg * 10.0) / 10.0 + 360.0, 360.0); };
+    const double magnetic = tenth(r.heading_true_deg - c_.compass.declination_deg);
+    lines += nmea::with_checksum(fmt::format("VWVHW,{:.1f},T,{:.1f},M,{:.2f},N,{:.2f},K", tenth(r.heading_true_deg),
+                                             magnetic, w.x(), r.water_b_mps.x() * 3.6));
+    speed_log_->write(received, bytes_of(lines));
+    ++files_.speed_log_readings;
+  }
+
   void compass(const CompassReading& r) override {
     const std::string line = hdg_sentence(r.sensor_heading_deg);
     const double latency = c_.compass.latency_s + 5e-3 * uniform_(rng_);
@@ -213,7 +234,7 @@ class FileSink : public ScenarioSink {
   std::mt19937_64 rng_, sounder_rng_{c_.seed ^ 0x50d};  // the sounder's: the others' streams stay as they were
   std::uniform_real_distribution<double> uniform_;
   std::ofstream gps_, truth_, ds_imu_, ds_gps_, ds_mag_, ds_heading_, ds_truth_, sonde_truth_, sounder_truth_;
-  std::optional<CaptureWriter> imu_, imu_b_, compass_, sonde_, sounder_;
+  std::optional<CaptureWriter> imu_, imu_b_, compass_, sonde_, sounder_, speed_log_;
   long truth_tick_ = 0, mag_tick_ = 0;
 };
 

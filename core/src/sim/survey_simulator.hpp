@@ -21,11 +21,11 @@ struct SurveyConfig {
 };
 
 struct SurveyFiles {
-  std::filesystem::path gps, imu, imu_b, compass, sonde, sonde_truth, sounder, sounder_truth, truth, dataset;
+  std::filesystem::path gps, imu, imu_b, compass, sonde, sonde_truth, sounder, sounder_truth, speed_log, truth, dataset;
   std::uint64_t gps_epochs = 0;         ///< with a fix
   std::uint64_t gps_no_fix_epochs = 0;  ///< during an outage
   std::uint64_t corrupted_sentences = 0;
-  std::uint64_t imu_frames = 0, compass_lines = 0, sonde_lines = 0, sounder_pings = 0;
+  std::uint64_t imu_frames = 0, compass_lines = 0, sonde_lines = 0, sounder_pings = 0, speed_log_readings = 0;
 };
 
 /// Writes into `dir` (created if needed): gps_main.nmea (GGA, GST, RMC), imu.sfcap
@@ -33,8 +33,8 @@ struct SurveyFiles {
 /// (HDG lines with receive times), sonde.sfcap (YSI 6-series lines with receive
 /// times) and sonde_truth.csv (the probe's true position and the water's true
 /// values), sounder.sfcap (echo-sounder DPT, DBT and MTW with receive times) and
-/// sounder_truth.csv (the true bottom point of each ping), truth.csv, and dataset/
-/// in the CSV layout.
+/// sounder_truth.csv (the true bottom point of each ping), speed_log.sfcap (VBW and
+/// VHW of a speed log in a steady current), truth.csv, and dataset/ in the CSV layout.
 SurveyFiles write_survey(const SurveyConfig& config, const std::filesystem::path& dir);
 
 /// The compass-swing table of the simulated compass: [sensor heading, correction]

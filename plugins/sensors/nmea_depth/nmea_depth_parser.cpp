@@ -20,7 +20,7 @@ std::string text(double v) {
 }  // namespace
 
 NmeaDepthParser::NmeaDepthParser(DepthConfig config)
-    : config_(config), framer_(config.require_checksum), selected_(config.source) {}
+    : config_(config), framer_(config.require_checksum), source_(config.source, kSourceSilentNs) {}
 
 void NmeaDepthParser::reset() {
   framer_.reset();
@@ -51,7 +51,7 @@ void NmeaDepthParser::on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns, 
     return;  // another instrument's sentence on a shared bus
   if (!reading) return;
   learn_draft(*reading, t_receive_ns);
-  if (selected(reading->source, t_receive_ns)) emit_sounding(*reading, t_receive_ns, sink);
+  if (source_.take(reading->source, t_receive_ns)) emit_sounding(*reading, t_receive_ns, sink);
 }
 
 // $--DPT,depth_m,offset_m[,max_range_m]
@@ -135,19 +135,6 @@ void NmeaDepthParser::learn_draft(const Reading& r, TimeNs t_receive_ns) {
     const double draft = last_dbs_->depth_m - last_dbt_->depth_m;
     if (draft >= 0.0) stream_draft_m_ = draft;
   }
-}
-
-bool NmeaDepthParser::selected(DepthSource source, TimeNs t_receive_ns) {
-  // `auto`: a more preferred type takes over from the moment it appears (a DBT of
-  // the same ping before it is then the one ping counted twice); a silent one gives
-  // way to what still arrives.
-  if (!config_.source) {
-    const bool silent = selected_ && t_receive_ns - selected_seen_ns_ > kSourceSilentNs;
-    if (!selected_ || source < *selected_ || silent) selected_ = source;
-  }
-  if (selected_ != source) return false;
-  selected_seen_ns_ = t_receive_ns;
-  return true;
 }
 
 void NmeaDepthParser::emit_sounding(const Reading& r, TimeNs t_receive_ns, MeasurementSink& sink) {

@@ -19,6 +19,7 @@
 #include "depth_config.hpp"
 #include "sf/measurement_sink.hpp"
 #include "sf/nmea.hpp"
+#include "sf/preferred_source.hpp"
 
 namespace sf {
 
@@ -39,7 +40,7 @@ class NmeaDepthParser {
   void reset();
 
   /// The sentence type producing soundings; nullopt while `auto` has seen none.
-  std::optional<DepthSource> source() const { return selected_; }
+  std::optional<DepthSource> source() const { return source_.chosen(); }
   /// The draft soundings carry: the configured one, else what the stream told.
   std::optional<double> draft_m() const { return config_.draft_m ? config_.draft_m : stream_draft_m_; }
   /// The draft the stream itself states (DPT offset, DBS − DBT), whatever is configured.
@@ -63,14 +64,12 @@ class NmeaDepthParser {
   std::optional<Reading> read_three_units(DepthSource source, MeasurementSink& sink);
   void on_water_temperature(TimeNs t_receive_ns, MeasurementSink& sink);
   void learn_draft(const Reading& reading, TimeNs t_receive_ns);
-  bool selected(DepthSource source, TimeNs t_receive_ns);
   void emit_sounding(const Reading& reading, TimeNs t_receive_ns, MeasurementSink& sink);
 
   DepthConfig config_;
   nmea::Framer framer_;
   std::vector<std::string_view> fields_;
-  std::optional<DepthSource> selected_;
-  TimeNs selected_seen_ns_ = 0;  ///< when the selected type last arrived
+  PreferredSource<DepthSource> source_;
   std::optional<double> stream_draft_m_;
   std::optional<Timed> last_dbt_, last_dbs_;
 };

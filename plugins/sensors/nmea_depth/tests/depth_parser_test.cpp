@@ -8,12 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "collecting_sink.hpp"
 #include "depth_config.hpp"
 #include "nmea_depth_parser.hpp"
 #include "sf/config_error.hpp"
 
 namespace sf {
 namespace {
+
+using test::CollectingSink;
 
 constexpr TimeNs kMs = 1'000'000;
 // Inputs have two decimals; a conversion by a foot (0.3048 m) or a fathom leaves
@@ -23,19 +26,6 @@ constexpr double kTol = 1e-9;
 // Real examples (gpsd's NMEA reference): their checksums are the published ones.
 constexpr const char* kDbt = "$SDDBT,7.8,f,2.4,M,1.3,F*0D\r\n";
 constexpr const char* kDpt = "$INDPT,2.3,0.0*46\r\n";
-
-struct CollectingSink final : MeasurementSink {
-  void emit(Measurement m) override { measurements.push_back(std::move(m)); }
-  void reject(std::string_view what, std::string_view) override { ++rejected[std::string(what)]; }
-  std::vector<DepthSounding> soundings() const {
-    std::vector<DepthSounding> out;
-    for (const auto& m : measurements)
-      if (const auto* d = m.get_if<DepthSounding>()) out.push_back(*d);
-    return out;
-  }
-  std::vector<Measurement> measurements;
-  std::map<std::string, int> rejected;
-};
 
 DepthConfig config_of(const std::string& yaml) {
   return depth_config_from_yaml(YamlNode{YAML::Load(yaml), "sounder.yaml", "params"});
@@ -54,9 +44,9 @@ struct Sounder {
 TEST(DepthParser, DbtGivesTheMetresFieldBelowTheTransducer) {
   Sounder s;
   s.feed(kDbt, 5000 * kMs);
-  ASSERT_EQ(s.sink.soundings().size(), 1u);
-  EXPECT_NEAR(s.sink.soundings()[0].depth_m, 2.4, kTol);
-  EXPECT_FALSE(s.sink.soundings()[0].draft_m.has_value());
+  ASSERT_EQ(s.sink.all<DepthSounding>().size(), 1u);
+  EXPECT_NEAR(s.sink.all<DepthSounding>()[0].depth_m, 2.4, kTol);
+  EXPECT_FALSE(s.sink.all<DepthSounding>()[0].draft_m.has_value());
   EXPECT_EQ(s.sink.measurements[0].header.t_valid_ns, 5000 * kMs);
   EXPECT_EQ(s.sink.measurements[0].header.t_receive_ns, 5000 * kMs);
 }
@@ -64,42 +54,42 @@ TEST(DepthParser, DbtGivesTheMetresFieldBelowTheTransducer) {
 TEST(DepthParser, DbtWithoutMetresConvertsFeetThenFathoms) {
   Sounder feet;
   feet.sentence("SDDBT,41.30,f,,M,,F");
-  ASSERT_EQ(feet.sink.soundings().size(), 1u);
-  EXPECT_NEAR(feet.sink.soundings()[0].depth_m, 41.30 * 0.3048, kTol);
+  ASSERT_EQ(feet.sink.all<DepthSounding>().size(), 1u);
+  EXPECT_NEAR(feet.sink.all<DepthSounding>()[0].depth_m, 41.30 * 0.3048, kTol);
   Sounder fathoms;
   fathoms.sentence("SDDBT,,f,,M,6.90,F");
-  ASSERT_EQ(fathoms.sink.soundings().size(), 1u);
-  EXPECT_NEAR(fathoms.sink.soundings()[0].depth_m, 6.90 * 1.8288, kTol);
+  ASSERT_EQ(fathoms.sink.all<DepthSounding>().size(), 1u);
+  EXPECT_NEAR(fathoms.sink.all<DepthSounding>()[0].depth_m, 6.90 * 1.8288, kTol);
 }
 
 TEST(DepthParser, DptPositiveOffsetIsTheDraftAndTheRangeBoundsTheDepth) {
   Sounder s;
   s.sentence("SDDPT,12.60,0.50,100");
-  ASSERT_EQ(s.sink.soundings().size(), 1u);
-  EXPECT_NEAR(s.sink.soundings()[0].depth_m, 12.60, kTol);
-  ASSERT_TRUE(s.sink.soundings()[0].draft_m.has_value());
-  EXPECT_NEAR(*s.sink.soundings()[0].draft_m, 0.50, kTol);
+  ASSERT_EQ(s.sink.all<DepthSounding>().size(), 1u);
+  EXPECT_NEAR(s.sink.all<DepthSounding>()[0].depth_m, 12.60, kTol);
+  ASSERT_TRUE(s.sink.all<DepthSounding>()[0].draft_m.has_value());
+  EXPECT_NEAR(*s.sink.all<DepthSounding>()[0].draft_m, 0.50, kTol);
   s.sentence("SDDPT,120.00,0.50,100");  // deeper than the 100 m range in use
-  EXPECT_EQ(s.sink.soundings().size(), 1u);
+  EXPECT_EQ(s.sink.all<DepthSounding>().size(), 1u);
   EXPECT_EQ(s.sink.rejected["deeper than the range the sounder states"], 1);
 }
 
 TEST(DepthParser, DptNegativeOffsetIsTheKeelAndSaysNothingOfTheDraft) {
   Sounder s;
   s.sentence("SDDPT,12.60,-1.20");
-  ASSERT_EQ(s.sink.soundings().size(), 1u);
-  EXPECT_FALSE(s.sink.soundings()[0].draft_m.has_value());
+  ASSERT_EQ(s.sink.all<DepthSounding>().size(), 1u);
+  EXPECT_FALSE(s.sink.all<DepthSounding>()[0].draft_m.has_value());
   Sounder configured("draft_m: 0.8");
   configured.sentence("SDDPT,12.60,-1.20");
-  EXPECT_NEAR(*configured.sink.soundings()[0].draft_m, 0.8, kTol);
+  EXPECT_NEAR(*configured.sink.all<DepthSounding>()[0].draft_m, 0.8, kTol);
 }
 
 TEST(DepthParser, GpsdDptExampleWithZeroOffset) {
   Sounder s;
   s.feed(kDpt);
-  ASSERT_EQ(s.sink.soundings().size(), 1u);
-  EXPECT_NEAR(s.sink.soundings()[0].depth_m, 2.3, kTol);
-  EXPECT_FALSE(s.sink.soundings()[0].draft_m.has_value());
+  ASSERT_EQ(s.sink.all<DepthSounding>().size(), 1u);
+  EXPECT_NEAR(s.sink.all<DepthSounding>()[0].depth_m, 2.3, kTol);
+  EXPECT_FALSE(s.sink.all<DepthSounding>()[0].draft_m.has_value());
 }
 
 TEST(DepthParser, AutoPrefersDptFromItsFirstSentenceOnSoEachPingCountsOnce) {
@@ -108,9 +98,9 @@ TEST(DepthParser, AutoPrefersDptFromItsFirstSentenceOnSoEachPingCountsOnce) {
   s.sentence("SDDPT,12.60,0.50", 1 * kMs);  // from here on DPT is the source
   s.sentence("SDDBT,41.34,f,12.60,M,6.89,F", 1000 * kMs);
   s.sentence("SDDPT,12.70,0.50", 1001 * kMs);
-  ASSERT_EQ(s.sink.soundings().size(), 3u);  // DBT, DPT, DPT: the second DBT is not a sounding
+  ASSERT_EQ(s.sink.all<DepthSounding>().size(), 3u);  // DBT, DPT, DPT: the second DBT is not a sounding
   EXPECT_EQ(s.parser.source(), DepthSource::dpt);
-  EXPECT_NEAR(s.sink.soundings()[2].depth_m, 12.70, kTol);
+  EXPECT_NEAR(s.sink.all<DepthSounding>()[2].depth_m, 12.70, kTol);
 }
 
 TEST(DepthParser, AutoFallsBackWhenThePreferredSourceFallsSilent) {
@@ -118,7 +108,7 @@ TEST(DepthParser, AutoFallsBackWhenThePreferredSourceFallsSilent) {
   s.sentence("SDDPT,12.60,0.50", 0);
   s.sentence("SDDBT,41.34,f,12.60,M,6.89,F", 1000 * kMs);  // DPT chosen: not a sounding
   s.sentence("SDDBT,41.34,f,12.60,M,6.89,F", 6001 * kMs);  // DPT silent for 6 s: DBT takes over
-  EXPECT_EQ(s.sink.soundings().size(), 2u);
+  EXPECT_EQ(s.sink.all<DepthSounding>().size(), 2u);
   EXPECT_EQ(s.parser.source(), DepthSource::dbt);
 }
 
@@ -126,36 +116,36 @@ TEST(DepthParser, ConfiguredSourceIgnoresTheOthers) {
   Sounder s("source: DBT");
   s.sentence("SDDPT,12.60,0.50");
   s.sentence("SDDBT,41.34,f,12.60,M,6.89,F");
-  EXPECT_EQ(s.sink.soundings().size(), 1u);
+  EXPECT_EQ(s.sink.all<DepthSounding>().size(), 1u);
   // The DPT still told where the transducer is.
-  EXPECT_NEAR(*s.sink.soundings()[0].draft_m, 0.50, kTol);
+  EXPECT_NEAR(*s.sink.all<DepthSounding>()[0].draft_m, 0.50, kTol);
 }
 
 TEST(DepthParser, DbsMinusDbtOfOnePingIsTheDraft) {
   Sounder s("source: DBS");
   s.sentence("SDDBT,41.34,f,12.60,M,6.89,F", 0);
   s.sentence("SDDBS,42.98,f,13.10,M,7.16,F", 100 * kMs);
-  ASSERT_EQ(s.sink.soundings().size(), 1u);
-  EXPECT_NEAR(*s.sink.soundings()[0].draft_m, 0.50, kTol);
-  EXPECT_NEAR(s.sink.soundings()[0].depth_m, 12.60, kTol);  // below the transducer again
+  ASSERT_EQ(s.sink.all<DepthSounding>().size(), 1u);
+  EXPECT_NEAR(*s.sink.all<DepthSounding>()[0].draft_m, 0.50, kTol);
+  EXPECT_NEAR(s.sink.all<DepthSounding>()[0].depth_m, 12.60, kTol);  // below the transducer again
 }
 
 TEST(DepthParser, DbsWithoutAnyDraftIsRejectedNotGuessed) {
   Sounder s("source: DBS");
   s.sentence("SDDBS,42.98,f,13.10,M,7.16,F");
-  EXPECT_TRUE(s.sink.soundings().empty());
+  EXPECT_TRUE(s.sink.all<DepthSounding>().empty());
   EXPECT_EQ(s.sink.rejected.size(), 1u);
   Sounder configured("source: DBS\ndraft_m: 0.5");
   configured.sentence("SDDBS,42.98,f,13.10,M,7.16,F");
-  ASSERT_EQ(configured.sink.soundings().size(), 1u);
-  EXPECT_NEAR(configured.sink.soundings()[0].depth_m, 12.60, kTol);
+  ASSERT_EQ(configured.sink.all<DepthSounding>().size(), 1u);
+  EXPECT_NEAR(configured.sink.all<DepthSounding>()[0].depth_m, 12.60, kTol);
 }
 
 TEST(DepthParser, SigmaGrowsWithDepthAsConfigured) {
   Sounder s("sigma_m: 0.03\nsigma_fraction: 0.01");
   s.sentence("SDDPT,40.00,0.50");
-  ASSERT_EQ(s.sink.soundings().size(), 1u);
-  EXPECT_NEAR(s.sink.soundings()[0].sigma_m, std::sqrt(0.03 * 0.03 + 0.4 * 0.4), kTol);
+  ASSERT_EQ(s.sink.all<DepthSounding>().size(), 1u);
+  EXPECT_NEAR(s.sink.all<DepthSounding>()[0].sigma_m, std::sqrt(0.03 * 0.03 + 0.4 * 0.4), kTol);
 }
 
 TEST(DepthParser, LatencyMovesTheTimeOfValidityBack) {
@@ -184,7 +174,7 @@ TEST(DepthParser, CorruptInputIsCountedAndTheNextSentenceStillRead) {
   s.sentence("SDDPT,1x.5,0.5");
   s.sentence("SDDBT,7.8,f,2.4,F,1.3,M");  // letters swapped: not the units the positions say
   s.feed(kDbt);
-  EXPECT_EQ(s.sink.soundings().size(), 1u);
+  EXPECT_EQ(s.sink.all<DepthSounding>().size(), 1u);
   EXPECT_EQ(s.sink.rejected["bad checksum"], 1);
   EXPECT_EQ(s.sink.rejected["malformed depth field"], 1);
   EXPECT_EQ(s.sink.rejected["depth unit letter not where the sentence puts it"], 1);
@@ -196,8 +186,8 @@ TEST(DepthParser, SentenceSplitAnywhereGivesTheSameSounding) {
     Sounder s;
     s.feed(std::string_view(line).substr(0, cut));
     s.feed(std::string_view(line).substr(cut));
-    ASSERT_EQ(s.sink.soundings().size(), 1u) << "cut at " << cut;
-    EXPECT_NEAR(s.sink.soundings()[0].depth_m, 2.4, kTol);
+    ASSERT_EQ(s.sink.all<DepthSounding>().size(), 1u) << "cut at " << cut;
+    EXPECT_NEAR(s.sink.all<DepthSounding>()[0].depth_m, 2.4, kTol);
   }
 }
 
