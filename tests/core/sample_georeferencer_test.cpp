@@ -248,5 +248,25 @@ TEST(SampleGeoreferencer, AQuantityBecomesAColumnPerValueAndSigma) {
   EXPECT_NEAR(ned_of(f.out[0]).x(), 0.0, 1e-6);
 }
 
+TEST(SampleGeoreferencer, AWaterCurrentIsAQuantityRecordWithItsComponentsAndSigmas) {
+  Fixture f;
+  f.g.on_state(state(0, 0.0, 0));
+  f.g.on_state(state(1'000'000'000, 0.0, 0));
+  Measurement m;
+  m.header.sensor = "adcp";
+  m.header.t_valid_ns = 500'000'000;
+  WaterCurrent c;
+  c.v_ned_mps = {0.05, 0.15, 0.0};
+  c.cov_ned_m2ps2 = Eigen::Vector3d(0.01 * 0.01, 0.02 * 0.02, 0.005 * 0.005).asDiagonal();
+  c.depth_m = 3.0;
+  m.data = c;
+  f.g.on_sample(m);
+  ASSERT_EQ(f.out.size(), 1u);
+  EXPECT_EQ(f.out[0].record, SurveyRecord::quantity);
+  EXPECT_EQ(value_of(f.out[0], "water_current_east"), 0.15);
+  EXPECT_NEAR(value_of(f.out[0], "water_current_east_sigma"), 0.02, 1e-15);
+  EXPECT_EQ(value_of(f.out[0], "water_current_depth"), 3.0);
+}
+
 }  // namespace
 }  // namespace sf

@@ -91,4 +91,13 @@ without_sensor() { sed 's/"sensor":"[a-z]*",//' "$1"; }
 [[ $(grep -c '"kind":"depth"' "$tmp/decoded.jsonl") -gt 50 ]] || fail "decode: too few soundings"
 diff <(without_sensor "$tmp/decoded.jsonl") <(without_sensor "$tmp/out/sounder.jsonl") >"$tmp/decode.diff" ||
   { head "$tmp/decode.diff"; fail "decode and run differ on the same .sfcap"; }
+# decode refuses what run refuses: a measurement that breaks the SDK contract (a
+# NaN latitude from the misbehaving fixture plugin) is an error line, not a fix.
+fixtures="$(dirname "$seafuse")/../tests/fixture_plugins"
+printf '1000,46.5,6.6\nnan\n2000,46.5,6.6\n' >"$tmp/nan.txt"
+"$seafuse" decode misbehaving_gnss "$tmp/nan.txt" --params '{mode: nan}' --plugin-path "$fixtures" \
+  >"$tmp/nan.jsonl" 2>/dev/null || fail "decode of the NaN fixture"
+[[ $(grep -c '"kind":"gnss_fix"' "$tmp/nan.jsonl") -eq 2 ]] || fail "decode: expected 2 fixes: $(cat "$tmp/nan.jsonl")"
+grep -q '"error":"measurement breaks the SDK contract (not fused)"' "$tmp/nan.jsonl" ||
+  fail "decode printed a NaN fix: $(cat "$tmp/nan.jsonl")"
 echo "cli edge cases: ok"

@@ -25,7 +25,7 @@ TEST(Contract, KindsNameThemselves) {
     EXPECT_NE(to_string(static_cast<MeasurementKind>(k)), "unknown") << k;
   EXPECT_TRUE(is_survey_record(MeasurementKind::depth));
   EXPECT_TRUE(is_survey_record(MeasurementKind::quantity));
-  EXPECT_FALSE(is_survey_record(MeasurementKind::water_speed));  // the EKF fuses it in time order
+  EXPECT_FALSE(is_survey_record(MeasurementKind::water_speed));  // navigation: kept in time order for a filter
   EXPECT_FALSE(is_survey_record(MeasurementKind::imu));
 }
 

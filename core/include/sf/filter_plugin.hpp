@@ -6,7 +6,8 @@
 ///  1. The factory (see plugin_export.hpp) is called with a FilterSetup while the
 ///     vessel file is validated. It parses `params` (throw sf::ConfigError).
 ///  2. process() is called on the fusion thread, once per measurement from the
-///     filter's declared inputs, in non-decreasing header.t_valid_ns. The filter
+///     filter's declared inputs, in non-decreasing header.t_valid_ns (survey records,
+///     sf::is_survey_record, excepted: they may come late). The filter
 ///     predicts to that time, updates, and may publish states through the context.
 ///  3. After the last measurement (shutdown or end of a replay) finish() is called.
 ///  A filter is only ever called from one thread.

@@ -152,8 +152,8 @@ struct WaterCurrent {
 /// survey database (a column per name and unit), DDS and decode like the others;
 /// no filter fuses it.
 struct Quantity {
-  std::string name;            ///< e.g. "turbidity_backscatter"; [a-z0-9_], starting with a letter
-  std::string unit;            ///< e.g. "NTU", "m/s"; may be empty for a ratio
+  std::string name;            ///< e.g. "turbidity_backscatter"; 1-64 of [a-z0-9_], a letter first
+  std::string unit;            ///< e.g. "NTU", "m/s"; at most 32 characters, empty for a ratio
   std::vector<double> values;  ///< at least one, at most kMaxQuantityValues
   std::vector<double> sigmas;  ///< empty, or one 1σ per value
 };
@@ -174,10 +174,12 @@ inline constexpr std::size_t kMeasurementKindCount = static_cast<std::size_t>(Me
 
 std::string_view to_string(MeasurementKind kind);
 
-/// A survey record rather than navigation: placed by the georeferencer at its time
-/// of validity whenever it arrives, so it may arrive after later measurements (a
-/// sonde's lagged sensors) and is never dropped as late. Navigation kinds reach the
-/// filters in time order.
+/// A survey record rather than navigation: placed by the survey georeferencer at
+/// its time of validity whenever it arrives (water quality as samples, depths as
+/// soundings, currents and quantities as quantities), so it may arrive after later
+/// measurements (a sonde's lagged sensors) and is never dropped as late. A filter
+/// that lists such a sensor among its inputs may therefore see it out of time
+/// order; navigation kinds reach the filters in time order.
 constexpr bool is_survey_record(MeasurementKind kind) {
   return kind == MeasurementKind::water_quality || kind == MeasurementKind::depth ||
          kind == MeasurementKind::water_current || kind == MeasurementKind::quantity;

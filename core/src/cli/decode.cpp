@@ -9,6 +9,7 @@
 #include "json/json_conversion.hpp"
 #include "plugins/plugin_loader.hpp"
 #include "runtime/plugin_log_sink.hpp"
+#include "sf/validate.hpp"
 
 namespace sf {
 
@@ -19,6 +20,10 @@ class PrintingContext : public SensorContext {
   PrintingContext(std::string name, std::FILE* out) : name_(std::move(name)), out_(out), log_(name_) {}
 
   void emit(Measurement m) override {
+    // The contract run applies (SensorChannel::emit), with run's reason: what run
+    // would not fuse is not printed as a measurement.
+    if (const auto why = contract_violation(m))
+      return parse_error("measurement breaks the SDK contract (not fused)", *why);
     m.header.sensor = name_;
     m.header.seq = result.measurements++;
     fmt::print(out_, "{}\n", to_json(m).dump());

@@ -1,16 +1,17 @@
 #pragma once
 // The one time-ordered queue that every sensor feeds and the fusion thread drains.
 //
-// Ordering (architecture.md "Ordering without losing determinism"): the item with
+// Ordering (docs/architecture.md, "Ordering"): the item with
 // the smallest time of validity is released once every unfinished source has
 // handed over data at or past that time (its watermark). That rule alone decides
 // when every source is a replay, so a replay gives the same order at any speed.
 // With live sources, an item is also released once it has waited longer than the
 // reorder window, so a silent sensor delays fusion by at most the window.
 // An item older than one already released is late: counted and dropped — except a
-// water-quality sample, which no filter consumes and which a probe's response lag
-// legitimately dates seconds back: it is released at once, and georeferencing
-// looks back for the states around it. The queue
+// survey record (sf::is_survey_record: water quality, depth, current, quantity),
+// which no in-tree filter consumes and which a probe's response lag legitimately
+// dates seconds back: it is released at once, and georeferencing looks back for
+// the states around it. The queue
 // holds at most `capacity` items: a live push into a full queue is dropped and
 // counted; when full, the oldest item is released at once (counted as forced).
 

@@ -18,9 +18,7 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   return S;
 }
 
-bool georeferenced(const Measurement& m) {
-  return m.get_if<WaterQualitySample>() || m.get_if<DepthSounding>() || m.get_if<Quantity>();
-}
+bool georeferenced(const Measurement& m) { return is_survey_record(m.kind()); }
 
 // A record's values as columns, before the placement adds a sounding's derived ones.
 GeoreferencedSample record_of(const Measurement& m) {
@@ -33,6 +31,15 @@ GeoreferencedSample record_of(const Measurement& m) {
   } else if (const auto* d = m.get_if<DepthSounding>()) {
     g.record = SurveyRecord::sounding;
     g.parameters = {{"depth_below_transducer", "m", d->depth_m}, {"sounder_sigma", "m", d->sigma_m}};
+  } else if (const auto* c = m.get_if<WaterCurrent>()) {
+    // A current is a quantity with three components; its σ from the covariance's diagonal.
+    g.record = SurveyRecord::quantity;
+    constexpr const char* kAxes[] = {"water_current_north", "water_current_east", "water_current_down"};
+    for (int i = 0; i < 3; ++i) {
+      g.parameters.push_back({kAxes[i], "m/s", c->v_ned_mps(i)});
+      g.parameters.push_back({std::string(kAxes[i]) + "_sigma", "m/s", std::sqrt(c->cov_ned_m2ps2(i, i))});
+    }
+    if (c->depth_m) g.parameters.push_back({"water_current_depth", "m", *c->depth_m});
   } else if (const auto* q = m.get_if<Quantity>()) {
     g.record = SurveyRecord::quantity;
     const bool several = q->values.size() > 1;
