@@ -67,7 +67,7 @@ sensors:
 filters:
   - name: ekf
     plugin: gps_ins_ekf
-    inputs: [imu, gps_main, compass]
+    inputs: [imu, gps_main, compass, log]   # the log: the current learnt, used in an outage
     params:
       imu_noise: {gyro_noise_rps_rthz: 1.0e-3, accel_noise_mps2_rthz: 4.0e-3}
       heading_source: compass

@@ -140,7 +140,7 @@ sensors:                      # required, at least one
 filters:                      # optional
   - name: ekf
     plugin: gps_ins_ekf       # the 21-error-state GPS/INS EKF of the source document (docs/gps_ins_ekf.md)
-    inputs: [imu, gps_main, compass]   # the first IMU listed drives the filter
+    inputs: [imu, gps_main, compass, log]   # the first IMU listed drives the filter; a speed log aids outages
     params:
       imu_noise:              # spectral densities of the IMU's errors (from its data sheet or an Allan variance)
         gyro_noise_rps_rthz: 1.0e-3       # angle random walk
@@ -174,6 +174,10 @@ filters:                      # optional
       gps_reset_after_s: 10.0       # every fix rejected this long: position and velocity restart from GPS
       gps_lost_nis_ratio: 4.0       # accepted fixes averaging more NIS per dof than this: restart too (0: never)
       dead_reckoning_after_s: 2.0   # states say "dead reckoning" after this long without a fix
+      water_speed:                  # a speed log among the inputs (docs/gps_ins_ekf.md, "Speed through the water")
+        after_gps_s: 2.0            # fused once no fix was accepted this long; before, it teaches the current
+        current_time_constant_s: 120  # the current's mean remembers this long
+        current_drift_mps_per_sqrt_s: 0.002   # how fast the current may change unseen (≈ 0.05 m/s in 10 min)
       # magnetometer: {declination_deg: 2.5, inclination_deg: 63.0, strength_gauss: 0.47,
       #                sigma_gauss: 0.01, rate_hz: 5}  # the field of any input's samples (the GX2's,
       #                                                #   a magnetometer of its own) as a measurement

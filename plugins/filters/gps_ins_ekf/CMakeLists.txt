@@ -11,6 +11,7 @@ add_library(sf_gps_ins_math STATIC
   noise_scale.cpp
   recent_gps.cpp
   track_monitor.cpp
+  water_current.cpp
 )
 target_include_directories(sf_gps_ins_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sf_gps_ins_math PUBLIC seafuse::sdk)

@@ -50,6 +50,11 @@ struct GpsInsConfig {
   double noise_max_scale = 100.0;
   /// With no accepted fix for this long, states say kDeadReckoning.
   double dead_reckoning_after_s = 2.0;
+  /// A speed log aids the dead reckoning: its readings (corrected by the current
+  /// learnt while fixes came) are fused once no fix has been accepted for this long.
+  double water_speed_after_gps_s = 2.0;
+  double current_time_constant_s = 120.0;       ///< the current's mean remembers this long
+  double current_drift_mps_per_sqrt_s = 0.002;  ///< how fast it may change unseen (≈ 0.05 m/s in 10 min)
   bool use_magnetometer = false;
   Vector3 earth_field_ned_gauss = Vector3::Zero();
   double sigma_magnetometer_gauss = 0.01;

@@ -65,6 +65,14 @@ ins::GpsInsConfig config_from_yaml(const YamlNode& node) {
     f.finish();
   }
   c.dead_reckoning_after_s = p.get("dead_reckoning_after_s", c.dead_reckoning_after_s, positive);
+  {
+    Params w(p.at("water_speed"));
+    c.water_speed_after_gps_s = w.get("after_gps_s", c.water_speed_after_gps_s, positive);
+    c.current_time_constant_s = w.get("current_time_constant_s", c.current_time_constant_s, positive);
+    c.current_drift_mps_per_sqrt_s =
+        w.get("current_drift_mps_per_sqrt_s", c.current_drift_mps_per_sqrt_s, non_negative);
+    w.finish();
+  }
   if (YamlNode mag = p.at("magnetometer"); mag.defined()) {
     Params m(mag);
     c.use_magnetometer = m.get("enabled", true);
@@ -113,7 +121,8 @@ class GpsInsEkfPlugin : public FilterPlugin {
     const auto& c = filter_.counters();
     context.log().info("fused: " + std::to_string(c.fused_position) + " positions, " +
                        std::to_string(c.fused_velocity) + " velocities, " + std::to_string(c.fused_heading) +
-                       " headings, " + std::to_string(c.fused_magnetometer) + " magnetometer");
+                       " headings, " + std::to_string(c.fused_magnetometer) + " magnetometer, " +
+                       std::to_string(c.fused_water_speed) + " water speed");
     context.log().info("rejected: " + std::to_string(c.rejected_position) + " positions, " +
                        std::to_string(c.rejected_velocity) + " velocities, " + std::to_string(c.rejected_heading) +
                        " headings, " + std::to_string(c.rejected_magnetometer) + " magnetometer; " +

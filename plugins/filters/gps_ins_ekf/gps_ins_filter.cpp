@@ -44,13 +44,15 @@ GpsInsFilter::GpsInsFilter(GpsInsConfig config, std::vector<FilterInput> inputs)
     : config_(std::move(config)),
       alignment_(config_.alignment_s),
       position_track_("gps_position", track_policy(config_)),
-      velocity_track_("gps_velocity", track_policy(config_)) {
+      velocity_track_("gps_velocity", track_policy(config_)),
+      current_(config_.current_time_constant_s, config_.current_drift_mps_per_sqrt_s) {
   for (const auto& in : inputs) inputs_.emplace_back(in, config_);
   gate_pos_ = gate(config_.gate_gps_position, 3);
   gate_vel_2d_ = gate(config_.gate_gps_velocity, 2);
   gate_vel_3d_ = gate(config_.gate_gps_velocity, 3);
   gate_heading_ = gate(config_.gate_heading, 1);
   gate_mag_ = gate(config_.gate_magnetometer, 3);
+  gate_water_1d_ = gate(config_.gate_gps_velocity, 1);
 }
 
 int GpsInsFilter::index_of(std::string_view sensor) const {
@@ -76,6 +78,7 @@ bool GpsInsFilter::process(const Measurement& m, PluginLog& log) {
   if (const auto* f = m.get_if<GnssFix>()) on_fix(index, m, *f, log);
   if (const auto* v = m.get_if<GnssVelocity>()) on_velocity(index, m, *v, log);
   if (const auto* a = m.get_if<Attitude>()) on_attitude(index, m, *a, log);
+  if (const auto* w = m.get_if<WaterSpeed>()) on_water_speed(m, *w);
   return false;
 }
 
@@ -191,6 +194,43 @@ void GpsInsFilter::on_magnetometer(int index, TimeNs t, const Vector3& mag_b, Pl
     ++counters_.rejected_magnetometer;
   }
   health_.record({"magnetometer", r.nis, r.nis_stated, gate_mag_, r.dof, r.accepted, t, scale});
+}
+
+void GpsInsFilter::on_water_speed(const Measurement& m, const WaterSpeed& w) {
+  if (!aligned_) return;
+  const TimeNs t = m.header.t_valid_ns;
+  propagate_to(t);
+  // (A log without a transverse axis is taken as moving along its bow through the water.)
+  const Vector3 w_b(w.forward_mps, w.starboard_mps.value_or(0.0), 0.0);
+  const bool gps_holds =
+      last_gps_accept_ns_ > 0 && ns_to_seconds(t - last_gps_accept_ns_) <= config_.water_speed_after_gps_s;
+  if (gps_holds) {
+    // The filter's velocity is GPS's: the difference is the current. Fusing the log
+    // as well would use the same fixes twice.
+    current_.add(t, kf_.x().v_ned_mps - kf_.x().C_nb() * w_b);
+    ++counters_.current_samples;
+    return;
+  }
+  if (!current_.known()) return;  // an outage before the current was learnt: the log cannot be corrected
+  const Linearised<2> h = water_velocity(kf_.x(), current_.mean());
+  // R: the log's own noise and the current's uncertainty through ∂h/∂c = −Ĉ_bn.
+  const Eigen::Matrix<double, 2, 3> dh_dc = -kf_.x().C_nb().transpose().topRows<2>();
+  Eigen::Matrix2d R = Eigen::Matrix2d::Identity() * w.sigma_mps * w.sigma_mps +
+                      dh_dc.leftCols<2>() * dh_dc.leftCols<2>().transpose() * current_.variance(t);
+  UpdateResult r;
+  if (w.starboard_mps) {
+    r = kf_.update<2>(w_b.head<2>() - h.predicted, h.H, R, gate_vel_2d_, 1.0);
+  } else {
+    const Eigen::Matrix<double, 1, 1> nu(w_b.x() - h.predicted.x()), R1(R(0, 0));
+    r = kf_.update<1>(nu, h.H.topRows<1>(), R1, gate_water_1d_, 1.0);
+  }
+  if (!r.ok) return;
+  if (r.accepted)
+    ++counters_.fused_water_speed;
+  else
+    ++counters_.rejected_water_speed;
+  health_.record(
+      {"water_speed", r.nis, r.nis_stated, r.dof == 2 ? gate_vel_2d_ : gate_water_1d_, r.dof, r.accepted, t, 1.0});
 }
 
 void GpsInsFilter::on_fix(int index, const Measurement& m, const GnssFix& f, PluginLog& log) {

@@ -18,6 +18,7 @@
 #include "recent_gps.hpp"
 #include "sf/filter_plugin.hpp"
 #include "track_monitor.hpp"
+#include "water_current.hpp"
 
 namespace sf::ins {
 
@@ -37,9 +38,13 @@ class GpsInsFilter {
   std::uint32_t faulty_inputs() const;
 
   struct Counters {
-    std::uint64_t rejected_position = 0, rejected_velocity = 0, rejected_heading = 0, rejected_magnetometer = 0;
+    std::uint64_t rejected_position = 0, rejected_velocity = 0, rejected_heading = 0, rejected_magnetometer = 0,
+                  rejected_water_speed = 0;
     /// Updates applied, per kind: what proves an aiding path runs at all.
-    std::uint64_t fused_position = 0, fused_velocity = 0, fused_heading = 0, fused_magnetometer = 0;
+    std::uint64_t fused_position = 0, fused_velocity = 0, fused_heading = 0, fused_magnetometer = 0,
+                  fused_water_speed = 0;
+    /// Speed-log readings that taught the current (while fixes came).
+    std::uint64_t current_samples = 0;
     std::uint64_t gps_resets = 0, gps_inflations = 0, covariance_repairs = 0, imu_switches = 0, imu_gaps = 0;
   };
   const Counters& counters() const { return counters_; }
@@ -75,6 +80,7 @@ class GpsInsFilter {
   void on_attitude(int index, const Measurement& m, const Attitude& a, PluginLog& log);
   void on_inertial(int index, TimeNs t, const ImuInput& u, PluginLog& log);
   void on_magnetometer(int index, TimeNs t, const Vector3& mag_b, PluginLog& log);
+  void on_water_speed(const Measurement& m, const WaterSpeed& w);
   void try_initialise(TimeNs t_ns, PluginLog& log);
   void propagate_to(TimeNs t_ns);
   /// A GPS test's outcome, for the health report and the track monitors;
@@ -97,7 +103,7 @@ class GpsInsFilter {
 
   GpsInsConfig config_;
   std::vector<Input> inputs_;
-  double gate_pos_ = 0, gate_vel_2d_ = 0, gate_vel_3d_ = 0, gate_heading_ = 0, gate_mag_ = 0;
+  double gate_pos_ = 0, gate_vel_2d_ = 0, gate_vel_3d_ = 0, gate_heading_ = 0, gate_mag_ = 0, gate_water_1d_ = 0;
   ErrorStateKf kf_;
   CoarseAlignment alignment_;
   bool aligned_ = false;
@@ -114,6 +120,7 @@ class GpsInsFilter {
   TimeNs covariance_repaired_ns_ = -1;
   Counters counters_;
   AidingHealthTracker health_;
+  WaterCurrentTracker current_;
 };
 
 }  // namespace sf::ins

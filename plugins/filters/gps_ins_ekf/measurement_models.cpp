@@ -82,6 +82,18 @@ Linearised<3> magnetic_field(const NavState& x, const Vector3& m_n) {
   return out;
 }
 
+Linearised<2> water_velocity(const NavState& x, const Vector3& current_ned) {
+  const Matrix3 C_bn = x.C_nb().transpose();
+  const Vector3 u = C_bn * (x.v_ned_mps - current_ned);
+  Linearised<2> out;
+  out.predicted = u.head<2>();
+  out.H.setZero();
+  // As for the field: C_bn = (I − [δα×]) Ĉ_bn, so h = û + [û×] δα; and ∂h/∂v = Ĉ_bn.
+  out.H.block<2, 3>(0, kAtt) = skew(u).topRows<2>();
+  out.H.block<2, 3>(0, kVel) = C_bn.topRows<2>();
+  return out;
+}
+
 Vector3 earth_field_ned(double declination, double inclination, double strength) {
   return strength * Vector3(std::cos(inclination) * std::cos(declination),
                             std::cos(inclination) * std::sin(declination), std::sin(inclination));

@@ -31,6 +31,10 @@ Linearised<1> heading(const NavState& x, const Matrix3& C_bs);
 /// The Earth's field in the body frame, C_bn m_n (any unit, as m_n).
 Linearised<3> magnetic_field(const NavState& x, const Vector3& m_n);
 
+/// A speed log's reading: the velocity through the water in the body frame, its
+/// forward and starboard components, C_bn (v − c) for a current c (NED).
+Linearised<2> water_velocity(const NavState& x, const Vector3& current_ned);
+
 /// The Earth's field in NED from declination (E positive), inclination (down
 /// positive) and total intensity.
 Vector3 earth_field_ned(double declination_rad, double inclination_rad, double strength);

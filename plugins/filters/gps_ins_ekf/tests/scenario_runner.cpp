@@ -84,6 +84,15 @@ class FilterSink : public sim::ScenarioSink {
     filter_.process(make(g.t_s, c_.start_ns, "gps", v), log_);
   }
 
+  void speed_log(const sim::SpeedLogReading& r) override {
+    if (!options_.speed_log) return;
+    WaterSpeed w;
+    w.forward_mps = r.water_b_mps.x();
+    w.starboard_mps = r.water_b_mps.y();
+    w.sigma_mps = c_.noise_scale * c_.speed_log.sigma_mps;
+    filter_.process(make(r.t_s, c_.start_ns, "log", w), log_);
+  }
+
   void compass(const sim::CompassReading& r) override {
     if (options_.heading_sensor.empty()) return;
     // What the compass plugin makes of it: deviation and declination applied.
@@ -146,6 +155,7 @@ GpsInsFilter run_filter(const sim::ScenarioConfig& scenario, const GpsInsConfig&
   inputs[1].mounting.lever_arm_b_m = scenario.gps.lever_arm_b_m;
   if (scenario.second_imu) inputs.push_back({"imu_b", {}});
   inputs.push_back({"mag", {}});
+  inputs.push_back({"log", {}});
   GpsInsFilter filter(config, inputs);
   FilterSink sink(scenario, filter, rate_hz, each, options);
   sim::run_scenario(scenario, sink);

@@ -37,6 +37,8 @@ struct RunOptions {
   /// The IMU's magnetometer as measurements of a sensor of its own ("mag",
   /// without specific force or angular rate), as a dataset's mag.csv is.
   bool separate_magnetometer = false;
+  /// The speed log's VBW readings as WaterSpeed of sensor "log".
+  bool speed_log = false;
 };
 
 /// Runs the scenario; `each` sees every published state's error (at `rate_hz`).

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "scenario_runner.hpp"
@@ -50,6 +51,52 @@ TEST(GpsInsScenarios, ASixtySecondGpsOutageIsBridgedWithHonestCovarianceGrowth) 
   // alone drifts the position by tens of metres: the figure is reported by
   // `seafuse evaluate`, not asserted.)
   EXPECT_LT(error_after, 1.5);
+}
+
+TEST(GpsInsScenarios, ASpeedLogInACurrentShortensTheDriftOfASixtySecondOutage) {
+  // Given the same outage, a speed log in the simulator's 0.16 m/s current,
+  auto c = survey(330);
+  c.gps_outage_start_s = 200;
+  c.gps_outage_s = 60;
+  struct Outcome {
+    double max_drift = 0;
+    int outside_4_sigma = 0;
+  };
+  auto run = [&](bool speed_log, GpsInsFilter::Counters& counters) {
+    Outcome o;
+    test::RunOptions options;
+    options.speed_log = speed_log;
+    const GpsInsFilter f = test::run_filter(
+        c, test::matched_config(c), 10.0,
+        [&](const test::StateError& e) {
+          if (e.t_s < 200.5 || e.t_s >= 260) return;
+          const double h = e.error.head<2>().norm();
+          o.max_drift = std::max(o.max_drift, h);
+          o.outside_4_sigma += h > 4 * std::sqrt(e.cov(0, 0) + e.cov(1, 1));
+        },
+        options);
+    counters = f.counters();
+    return o;
+  };
+  // when the filter runs with and without it,
+  GpsInsFilter::Counters with_log, without_log;
+  const Outcome aided = run(true, with_log), unaided = run(false, without_log);
+  std::printf(
+      "60 s outage: largest horizontal error %.2f m with the speed log (%llu readings fused, %llu "
+      "rejected, %llu taught the current), %.2f m without\n",
+      aided.max_drift, static_cast<unsigned long long>(with_log.fused_water_speed),
+      static_cast<unsigned long long>(with_log.rejected_water_speed),
+      static_cast<unsigned long long>(with_log.current_samples), unaided.max_drift);
+  // then the log is fused only during the outage (1 Hz: ~58 of its readings, the
+  // first 2 s after the last fix still teaching the current), the current is learnt
+  // from every reading before it, the drift is smaller and the stated uncertainty
+  // still holds the error.
+  EXPECT_GE(with_log.fused_water_speed, 55u);
+  EXPECT_LE(with_log.fused_water_speed + with_log.rejected_water_speed, 60u);
+  EXPECT_GE(with_log.current_samples, 250u);
+  EXPECT_EQ(without_log.fused_water_speed, 0u);
+  EXPECT_LT(aided.max_drift, 0.5 * unaided.max_drift);
+  EXPECT_EQ(aided.outside_4_sigma, 0);
 }
 
 TEST(GpsInsScenarios, AHundredMetreGpsJumpIsRejectedAndTheFilterCarriesOn) {
