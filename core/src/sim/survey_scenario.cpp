@@ -200,7 +200,7 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
       const Eigen::Vector3d ground_b = s.C_nb.transpose() * s.v_ned_mps;
       const double sigma = c.noise_scale * c.speed_log.sigma_mps;
       const Eigen::Vector2d noise(gauss(speed_log_rng), gauss(speed_log_rng));
-      lr.water_b_mps = water_b.head<2>() + sigma * noise;
+      lr.water_b_mps = (1.0 + c.speed_log.scale_error) * water_b.head<2>() + sigma * noise;
       lr.ground_b_mps = ground_b.head<2>() + sigma * noise;
       lr.heading_true_deg = std::fmod(rad_to_deg(s.rpy_rad.z()) + 360.0, 360.0);
       sink.speed_log(lr);

@@ -69,6 +69,7 @@ struct SpeedLogSimConfig {
   Eigen::Vector3d current_ned_mps{0.05, 0.15, 0.0};
   double sigma_mps = 0.03;
   double latency_s = 0.1;
+  double scale_error = 0.0;  ///< the log reads (1 + this) × the true speed through the water
 };
 
 struct ScenarioConfig {

@@ -99,6 +99,36 @@ TEST(GpsInsScenarios, ASpeedLogInACurrentShortensTheDriftOfASixtySecondOutage) {
   EXPECT_EQ(aided.outside_4_sigma, 0);
 }
 
+TEST(GpsInsScenarios, ASpeedLogReadingTwoPercentHighStillBeatsDeadReckoningAlone) {
+  // Given the outage and a log whose calibration is 2 % off (uncorrected),
+  auto c = survey(330);
+  c.gps_outage_start_s = 200;
+  c.gps_outage_s = 60;
+  c.speed_log.scale_error = 0.02;
+  double max_drift = 0, worst_ratio = 0;
+  test::RunOptions options;
+  options.speed_log = true;
+  // when the filter fuses it through the outage,
+  test::run_filter(
+      c, test::matched_config(c), 10.0,
+      [&](const test::StateError& e) {
+        if (e.t_s < 200.5 || e.t_s >= 260) return;
+        const double h = e.error.head<2>().norm();
+        max_drift = std::max(max_drift, h);
+        worst_ratio = std::max(worst_ratio, h / std::sqrt(e.cov(0, 0) + e.cov(1, 1)));
+      },
+      options);
+  std::printf("60 s outage, log 2 %% high: largest horizontal error %.2f m, at most %.1f σ_h\n", max_drift,
+              worst_ratio);
+  // then the drift stays far below dead reckoning's tens of metres. Its bound: the
+  // log's error is k·w (2 % of 2 m/s), and the current learnt from it is off by at
+  // most as much (k·w absorbed at another heading), so |velocity error| ≤ 2 k |w|
+  // and 60 s of it ≤ 4.8 m. (The filter does not know the scale error: its stated
+  // σ is too small then — the figure printed above — and a log should be
+  // calibrated: calibration_factor.)
+  EXPECT_LT(max_drift, 60.0 * 2 * 0.02 * 2.0);
+}
+
 TEST(GpsInsScenarios, AHundredMetreGpsJumpIsRejectedAndTheFilterCarriesOn) {
   // Given the GPS jumps 100 m east for 5 s at t = 150 s,
   auto c = survey(200);
