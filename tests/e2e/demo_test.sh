@@ -41,4 +41,5 @@ log_measurements=$(sed -n 's/.*sensor log: [0-9]* bytes, \([0-9]*\) measurements
 [[ -n $readings && $readings -gt 500 && $log_measurements -eq $readings ]] ||
   fail "speed log: $readings readings, $log_measurements measurements"
 grep -q '<svg' "$build/demo-out/survey.svg" || fail "no picture"
+grep -q "^- $pings soundings, of which" "$build/demo-out/survey-summary.md" || fail "the report has no soundings section"
 echo "demo: raw GPS $raw m, linear KF $fused m, EKF $ekf m; $received of $states states received over DDS; $rows samples and $sounding_rows soundings in the survey"

@@ -12,10 +12,41 @@ namespace sf {
 
 namespace {
 
-// The samples layer's own columns; every other real column is a parameter.
+// A point layer's own columns; every other real column is a value (a parameter).
 const std::set<std::string> kFixedColumns{"time_utc",     "t_ns",    "sensor",   "seq",           "filter",
                                           "lat_deg",      "lon_deg", "height_m", "sigma_north_m", "sigma_east_m",
                                           "sigma_down_m", "h95_m",   "v95_m",    "flags",         "flags_text"};
+
+// A point layer's features: times, positions, flags and every value column.
+void read_points(OGRLayer* layer, std::vector<SurveyData::Sample>& out, std::vector<std::string>& columns) {
+  OGRFeatureDefn* defn = layer->GetLayerDefn();
+  std::vector<int> value_fields;
+  for (int i = 0; i < defn->GetFieldCount(); ++i) {
+    const std::string name = defn->GetFieldDefn(i)->GetNameRef();
+    if (!kFixedColumns.count(name) && defn->GetFieldDefn(i)->GetType() == OFTReal) {
+      columns.push_back(name);
+      value_fields.push_back(i);
+    }
+  }
+  const int t_field = defn->GetFieldIndex("t_ns"), flags_field = defn->GetFieldIndex("flags");
+  const int lat_field = defn->GetFieldIndex("lat_deg"), lon_field = defn->GetFieldIndex("lon_deg");
+  const int h95_field = defn->GetFieldIndex("h95_m");
+  layer->ResetReading();
+  for (auto& f : *layer) {
+    SurveyData::Sample s;
+    s.t_s = ns_to_seconds(f->GetFieldAsInteger64(t_field));
+    s.flags = static_cast<std::uint32_t>(f->GetFieldAsInteger(flags_field));
+    s.has_fix = f->IsFieldSetAndNotNull(lat_field);
+    if (s.has_fix) {
+      s.lat_deg = f->GetFieldAsDouble(lat_field);
+      s.lon_deg = f->GetFieldAsDouble(lon_field);
+      s.h95_m = f->GetFieldAsDouble(h95_field);
+    }
+    for (std::size_t k = 0; k < value_fields.size(); ++k)
+      if (f->IsFieldSetAndNotNull(value_fields[k])) s.values[columns[k]] = f->GetFieldAsDouble(value_fields[k]);
+    out.push_back(std::move(s));
+  }
+}
 
 }  // namespace
 
@@ -27,34 +58,9 @@ SurveyData read_survey(const std::filesystem::path& gpkg) {
   OGRLayer* samples = ds->GetLayerByName("samples");
   if (!samples) throw std::runtime_error(gpkg.string() + ": no 'samples' layer (not a seafuse survey?)");
   SurveyData data;
-  OGRFeatureDefn* defn = samples->GetLayerDefn();
-  std::vector<int> parameter_fields;
-  for (int i = 0; i < defn->GetFieldCount(); ++i) {
-    const std::string name = defn->GetFieldDefn(i)->GetNameRef();
-    if (!kFixedColumns.count(name) && defn->GetFieldDefn(i)->GetType() == OFTReal) {
-      data.parameters.push_back(name);
-      parameter_fields.push_back(i);
-    }
-  }
-  const int t_field = defn->GetFieldIndex("t_ns"), flags_field = defn->GetFieldIndex("flags");
-  const int lat_field = defn->GetFieldIndex("lat_deg"), lon_field = defn->GetFieldIndex("lon_deg");
-  const int h95_field = defn->GetFieldIndex("h95_m");
-  samples->ResetReading();
-  for (auto& f : *samples) {
-    SurveyData::Sample s;
-    s.t_s = ns_to_seconds(f->GetFieldAsInteger64(t_field));
-    s.flags = static_cast<std::uint32_t>(f->GetFieldAsInteger(flags_field));
-    s.has_fix = f->IsFieldSetAndNotNull(lat_field);
-    if (s.has_fix) {
-      s.lat_deg = f->GetFieldAsDouble(lat_field);
-      s.lon_deg = f->GetFieldAsDouble(lon_field);
-      s.h95_m = f->GetFieldAsDouble(h95_field);
-    }
-    for (std::size_t k = 0; k < parameter_fields.size(); ++k)
-      if (f->IsFieldSetAndNotNull(parameter_fields[k]))
-        s.values[data.parameters[k]] = f->GetFieldAsDouble(parameter_fields[k]);
-    data.samples.push_back(std::move(s));
-  }
+  read_points(samples, data.samples, data.parameters);
+  if (OGRLayer* soundings = ds->GetLayerByName("soundings"))
+    read_points(soundings, data.soundings, data.sounding_columns);
   if (OGRLayer* track = ds->GetLayerByName("track")) {
     track->ResetReading();
     for (auto& f : *track) {

@@ -20,9 +20,12 @@ struct SurveyData {
   std::vector<Sample> samples;
   std::vector<std::vector<std::pair<double, double>>> track;  ///< segments of (lon, lat)
   std::vector<std::string> parameters;                        ///< parameter column names, in table order
+  /// The "soundings" layer the same way (empty when the survey has none).
+  std::vector<Sample> soundings;
+  std::vector<std::string> sounding_columns;
 };
 
-/// Reads the "samples" and "track" layers. Throws std::runtime_error naming the file.
+/// Reads the "samples", "soundings" and "track" layers. Throws std::runtime_error naming the file.
 SurveyData read_survey(const std::filesystem::path& gpkg);
 
 }  // namespace sf

@@ -63,6 +63,33 @@ std::string escape(const std::string& s) {
   return out;
 }
 
+// The soundings' section of the summary: how many, how many placed, and each
+// column's range (depths below the transducer and the surface, their σ, the draft).
+std::string soundings_summary(const SurveyData& data) {
+  if (data.soundings.empty()) return "";
+  std::map<std::string, Range> ranges;
+  std::map<std::string, std::pair<double, long>> sums;
+  long with_fix = 0;
+  for (const auto& s : data.soundings) {
+    with_fix += s.has_fix;
+    for (const auto& [name, v] : s.values) {
+      ranges[name].add(v);
+      sums[name].first += v;
+      ++sums[name].second;
+    }
+  }
+  std::string md = fmt::format("\n## Soundings\n\n- {} soundings, of which {} ({:.1f} %) placed on a fix\n\n",
+                               data.soundings.size(), with_fix, 100.0 * with_fix / data.soundings.size());
+  md += "| column | unit | soundings | min | mean | max |\n|---|---|---|---|---|---|\n";
+  for (const auto& c : data.sounding_columns) {
+    if (!sums.count(c)) continue;
+    const auto [name, unit] = parameter_label(c);
+    md += fmt::format("| {} | {} | {} | {:.4g} | {:.4g} | {:.4g} |\n", name, unit, sums[c].second, ranges[c].lo,
+                      sums[c].first / sums[c].second, ranges[c].hi);
+  }
+  return md;
+}
+
 }  // namespace
 
 std::pair<std::string, std::string> parameter_label(const std::string& column) {
@@ -275,6 +302,7 @@ ReportFiles write_report(const ReportOptions& options) {
     md += fmt::format("| {} | {} | {} | {:.4g} | {:.4g} | {:.4g} |\n", name, unit, sums[p].second, ranges[p].lo,
                       sums[p].first / sums[p].second, ranges[p].hi);
   }
+  md += soundings_summary(data);
   md += fmt::format("\n![survey]({})\n", files.svg.filename().string());
   std::ofstream(files.summary) << md;
   return files;
