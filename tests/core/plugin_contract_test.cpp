@@ -10,6 +10,7 @@
 #include <boost/asio/ip/udp.hpp>
 
 #include "config/vessel_config.hpp"
+#include "runtime/filter_channel.hpp"
 #include "runtime/runtime.hpp"
 #include "runtime/sensor_channel.hpp"
 #include "sf/validate.hpp"
@@ -105,6 +106,46 @@ outputs:
     EXPECT_EQ(line.find("nan"), std::string::npos) << line;
   }
   EXPECT_EQ(rows, 2 * epochs);
+}
+
+// A filter whose every call throws after `good` measurements.
+class ThrowingFilter : public FilterPlugin {
+ public:
+  explicit ThrowingFilter(int good) : good_(good) {}
+  void process(const Measurement& m, FilterContext& context) override {
+    if (seen_++ >= good_) throw std::runtime_error("a bug in the filter");
+    FusedState s;
+    s.t_ns = m.header.t_valid_ns;
+    context.publish(s);
+  }
+  std::optional<FusedState> predict(TimeNs) const override { throw std::logic_error("predict is broken"); }
+  FilterHealthReport health() const override { throw 42; }  // not even a std::exception
+
+ private:
+  int good_, seen_ = 0;
+};
+
+TEST(PluginContract, AFilterThatThrowsIsCountedThenSwitchedOffAndNothingEscapes) {
+  // Given a filter that publishes for 3 measurements and then throws from every call,
+  int states = 0;
+  FilterChannel channel("bad", nullptr, std::make_unique<ThrowingFilter>(3), [&](const FusedState&) { ++states; });
+  Measurement m;
+  m.data = GnssFix{};
+  // when it is fed 300 measurements, asked for predictions and health, and finished,
+  for (int i = 0; i < 300; ++i) {
+    m.header.t_valid_ns = i;
+    EXPECT_NO_THROW(channel.process(m));
+  }
+  // then nothing escapes; the failures are counted up to the limit, after which it
+  // is no longer called; its 3 states were published.
+  EXPECT_EQ(states, 3);
+  EXPECT_TRUE(channel.disabled());
+  EXPECT_EQ(channel.failures(), FilterChannel::kMaxFailures);
+  FilterChannel other("other", nullptr, std::make_unique<ThrowingFilter>(0), [](const FusedState&) {});
+  EXPECT_FALSE(other.predict(0).has_value());
+  EXPECT_TRUE(other.health().aiding.empty());
+  EXPECT_NO_THROW(other.finish());
+  EXPECT_EQ(other.failures(), 2u);  // predict and health; finish has nothing to throw
 }
 
 TEST(PluginContract, EveryRuleOfTheContractIsChecked) {

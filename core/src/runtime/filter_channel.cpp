@@ -14,22 +14,54 @@ FilterChannel::FilterChannel(std::string name, std::shared_ptr<PluginLibrary> li
 
 FilterChannel::~FilterChannel() { plugin_.reset(); }
 
-void FilterChannel::process(const Measurement& measurement) {
+template <class Call>
+void FilterChannel::guarded(const char* call, const Measurement* measurement, Call&& f) {
+  if (disabled_) return;
   try {
-    plugin_->process(measurement, *this);
+    f();
   } catch (const std::exception& e) {
-    if (failures_++ < 5)
-      spdlog::error("{}: failed on a {} from {}: {}", name_, to_string(measurement.kind()), measurement.header.sensor,
-                    e.what());
+    failed(call, measurement, e.what());
+  } catch (...) {
+    failed(call, measurement, "an exception not derived from std::exception");
   }
 }
 
-void FilterChannel::finish() {
-  try {
-    plugin_->finish(*this);
-  } catch (const std::exception& e) {
-    spdlog::error("{}: failed to finish: {}", name_, e.what());
+void FilterChannel::failed(const char* call, const Measurement* m, const char* what) {
+  const std::uint64_t n = ++failures_;
+  if (n <= 5 || n % 100 == 0) {
+    if (m)
+      spdlog::error("{}: failed in {}() on a {} from {}: {} ({} so far)", name_, call, to_string(m->kind()),
+                    m->header.sensor, what, n);
+    else
+      spdlog::error("{}: failed in {}(): {} ({} so far)", name_, call, what, n);
   }
+  if (n >= kMaxFailures) {
+    disabled_ = true;
+    spdlog::error(
+        "{}: failed {} times: the filter is no longer called and publishes no more states; the other "
+        "filters go on",
+        name_, n);
+  }
+}
+
+void FilterChannel::process(const Measurement& measurement) {
+  guarded("process", &measurement, [&] { plugin_->process(measurement, *this); });
+}
+
+void FilterChannel::finish() {
+  guarded("finish", nullptr, [&] { plugin_->finish(*this); });
+}
+
+std::optional<FusedState> FilterChannel::predict(TimeNs t_ns) {
+  std::optional<FusedState> out;
+  guarded("predict", nullptr, [&] { out = plugin_->predict(t_ns); });
+  return out;
+}
+
+FilterHealthReport FilterChannel::health() {
+  FilterHealthReport out;
+  guarded("health", nullptr, [&] { out = plugin_->health(); });
+  return out;
 }
 
 void FilterChannel::publish(const FusedState& state) {

@@ -229,7 +229,7 @@ RunSummary Runtime::run(bool handle_signals) {
     const SurveyOutputConfig& sc = *config_.survey;
     impl.outputs.push_back(
         std::make_unique<AsyncOutput>(std::make_unique<SurveyOutput>(sc), kOutputQueueCapacity, replay_only));
-    const FilterChannel* chosen = nullptr;
+    FilterChannel* chosen = nullptr;
     for (const auto& f : impl.filters)
       if (f->name() == sc.filter) chosen = f.get();
     std::map<std::string, Eigen::Vector3d, std::less<>> arms;
