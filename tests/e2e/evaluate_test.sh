@@ -79,6 +79,16 @@ set -e
 [[ $out == *"$tmp/bad/truth.csv:6: column 'lat_deg' (2) is empty: a truth row needs t_s, lat_deg, lon_deg and h_m"* ]] ||
   fail "truth error message: $out"
 
+# A GPS row off the globe breaks the SDK's contract: refused at its file and line, as
+# run refuses such a measurement from a plugin.
+cp -r "$data" "$tmp/offglobe"
+sed -i '4s/^\([^,]*\),[^,]*,/\1,95.0,/' "$tmp/offglobe/gps.csv"
+set +e
+out=$("$seafuse" evaluate "$tmp/boat.yaml" --dataset "$tmp/offglobe" 2>&1)
+set -e
+[[ $out == *"$tmp/offglobe/gps.csv:4: GnssFix latitude not finite or outside [-90, 90]"* ]] ||
+  fail "contract error message: $out"
+
 # A 2 s hole in the truth is not interpolated across: 40 rows fewer, 40 states fewer.
 cp -r "$data" "$tmp/gap"
 sed -i '602,641d' "$tmp/gap/truth.csv"

@@ -6,10 +6,18 @@
 
 #include "dataset/csv_table.hpp"
 #include "sf/geodesy.hpp"
+#include "sf/validate.hpp"
 
 namespace sf {
 
 namespace {
+
+// A row's measurement, kept only if it keeps the SDK's contract (sf/validate.hpp)
+// as a plugin's must: a latitude of 95° stops evaluate at its file and line.
+void add_checked(const CsvTable& t, std::size_t row, Measurement m, Dataset& d) {
+  if (const auto why = contract_violation(m)) throw std::runtime_error(t.where(row, -1) + ": " + *why);
+  d.measurements.push_back(std::move(m));
+}
 
 Measurement stamped(double t_s, const std::string& sensor) {
   Measurement m;
@@ -51,7 +59,7 @@ void read_imu(const std::filesystem::path& folder, const std::string& sensor, co
     s.omega_b_rps = {t.at(r, c[4]), t.at(r, c[5]), t.at(r, c[6])};
     rotate_into_body(s, C_bs);
     m.data = s;
-    d.measurements.push_back(std::move(m));
+    add_checked(t, r, std::move(m), d);
   }
   d.imu_rows = t.rows();
 }
@@ -75,7 +83,7 @@ void read_gps(const std::filesystem::path& folder, const std::string& sensor, do
     f.cov_ned_m2 = Eigen::Vector3d(sh * sh, sh * sh, sv * sv).asDiagonal();
     f.cov_from_receiver = true;
     fix.data = f;
-    d.measurements.push_back(std::move(fix));
+    add_checked(t, r, std::move(fix), d);
     if (CsvTable::empty(t.at(r, c[4])) || CsvTable::empty(t.at(r, c[5]))) continue;
     const double sigma = CsvTable::empty(t.at(r, c[9])) ? default_sigma_v : t.at(r, c[9]);
     if (!(sigma > 0)) throw std::runtime_error(t.where(r, c[9]) + ": σ must be greater than 0");
@@ -88,7 +96,7 @@ void read_gps(const std::filesystem::path& folder, const std::string& sensor, do
     const double var = sigma * sigma;
     v.cov_ned_m2ps2 = Eigen::Vector3d(var, var, v.has_vertical ? var : 0.0).asDiagonal();
     vel.data = v;
-    d.measurements.push_back(std::move(vel));
+    add_checked(t, r, std::move(vel), d);
   }
   d.gps_rows = t.rows();
 }
@@ -106,7 +114,7 @@ void read_magnetometer(const std::filesystem::path& file, const std::string& sen
     s.mag_b_gauss = Eigen::Vector3d(t.at(r, c[1]), t.at(r, c[2]), t.at(r, c[3])) / 100.0;
     rotate_into_body(s, C_bs);
     m.data = s;
-    d.measurements.push_back(std::move(m));
+    add_checked(t, r, std::move(m), d);
   }
   d.mag_rows = t.rows();
 }
@@ -122,7 +130,7 @@ void read_heading(const std::filesystem::path& file, const std::string& sensor, 
     a.heading_true_deg = t.at(r, c[1]);
     a.sigma_heading_deg = t.at(r, c[2]);
     m.data = a;
-    d.measurements.push_back(std::move(m));
+    add_checked(t, r, std::move(m), d);
   }
   d.heading_rows = t.rows();
 }
