@@ -72,5 +72,7 @@ sf_fuzz_target(nmea_compass LINK sf_compass_parser)
 sf_fuzz_target(gx2 LINK sf_gx2_parser)
 sf_fuzz_target(ysi_six_series LINK sf_ysi_parser)
 sf_fuzz_target(ysi_sdi12 LINK sf_ysi_parser)
+sf_fuzz_target(nmea_depth LINK sf_depth_parser)
+sf_fuzz_target(nmea_speed_log LINK sf_speed_log_parser)
 sf_fuzz_target(vessel_config LINK sf_fuzz_vessel_config sf_compass_parser sf_gx2_parser
                sf_ysi_parser)

@@ -33,8 +33,8 @@ inline void require(bool ok, const std::string& what) {
 
 /// What one pass over an input produced.
 struct Tally {
-  std::array<int, 5> emits{};         ///< per MeasurementKind
-  std::map<std::string, int> errors;  ///< parse_error() per reason
+  std::array<int, kMeasurementKindCount> emits{};  ///< per MeasurementKind
+  std::map<std::string, int> errors;               ///< parse_error() per reason
   std::size_t written_bytes = 0;
   friend bool operator==(const Tally&, const Tally&) = default;
 };
