@@ -1,10 +1,14 @@
 #pragma once
 // What every parser fuzz target shares: a SensorContext that counts what a parser
 // hands over and checks each measurement's contract, and a driver that feeds one
-// input twice — whole, and cut into pseudo-random chunks — and requires both to
-// give the same counts (sensor_plugin.hpp: "chunks split sentences and frames
-// anywhere"). A broken check prints what it saw and aborts, which libFuzzer and
-// the replay runner both report as a failure.
+// input three times — whole, cut into pseudo-random chunks at the same receive
+// time, and cut the same way with receive times advancing like a serial line's —
+// and requires the first two to give the same counts (sensor_plugin.hpp: "chunks
+// split sentences and frames anywhere"). The third is not compared: a parser may
+// rightly decide by receive time (a sentence source silent for 5 s gives way), so
+// its counts may differ from the all-at-once feed; it still has every measurement
+// checked. A broken check prints what it saw and aborts, which libFuzzer and the
+// replay runner both report as a failure.
 
 #include <array>
 #include <cmath>
@@ -81,23 +85,24 @@ class CountingContext : public SensorContext, public PluginLog {
 /// 2026-06-15T09:00:00Z: any realistic receive time.
 inline constexpr TimeNs kStartNs = 1'781'514'000'000'000'000;
 
-/// Feeds `data` whole, then again in chunks of 1–64 bytes (sizes drawn from a
-/// generator seeded by the input, so a crash replays exactly), each pass to a
-/// fresh parser from `make()`. Each chunk arrives `ns_per_byte` per byte after the
-/// start, like a serial line. `feed(parser, bytes, t_receive_ns, context)` hands a
-/// chunk over; `finish(parser, context)` ends the input (a plugin's stop()).
+/// Feeds `data` whole at one receive time, then in chunks of 1–64 bytes (sizes drawn
+/// from a generator seeded by the input, so a crash replays exactly) at that same
+/// time, then in the same chunks each arriving `ns_per_byte` per byte after the
+/// start, like a serial line; each pass to a fresh parser from `make()`.
+/// `feed(parser, bytes, t_receive_ns, context)` hands a chunk over;
+/// `finish(parser, context)` ends the input (a plugin's stop()).
 template <class Make, class Feed, class Finish>
 void feed_both_ways(std::span<const std::uint8_t> data, TimeNs ns_per_byte, Make make, Feed feed, Finish finish) {
+  const TimeNs end_ns = kStartNs + static_cast<TimeNs>(data.size()) * ns_per_byte;
   CountingContext whole;
   {
     auto parser = make(whole);
-    feed(parser, data, kStartNs + static_cast<TimeNs>(data.size()) * ns_per_byte, whole);
+    feed(parser, data, end_ns, whole);
     finish(parser, whole);
   }
-
-  CountingContext chunked;
-  {
-    auto parser = make(chunked);
+  // The chunked passes: `timed` false, every chunk at end_ns; true, at its arrival.
+  auto chunked_pass = [&](CountingContext& context, bool timed) {
+    auto parser = make(context);
     std::uint64_t state = 0xcbf29ce484222325ull;  // FNV-1a of the input
     for (std::uint8_t b : data) state = (state ^ b) * 0x100000001b3ull;
     std::size_t at = 0;
@@ -105,10 +110,14 @@ void feed_both_ways(std::span<const std::uint8_t> data, TimeNs ns_per_byte, Make
       state = state * 6364136223846793005ull + 1442695040888963407ull;
       const std::size_t size = std::min<std::size_t>(1 + (state >> 58), data.size() - at);
       at += size;
-      feed(parser, data.subspan(at - size, size), kStartNs + static_cast<TimeNs>(at) * ns_per_byte, chunked);
+      const TimeNs t = timed ? kStartNs + static_cast<TimeNs>(at) * ns_per_byte : end_ns;
+      feed(parser, data.subspan(at - size, size), t, context);
     }
-    finish(parser, chunked);
-  }
+    finish(parser, context);
+  };
+  CountingContext chunked, timed;
+  chunked_pass(chunked, false);
+  chunked_pass(timed, true);
   // SEAFUSE_FUZZ_VERBOSE=1: what each input gave, to check that a seed parses.
   static const bool verbose = std::getenv("SEAFUSE_FUZZ_VERBOSE") != nullptr;
   if (verbose) std::fprintf(stderr, "  %s\n", describe(whole.tally).c_str());

@@ -61,6 +61,16 @@ TEST(TopconGps, AnEpochOfRmcAndGgaIsOneFullyDatedFix) {
   EXPECT_EQ(ctx.error_count(), 0);
 }
 
+TEST(TopconGps, ANegativeHdopRejectsTheSentenceInsteadOfBreakingTheContract) {
+  // (Found by fuzzing: the fix reached the runtime with an HDOP of −0.98.)
+  const RecordingContext ctx =
+      parse(kRmcDate + sentence("GPGGA,120000.00,4629.4,N,00637.2,E,1,9,-0.98,372.0,M,49.5,M,,") +
+            sentence("GPGNS,120001.00,4629.4,N,00637.2,E,AA,9,-1.0,372.0,49.5,,"));
+  EXPECT_EQ(ctx.errors.at("GGA with a negative HDOP"), 1);
+  EXPECT_EQ(ctx.errors.at("GNS with a negative HDOP"), 1);
+  for (const auto& f : ctx.all<GnssFix>()) EXPECT_GE(f.hdop, 0.0);
+}
+
 TEST(TopconGps, CovarianceFromHdopAndFixType) {
   NmeaGpsConfig config;
   NmeaGpsParser parser{config};

@@ -71,6 +71,9 @@ Decoded<PositionReport> decode_gga(const Fields& f) {
   r.satellites = nmea::parse_int(field(f, 7));
   if (r.satellites && *r.satellites < kMinSatellites) return {};
   r.hdop = nmea::parse_double(field(f, 8));
+  // A dilution of precision is a ratio ≥ 0 (0: not computed); a negative one is no
+  // HDOP (found by fuzzing: it reached the SDK's contract check).
+  if (r.hdop && !(*r.hdop >= 0.0)) return Decoded<PositionReport>::failed("GGA with a negative HDOP");
   r.altitude_msl_m = nmea::parse_double(field(f, 9));
   r.geoid_separation_m = nmea::parse_double(field(f, 11));
   return {r};
@@ -94,6 +97,9 @@ Decoded<PositionReport> decode_gns(const Fields& f) {
   r.satellites = nmea::parse_int(field(f, 7));
   if (r.satellites && *r.satellites < kMinSatellites) return {};
   r.hdop = nmea::parse_double(field(f, 8));
+  // A dilution of precision is a ratio ≥ 0 (0: not computed); a negative one is no
+  // HDOP (found by fuzzing: it reached the SDK's contract check).
+  if (r.hdop && !(*r.hdop >= 0.0)) return Decoded<PositionReport>::failed("GNS with a negative HDOP");
   r.altitude_msl_m = nmea::parse_double(field(f, 9));
   r.geoid_separation_m = nmea::parse_double(field(f, 10));
   return {r};
