@@ -29,7 +29,6 @@ set_target_properties(seafuse_sdk PROPERTIES
 add_library(seafuse_runtime STATIC
   src/cli/bus_tools.cpp
   src/cli/decode.cpp
-  src/cli/feed_file.cpp
   src/cli/import_sonde.cpp
   src/cli/echo.cpp
   src/cli/evaluate.cpp
@@ -56,21 +55,27 @@ add_library(seafuse_runtime STATIC
   src/output/async_output.cpp
   src/output/csv_state_output.cpp
   src/output/dds_outputs.cpp
+  src/output/output_set.cpp
   src/plugins/plugin_loader.cpp
   src/queue/measurement_queue.cpp
   src/report/survey_data.cpp
   src/report/survey_report.cpp
   src/runtime/dds_input.cpp
+  src/runtime/capture_replay.cpp
   src/runtime/diagnostics.cpp
+  src/runtime/diagnostics_publisher.cpp
   src/runtime/filter_channel.cpp
   src/runtime/filter_factory.cpp
+  src/runtime/pipeline.cpp
   src/runtime/replay_driver.cpp
   src/runtime/runtime.cpp
   src/runtime/sensor_channel.cpp
+  src/runtime/sensor_rate_log.cpp
   src/survey/clock_offset.cpp
   src/survey/sample_georeferencer.cpp
   src/survey/survey_database.cpp
   src/survey/survey_output.cpp
+  src/survey/survey_placement.cpp
   src/transport/capture_file.cpp
   src/transport/replay_transport.cpp
   src/transport/serial_transport.cpp

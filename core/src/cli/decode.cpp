@@ -1,43 +1,37 @@
 #include "cli/decode.hpp"
 
-#include <map>
+#include <mutex>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "cli/feed_file.hpp"
 #include "json/json_conversion.hpp"
 #include "plugins/plugin_loader.hpp"
-#include "runtime/plugin_log_sink.hpp"
-#include "sf/validate.hpp"
+#include "runtime/capture_replay.hpp"
+#include "sf/config_error.hpp"
 
 namespace sf {
 
 namespace {
 
-class PrintingContext : public SensorContext {
+// Prints what the pipeline releases, and each parse error as it happens: one JSON
+// object per line. Measurements come from the fusion thread, errors from the
+// replay thread, hence the lock.
+class Printer : public FusionConsumer {
  public:
-  PrintingContext(std::string name, std::FILE* out) : name_(std::move(name)), out_(out), log_(name_) {}
+  explicit Printer(std::FILE* out) : out_(out) {}
 
-  void emit(Measurement m) override {
-    // The contract run applies (SensorChannel::emit), with run's reason: what run
-    // would not fuse is not printed as a measurement.
-    if (const auto why = contract_violation(m))
-      return parse_error("measurement breaks the SDK contract (not fused)", *why);
-    m.header.sensor = name_;
-    m.header.seq = result.measurements++;
+  void on_measurement(const Measurement& m) override {
+    std::lock_guard lock(mutex_);
+    ++measurements;
     fmt::print(out_, "{}\n", to_json(m).dump());
   }
-  void write(std::span<const std::uint8_t>) override {}
-  void parse_error(std::string_view what, std::string_view detail) override {
-    ++result.parse_errors;
-    ++reasons[std::string(what)];
+  void error(std::string_view what, std::string_view detail) {
+    std::lock_guard lock(mutex_);
     fmt::print(out_, "{}\n", nlohmann::json{{"error", what}, {"detail", printable(detail)}}.dump());
   }
-  PluginLog& log() override { return log_; }
 
-  DecodeResult result;
-  std::map<std::string, std::uint64_t> reasons;
+  std::uint64_t measurements = 0;
 
  private:
   static std::string printable(std::string_view raw) {
@@ -45,10 +39,18 @@ class PrintingContext : public SensorContext {
     for (const char c : raw) s += (c >= 0x20 && c < 0x7f) ? c : '?';
     return s;
   }
-  std::string name_;
   std::FILE* out_;
-  PluginLogSink log_;
+  std::mutex mutex_;
 };
+
+YAML::Node parse_params(const std::string& text) {
+  if (text.empty()) return {};
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError({"--params", e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+}
 
 }  // namespace
 
@@ -57,27 +59,22 @@ DecodeResult decode_capture(const DecodeOptions& options, std::FILE* out) {
   for (auto& dir : PluginLoader::default_search_path()) path.push_back(dir);
   PluginLoader loader(path);
   auto library = loader.load(options.plugin, PluginKind::sensor);
-
-  YAML::Node params;
-  if (!options.params_yaml.empty()) {
-    try {
-      params = YAML::Load(options.params_yaml);
-    } catch (const YAML::ParserException& e) {
-      throw ConfigError({"--params", e.mark.line + 1, e.mark.column + 1}, e.msg);
-    }
-  }
-  SensorSetup setup{"decode", Mounting{}, YamlNode{params, "--params", ""}};
+  SensorSetup setup{"decode", Mounting{}, YamlNode{parse_params(options.params_yaml), "--params", ""}};
   auto plugin = library->descriptor().make_sensor(setup);
 
-  PrintingContext context("decode", out);
-  plugin->start(context);
-  context.result.bytes = feed_file(options.capture, *plugin, context);
-  plugin->stop(context);
-  plugin.reset();
-  spdlog::info("{}: {} bytes, {} measurements, {} parse errors", options.capture.string(), context.result.bytes,
-               context.result.measurements, context.result.parse_errors);
-  for (const auto& [why, n] : context.reasons) spdlog::info("  {}: {}", why, n);
-  return context.result;
+  Printer printer(out);
+  const CaptureReplayResult replay =
+      replay_capture("decode", library, std::move(plugin), options.capture, printer,
+                     [&printer](std::string_view what, std::string_view detail) { printer.error(what, detail); });
+  const SensorCounters& c = replay.counters;
+  const DecodeResult result{c.bytes, printer.measurements, c.parse_errors};
+  spdlog::info("{}: {} bytes, {} measurements, {} parse errors{}", options.capture.string(), result.bytes,
+               result.measurements, result.parse_errors,
+               c.plugin_errors ? fmt::format(", {} plugin exceptions", c.plugin_errors) : "");
+  for (const auto& [why, n] : c.errors_by_reason) spdlog::info("  {}: {}", why, n);
+  if (replay.queue.late > 0)
+    spdlog::warn("  {} measurements older than one already released: run would drop them too", replay.queue.late);
+  return result;
 }
 
 }  // namespace sf

@@ -1,5 +1,8 @@
 #include "cli/evaluate.hpp"
 
+#include <limits>
+#include <thread>
+
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -8,6 +11,7 @@
 #include "evaluation/scoring_windows.hpp"
 #include "output/csv_state_output.hpp"
 #include "runtime/filter_factory.hpp"
+#include "runtime/pipeline.hpp"
 
 namespace sf {
 
@@ -52,16 +56,6 @@ std::size_t remove_gps(std::vector<Measurement>& data, const std::string& gps, c
   });
   return before - data.size();
 }
-
-// One filter under evaluation: its channel, the sensors it reads, and what it scored.
-struct Candidate {
-  std::unique_ptr<FilterChannel> channel;
-  std::vector<std::string> inputs;
-  std::unique_ptr<CsvStateOutput> trajectory;
-  bool scored = false;
-
-  bool reads(std::string_view sensor) const { return std::find(inputs.begin(), inputs.end(), sensor) != inputs.end(); }
-};
 
 std::string health_line(const std::string& name, const FilterHealthReport& h) {
   std::string text = name + ":";
@@ -109,69 +103,111 @@ void make_outages(const EvaluateOptions& options, const std::string& gps, TimeSp
   evaluator.set_outages(outages);
 }
 
-std::vector<Candidate> make_candidates(const EvaluateOptions& options, const VesselConfig& vessel,
-                                       PluginLoader& loader) {
-  std::vector<Candidate> candidates;
+// Adds the filters under evaluation (all, or --filter's) to the pipeline.
+void add_filters(const EvaluateOptions& options, const VesselConfig& vessel, PluginLoader& loader, Pipeline& pipeline) {
   for (const auto& f : vessel.filters) {
     if (!options.filter.empty() && f.name != options.filter) continue;
-    Candidate c;
-    // The states a filter publishes are not scored: its prediction at each
-    // truth time is, the same instants for every filter.
-    c.channel = make_filter_channel(loader, f, vessel.sensors, [](const FusedState&) {});
-    c.inputs = f.inputs;
-    if (!options.trajectory_dir.empty())
-      c.trajectory = std::make_unique<CsvStateOutput>(options.trajectory_dir / (f.name + ".csv"));
-    candidates.push_back(std::move(c));
+    pipeline.add_filter(make_filter_channel(loader, f, vessel.sensors, pipeline.state_handler()), f.inputs);
   }
-  if (candidates.empty())
+  if (pipeline.filters().empty())
     throw std::runtime_error(options.vessel.string() + ": no filter " +
                              (options.filter.empty() ? std::string("at all") : "named '" + options.filter + "'"));
-  return candidates;
 }
 
-// Feeds the data in time order; each truth time inside `scored` is scored once
-// every measurement up to it has been fused, and none after the last
-// measurement (that would score an extrapolation).
-void run_and_score(const Dataset& data, TimeSpan scored, std::vector<Candidate>& candidates,
-                   TruthEvaluator& evaluator) {
-  const auto score_at = [&](TimeNs t) {
-    if (!scored.contains(t)) return;
-    for (Candidate& c : candidates) {
-      std::optional<FusedState> s = c.channel->predict(t);
-      if (!s) continue;
-      s->filter = c.channel->name();
-      c.scored = true;
-      evaluator.on_state(*s);
-      if (c.trajectory) c.trajectory->on_state(*s);
+// Scores every filter at each truth time inside `scored`, once every measurement
+// up to it has been fused, and none after the last measurement (that would score
+// an extrapolation). The states a filter publishes are not scored: its
+// prediction at each truth time is, the same instants for every filter.
+class Scoring : public FusionConsumer {
+ public:
+  Scoring(TruthEvaluator& evaluator, TimeSpan scored, const Pipeline& pipeline,
+          const std::filesystem::path& trajectory_dir)
+      : evaluator_(evaluator), truth_(evaluator.truth().samples()), scored_(scored), pipeline_(pipeline) {
+    for (const auto& f : pipeline.filters()) {
+      scored_filters_.push_back(false);
+      trajectories_.push_back(
+          trajectory_dir.empty() ? nullptr : std::make_unique<CsvStateOutput>(trajectory_dir / (f->name() + ".csv")));
     }
-  };
-  const std::vector<TruthSample>& truth = evaluator.truth().samples();
-  std::size_t next = 0;
-  for (const Measurement& m : data.measurements) {
-    while (next < truth.size() && truth[next].t_ns < m.header.t_valid_ns) score_at(truth[next++].t_ns);
-    evaluator.on_measurement(m);
-    for (Candidate& c : candidates)
-      if (c.reads(m.header.sensor)) c.channel->process(m);
   }
-  while (next < truth.size() && truth[next].t_ns <= data.measurements.back().header.t_valid_ns)
-    score_at(truth[next++].t_ns);
-  for (Candidate& c : candidates) c.channel->finish();
+
+  void before_fusing(const Measurement& m) override {
+    while (next_ < truth_.size() && truth_[next_].t_ns < m.header.t_valid_ns) score_at(truth_[next_++].t_ns);
+    evaluator_.on_measurement(m);
+    last_t_ns_ = m.header.t_valid_ns;
+  }
+  void on_end_of_data() override {
+    while (next_ < truth_.size() && truth_[next_].t_ns <= last_t_ns_) score_at(truth_[next_++].t_ns);
+  }
+
+  /// The filters that never gave a prediction inside the scored span.
+  std::vector<std::string> never_aligned() const {
+    std::vector<std::string> names;
+    for (std::size_t f = 0; f < scored_filters_.size(); ++f)
+      if (!scored_filters_[f]) names.push_back(pipeline_.filters()[f]->name());
+    return names;
+  }
+
+ private:
+  void score_at(TimeNs t) {
+    if (!scored_.contains(t)) return;
+    const auto& filters = pipeline_.filters();
+    for (std::size_t f = 0; f < filters.size(); ++f) {
+      std::optional<FusedState> s = filters[f]->predict(t);
+      if (!s) continue;
+      s->filter = filters[f]->name();
+      scored_filters_[f] = true;
+      evaluator_.on_state(*s);
+      if (trajectories_[f]) trajectories_[f]->on_state(*s);
+    }
+  }
+
+  TruthEvaluator& evaluator_;
+  const std::vector<TruthSample>& truth_;
+  TimeSpan scored_;
+  const Pipeline& pipeline_;
+  std::vector<bool> scored_filters_;
+  std::vector<std::unique_ptr<CsvStateOutput>> trajectories_;
+  std::size_t next_ = 0;
+  TimeNs last_t_ns_ = std::numeric_limits<TimeNs>::min();
+};
+
+// The dataset, already in time order, through the queue as one replay source (a
+// feeder thread, held back by the queue's replay back-pressure) while this thread fuses.
+void feed_and_fuse(std::vector<Measurement> measurements, Pipeline& pipeline) {
+  MeasurementQueue& queue = pipeline.queue();
+  const SourceId source = queue.add_source("dataset", /*live=*/false);
+  std::thread feeder([&] {
+    for (Measurement& m : measurements) {
+      if (!queue.wait_for_space()) break;
+      queue.push(source, std::move(m));
+    }
+    queue.finish_source(source);
+  });
+  try {
+    pipeline.fuse();
+  } catch (...) {
+    queue.close();
+    feeder.join();
+    throw;
+  }
+  feeder.join();
+  if (const auto late = queue.stats().late; late > 0)
+    throw std::logic_error(fmt::format("{} dataset measurements were out of time order", late));
 }
 
-void print_results(const EvaluateOptions& options, const TruthEvaluator& evaluator,
-                   const std::vector<Candidate>& candidates, const std::vector<std::string>& never_aligned,
-                   std::FILE* out) {
+void print_results(const EvaluateOptions& options, const TruthEvaluator& evaluator, const Pipeline& pipeline,
+                   const std::vector<std::string>& never_aligned, std::FILE* out) {
   if (options.json) {
     nlohmann::json rows = accuracy_json(evaluator.filters(), evaluator.sensors(), never_aligned);
     for (auto& row : rows)
-      for (const Candidate& c : candidates)
-        if (row["filter"] == c.channel->name()) row["health"] = health_json(c.channel->health());
+      for (const auto& f : pipeline.filters())
+        if (row["filter"] == f->name()) row["health"] = health_json(f->health());
     fmt::print(out, "{}\n", rows.dump(2));
     return;
   }
   for (const auto& line : accuracy_table(evaluator.filters(), evaluator.sensors(), never_aligned))
     fmt::print(out, "{}\n", line);
-  for (const Candidate& c : candidates) fmt::print(out, "{}\n", health_line(c.channel->name(), c.channel->health()));
+  for (const auto& f : pipeline.filters()) fmt::print(out, "{}\n", health_line(f->name(), f->health()));
 }
 
 }  // namespace
@@ -195,13 +231,14 @@ int evaluate_dataset(const EvaluateOptions& options, std::FILE* out) {
   const TimeSpan scored = scoring_span(options, data.measurements.front().header.t_valid_ns, evaluator);
   make_outages(options, mapping.gps, scored, data, evaluator);
   PluginLoader loader(plugin_search_path(vessel));
-  std::vector<Candidate> candidates = make_candidates(options, vessel, loader);
-  run_and_score(data, scored, candidates, evaluator);
+  Pipeline pipeline(MeasurementQueue::Options{});
+  add_filters(options, vessel, loader, pipeline);
+  Scoring scoring(evaluator, scored, pipeline, options.trajectory_dir);
+  pipeline.add_consumer(scoring);
+  feed_and_fuse(std::move(data.measurements), pipeline);
 
-  std::vector<std::string> never_aligned;
-  for (const Candidate& c : candidates)
-    if (!c.scored) never_aligned.push_back(c.channel->name());
-  print_results(options, evaluator, candidates, never_aligned, out);
+  const std::vector<std::string> never_aligned = scoring.never_aligned();
+  print_results(options, evaluator, pipeline, never_aligned, out);
   for (const auto& name : never_aligned) spdlog::error("filter {} never aligned: nothing of it was scored", name);
   return never_aligned.empty() ? 0 : kExitNeverAligned;
 }

@@ -12,12 +12,11 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "cli/feed_file.hpp"
 #include "config/vessel_config.hpp"
 #include "json/json_conversion.hpp"
 #include "plugins/plugin_loader.hpp"
 #include "report/survey_data.hpp"
-#include "runtime/plugin_log_sink.hpp"
+#include "runtime/capture_replay.hpp"
 #include "sf/config_error.hpp"
 #include "survey/sample_georeferencer.hpp"
 #include "survey/survey_database.hpp"
@@ -35,31 +34,21 @@ constexpr std::size_t kSamplesPerCommit = 1000;
 // them is read, so the two around any sample are always among the last few.
 constexpr double kStateHistoryS = 60.0;
 
-class CollectingContext : public SensorContext {
+// The water-quality samples the pipeline releases, in time order.
+class SampleCollector : public FusionConsumer {
  public:
-  /// `sensor` is viewed by every measurement's header: it must outlive them (the
-  /// vessel configuration's name does).
-  explicit CollectingContext(const std::string& sensor) : sensor_(sensor), log_(sensor) {}
-  void emit(Measurement m) override {
+  /// `sensor` names them once the replay's channel is gone: it must outlive them
+  /// (the vessel configuration's name does).
+  explicit SampleCollector(std::string_view sensor) : sensor_(sensor) {}
+  void on_measurement(const Measurement& m) override {
     if (!m.get_if<WaterQualitySample>()) return;
-    m.header.sensor = sensor_;
-    m.header.seq = measurements.size();
-    measurements.push_back(std::move(m));
+    measurements.push_back(m);
+    measurements.back().header.sensor = sensor_;
   }
-  void write(std::span<const std::uint8_t>) override {}
-  void parse_error(std::string_view what, std::string_view detail) override {
-    ++parse_errors;
-    if (parse_errors <= kLoggedErrors) spdlog::warn("{}: {}: {}", sensor_, what, detail);
-  }
-  PluginLog& log() override { return log_; }
-
   std::vector<Measurement> measurements;
-  std::uint64_t parse_errors = 0;
 
  private:
-  static constexpr std::uint64_t kLoggedErrors = 10;
   std::string_view sensor_;
-  PluginLogSink log_;
 };
 
 const SensorConfig& find_sonde(const VesselConfig& vessel, const std::string& name) {
@@ -102,14 +91,13 @@ std::vector<Measurement> read_sonde_log(const SensorConfig& sonde, const ImportS
                     YamlNode{file_params(sonde, options), sonde.params.file, sonde.params.path}};
   auto plugin = library->descriptor().make_sensor(setup);
 
-  CollectingContext context(sonde.name);
-  plugin->start(context);
-  feed_file(options.file, *plugin, context);
-  plugin->stop(context);
-  plugin.reset();
-  result.parse_errors = context.parse_errors;
-  result.measurements = context.measurements.size();
-  return std::move(context.measurements);
+  // Through run's path (SDK contract, time checks, queue): what the live sonde's
+  // samples would have been.
+  SampleCollector collector(sonde.name);
+  const CaptureReplayResult replay = replay_capture(sonde.name, library, std::move(plugin), options.file, collector);
+  result.parse_errors = replay.counters.parse_errors;
+  result.measurements = collector.measurements.size();
+  return std::move(collector.measurements);
 }
 
 std::vector<FusedState> read_states(const std::filesystem::path& file, std::string& filter) {

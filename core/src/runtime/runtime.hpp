@@ -1,5 +1,8 @@
 #pragma once
 // The runtime: builds every part a vessel file names, runs them, and reports.
+// Its sources (transports and replays) feed a Pipeline (runtime/pipeline.hpp)
+// whose consumers are the outputs, the survey georeferencer, the truth
+// evaluator and the diagnostics.
 //
 // Threads: one Asio thread for live transports and parsing; one replay thread
 // when any sensor replays a file; one fusion thread that drains the queue into
@@ -13,8 +16,10 @@
 
 #include "config/vessel_config.hpp"
 #include "evaluation/truth_evaluator.hpp"
+#include "output/output_set.hpp"
 #include "runtime/filter_channel.hpp"
 #include "runtime/sensor_channel.hpp"
+#include "survey/survey_placement.hpp"
 
 namespace sf {
 
@@ -38,12 +43,11 @@ struct RunSummary {
     FilterHealthReport health;  ///< gate statistics at the end of the run
   };
   std::vector<Filter> filters;
-  struct Samples {
-    std::uint64_t placed = 0, no_fix = 0, extrapolated = 0, dead_reckoning = 0;
-  };
-  Samples samples;     ///< water-quality samples georeferenced (outputs.survey)
-  Samples soundings;   ///< depth soundings georeferenced
-  Samples quantities;  ///< other quantities (sf::Quantity) georeferenced
+  using Samples = PlacementCounts;
+  Samples samples;                        ///< water-quality samples georeferenced (outputs.survey)
+  Samples soundings;                      ///< depth soundings georeferenced
+  Samples quantities;                     ///< other quantities (sf::Quantity) georeferenced
+  std::vector<OutputSet::Tally> outputs;  ///< per output: written, dropped
   std::map<std::string, ErrorStats, std::less<>> filter_errors;  ///< with outputs.truth
   std::map<std::string, ErrorStats, std::less<>> sensor_errors;
   double measurements_per_s() const { return wall_s > 0 ? measurements_in / wall_s : 0; }

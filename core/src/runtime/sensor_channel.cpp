@@ -186,6 +186,7 @@ void SensorChannel::emit(Measurement measurement) {
 void SensorChannel::write(std::span<const std::uint8_t> bytes) { transport_->write(bytes); }
 
 void SensorChannel::parse_error(std::string_view what, std::string_view detail) {
+  if (error_observer_) error_observer_(what, detail);
   std::lock_guard lock(counters_mutex_);
   ++counters_.parse_errors;
   auto it = counters_.errors_by_reason.find(what);

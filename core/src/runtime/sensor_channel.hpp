@@ -4,6 +4,7 @@
 
 #include <array>
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -39,6 +40,8 @@ struct SensorCounters {
 
 class SensorChannel : public SensorContext {
  public:
+  using ErrorObserver = std::function<void(std::string_view what, std::string_view detail)>;
+
   /// After this many exceptions a plugin is no longer called (docs/writing-a-plugin.md,
   /// "When a plugin fails"): a plugin that throws on every line would otherwise fill
   /// the log and cost every byte a stack unwinding.
@@ -63,6 +66,8 @@ class SensorChannel : public SensorContext {
   /// Destroys the transport (after stop()): its Asio objects must not outlive
   /// the io_context they were made with.
   void release_transport() { transport_.reset(); }
+  /// Before start(): `observer` also sees every parse error (`seafuse decode` prints them).
+  void observe_errors(ErrorObserver observer) { error_observer_ = std::move(observer); }
 
   const std::string& name() const { return name_; }
   SourceId source() const { return source_; }
@@ -92,6 +97,7 @@ class SensorChannel : public SensorContext {
   SourceId source_;
   std::unique_ptr<Transport> transport_;
   PluginLogSink log_;
+  ErrorObserver error_observer_;
   std::uint64_t next_seq_ = 0;
   TimeNs max_time_ahead_ns_;
   /// Per measurement kind, the last time of validity handed on (emit's thread only).
