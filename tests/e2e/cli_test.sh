@@ -100,4 +100,12 @@ printf '1000,46.5,6.6\nnan\n2000,46.5,6.6\n' >"$tmp/nan.txt"
 [[ $(grep -c '"kind":"gnss_fix"' "$tmp/nan.jsonl") -eq 2 ]] || fail "decode: expected 2 fixes: $(cat "$tmp/nan.jsonl")"
 grep -q '"error":"measurement breaks the SDK contract (not fused)"' "$tmp/nan.jsonl" ||
   fail "decode printed a NaN fix: $(cat "$tmp/nan.jsonl")"
+# A plugin that throws does not end decode: the exception is counted (as run
+# counts it) and the next chunk of the file is handed to the plugin as usual (the
+# rest of the chunk it threw in is its own loss).
+{ echo boom; for i in $(seq 1 400); do echo "${i}000,46.5,6.6"; done; } >"$tmp/boom.txt"
+"$seafuse" decode misbehaving_gnss "$tmp/boom.txt" --params '{mode: throw}' --plugin-path "$fixtures" \
+  >"$tmp/boom.jsonl" 2>"$tmp/boom.log" || fail "decode of the throwing fixture: $(cat "$tmp/boom.log")"
+grep -q '"t_valid_ns":400000}' "$tmp/boom.jsonl" || fail "decode stopped at the throw: $(tail -3 "$tmp/boom.jsonl")"
+grep -q '1 plugin exceptions' "$tmp/boom.log" || fail "decode: the exception is not counted: $(cat "$tmp/boom.log")"
 echo "cli edge cases: ok"
