@@ -1,18 +1,18 @@
 # The SDK: what a plugin author links against. Depends on Eigen, yaml-cpp and the
 # standard library only.
 add_library(seafuse_sdk SHARED
-  src/sdk/chi_square.cpp
-  src/sdk/config_error.cpp
-  src/sdk/device_clock.cpp
-  src/sdk/fused_state.cpp
-  src/sdk/geodesy.cpp
-  src/sdk/geoid.cpp
-  src/sdk/measurement.cpp
-  src/sdk/mounting.cpp
-  src/sdk/nmea.cpp
-  src/sdk/params.cpp
-  src/sdk/time.cpp
-  src/sdk/validate.cpp
+  sdk/chi_square.cpp
+  sdk/config_error.cpp
+  sdk/device_clock.cpp
+  sdk/fused_state.cpp
+  sdk/geodesy.cpp
+  sdk/geoid.cpp
+  sdk/measurement.cpp
+  sdk/mounting.cpp
+  sdk/nmea.cpp
+  sdk/params.cpp
+  sdk/time.cpp
+  sdk/validate.cpp
 )
 add_library(seafuse::sdk ALIAS seafuse_sdk)
 target_include_directories(seafuse_sdk PUBLIC
@@ -25,83 +25,126 @@ set_target_properties(seafuse_sdk PROPERTIES
   CXX_VISIBILITY_PRESET default VISIBILITY_INLINES_HIDDEN OFF
   EXPORT_NAME sdk VERSION ${PROJECT_VERSION} SOVERSION 1)
 
-# The runtime: config loading, plugin loading, transports, the queue, outputs.
-add_library(seafuse_runtime STATIC
-  src/cli/bus_tools.cpp
-  src/cli/decode.cpp
-  src/cli/import_sonde.cpp
-  src/cli/echo.cpp
-  src/cli/evaluate.cpp
-  src/cli/logging.cpp
-  src/cli/topic_catalog.cpp
-  src/config/dds_config.cpp
-  src/config/dds_security_config.cpp
-  src/config/vessel_config.cpp
-  src/dataset/csv_table.cpp
-  src/dataset/dataset_reader.cpp
-  src/dds/fused_state_topic.cpp
-  src/dds/measurement_topics.cpp
-  src/dds/participant.cpp
-  src/dds/participant_links.cpp
-  src/dds/ros2_messages.cpp
-  src/dds/security.cpp
-  src/dds/topic.cpp
-  src/dds/water_quality_topic.cpp
-  src/evaluation/accuracy_table.cpp
-  src/evaluation/scoring_windows.cpp
-  src/evaluation/truth_evaluator.cpp
-  src/evaluation/truth_trajectory.cpp
-  src/json/json_conversion.cpp
-  src/output/async_output.cpp
-  src/output/csv_state_output.cpp
-  src/output/dds_outputs.cpp
-  src/output/output_set.cpp
-  src/plugins/plugin_loader.cpp
-  src/queue/measurement_queue.cpp
-  src/report/survey_data.cpp
-  src/report/survey_report.cpp
-  src/runtime/dds_input.cpp
-  src/runtime/capture_replay.cpp
-  src/runtime/diagnostics.cpp
-  src/runtime/diagnostics_publisher.cpp
-  src/runtime/filter_channel.cpp
-  src/runtime/filter_factory.cpp
-  src/runtime/pipeline.cpp
-  src/runtime/replay_driver.cpp
-  src/runtime/runtime.cpp
-  src/runtime/sensor_channel.cpp
-  src/runtime/sensor_rate_log.cpp
-  src/survey/clock_offset.cpp
-  src/survey/sample_georeferencer.cpp
-  src/survey/survey_database.cpp
-  src/survey/survey_output.cpp
-  src/survey/survey_placement.cpp
-  src/transport/capture_file.cpp
-  src/transport/replay_transport.cpp
-  src/transport/serial_transport.cpp
-  src/transport/tcp_transport.cpp
-  src/transport/transport.cpp
-  src/transport/udp_transport.cpp
+# The libraries below show the architecture (docs/architecture.md, "Libraries"):
+#   pipeline ← output ← dds, survey;  pipeline ← evaluation;
+#   runtime (the `run` command) ← pipeline, dds, survey, evaluation;
+#   tools (the other commands) and sim ← what they use; nothing links tools.
+# Each folder under core/ is one include root: "config/…" is core/pipeline/config/….
+
+# Sources to filters: the vessel file, the plugin loader, transports, the
+# time-ordered queue, sensor and filter channels, and the Pipeline that joins them.
+add_library(seafuse_pipeline STATIC
+  pipeline/config/dds_config.cpp
+  pipeline/config/dds_security_config.cpp
+  pipeline/config/security_files.cpp
+  pipeline/config/vessel_config.cpp
+  pipeline/plugins/plugin_loader.cpp
+  pipeline/queue/measurement_queue.cpp
+  pipeline/transport/capture_file.cpp
+  pipeline/transport/replay_transport.cpp
+  pipeline/transport/serial_transport.cpp
+  pipeline/transport/tcp_transport.cpp
+  pipeline/transport/transport.cpp
+  pipeline/transport/udp_transport.cpp
+  pipeline/fusion/capture_replay.cpp
+  pipeline/fusion/filter_channel.cpp
+  pipeline/fusion/filter_factory.cpp
+  pipeline/fusion/pipeline.cpp
+  pipeline/fusion/replay_driver.cpp
+  pipeline/fusion/sensor_channel.cpp
 )
-target_include_directories(seafuse_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# OpenSSL checks the DDS-Security files before Fast DDS sees them (dds/security.cpp).
+target_include_directories(seafuse_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
+# OpenSSL checks the DDS-Security files when the vessel file is read (config/security_files.cpp).
 find_package(OpenSSL REQUIRED)
-target_link_libraries(seafuse_runtime PRIVATE OpenSSL::Crypto)
-target_link_libraries(seafuse_runtime PUBLIC
-  seafuse::sdk seafuse_idl spdlog::spdlog Boost::headers Boost::filesystem
-  nlohmann_json::nlohmann_json GDAL::GDAL Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(seafuse_pipeline PRIVATE OpenSSL::Crypto)
+target_link_libraries(seafuse_pipeline PUBLIC
+  seafuse::sdk spdlog::spdlog Boost::headers Boost::filesystem Threads::Threads ${CMAKE_DL_LIBS})
+
+# What fusion hands on: the Output interface, its thread (AsyncOutput), the state
+# files and their selection, the JSON form of every type.
+add_library(seafuse_output STATIC
+  outputs/output/async_output.cpp
+  outputs/output/csv_state_output.cpp
+  outputs/output/georeferenced_sample.cpp
+  outputs/output/output_set.cpp
+  outputs/json/json_conversion.cpp
+)
+target_include_directories(seafuse_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/outputs)
+target_link_libraries(seafuse_output PUBLIC seafuse_pipeline nlohmann_json::nlohmann_json)
+
+# DDS: participants and links, every topic's writer and reader, the ROS 2 types.
+add_library(seafuse_dds STATIC
+  outputs/dds/dds_outputs.cpp
+  outputs/dds/fused_state_topic.cpp
+  outputs/dds/measurement_topics.cpp
+  outputs/dds/participant.cpp
+  outputs/dds/participant_links.cpp
+  outputs/dds/ros2_messages.cpp
+  outputs/dds/security.cpp
+  outputs/dds/topic.cpp
+  outputs/dds/water_quality_topic.cpp
+)
+target_link_libraries(seafuse_dds PUBLIC seafuse_output seafuse_idl)
+
+# The survey database (GeoPackage through GDAL) and the georeferencer.
+add_library(seafuse_survey STATIC
+  outputs/survey/clock_offset.cpp
+  outputs/survey/sample_georeferencer.cpp
+  outputs/survey/survey_database.cpp
+  outputs/survey/survey_output.cpp
+  outputs/survey/survey_placement.cpp
+)
+target_link_libraries(seafuse_survey PUBLIC seafuse_output GDAL::GDAL)
+
+# Scoring against a truth trajectory (outputs.truth, `seafuse evaluate`).
+add_library(seafuse_evaluation STATIC
+  outputs/evaluation/accuracy_table.cpp
+  outputs/evaluation/csv_table.cpp
+  outputs/evaluation/scoring_windows.cpp
+  outputs/evaluation/truth_evaluator.cpp
+  outputs/evaluation/truth_trajectory.cpp
+)
+target_include_directories(seafuse_evaluation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/outputs)
+target_link_libraries(seafuse_evaluation PUBLIC seafuse_pipeline)
+
+# The runtime of `seafuse run`: builds a vessel's parts, runs them, reports.
+add_library(seafuse_runtime STATIC
+  runtime/run/dds_input.cpp
+  runtime/run/diagnostics.cpp
+  runtime/run/diagnostics_publisher.cpp
+  runtime/run/runtime.cpp
+  runtime/run/sensor_rate_log.cpp
+)
+target_include_directories(seafuse_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/runtime)
+target_link_libraries(seafuse_runtime PUBLIC seafuse_pipeline seafuse_dds seafuse_survey seafuse_evaluation)
+
+# The other commands: decode, evaluate, import-sonde, the bus tools, report.
+add_library(seafuse_tools STATIC
+  tools/cli/bus_tools.cpp
+  tools/cli/decode.cpp
+  tools/cli/echo.cpp
+  tools/cli/evaluate.cpp
+  tools/cli/import_sonde.cpp
+  tools/cli/logging.cpp
+  tools/cli/topic_catalog.cpp
+  tools/dataset/dataset_reader.cpp
+  tools/report/survey_data.cpp
+  tools/report/survey_report.cpp
+)
+target_include_directories(seafuse_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_link_libraries(seafuse_tools PUBLIC seafuse_pipeline seafuse_dds seafuse_survey seafuse_evaluation)
 
 # The simulator behind `seafuse sim`, also used by tests to make their data.
 add_library(seafuse_sim STATIC
-  src/sim/compass_writer.cpp
-  src/sim/gx2_writer.cpp
-  src/sim/imu_error_model.cpp
-  src/sim/lawnmower_trajectory.cpp
-  src/sim/nmea_writer.cpp
-  src/sim/survey_scenario.cpp
-  src/sim/survey_simulator.cpp
-  src/sim/vessel_motion.cpp
-  src/sim/ysi_writer.cpp
+  tools/sim/compass_writer.cpp
+  tools/sim/gx2_writer.cpp
+  tools/sim/imu_error_model.cpp
+  tools/sim/lawnmower_trajectory.cpp
+  tools/sim/nmea_writer.cpp
+  tools/sim/survey_scenario.cpp
+  tools/sim/survey_simulator.cpp
+  tools/sim/vessel_motion.cpp
+  tools/sim/ysi_writer.cpp
 )
-target_include_directories(seafuse_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(seafuse_sim PUBLIC seafuse_runtime fmt::fmt)
+target_include_directories(seafuse_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_link_libraries(seafuse_sim PUBLIC seafuse_pipeline fmt::fmt)

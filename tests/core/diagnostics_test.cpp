@@ -12,8 +12,8 @@
 #include "config/vessel_config.hpp"
 #include "dds/participant.hpp"
 #include "dds/topic.hpp"
-#include "runtime/diagnostics.hpp"
-#include "runtime/runtime.hpp"
+#include "run/diagnostics.hpp"
+#include "run/runtime.hpp"
 #include "sim/survey_simulator.hpp"
 #include "temp_dir.hpp"
 

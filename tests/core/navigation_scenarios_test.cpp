@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "config/vessel_config.hpp"
-#include "runtime/runtime.hpp"
+#include "run/runtime.hpp"
 #include "sim/survey_simulator.hpp"
 #include "temp_dir.hpp"
 

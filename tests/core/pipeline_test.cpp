@@ -1,7 +1,7 @@
 // The pipeline every front end drives: the queue's order, routing by the
 // filters' inputs, and what each consumer sees when.
 
-#include "runtime/pipeline.hpp"
+#include "fusion/pipeline.hpp"
 
 #include <gtest/gtest.h>
 

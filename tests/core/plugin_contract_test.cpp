@@ -10,9 +10,9 @@
 #include <boost/asio/ip/udp.hpp>
 
 #include "config/vessel_config.hpp"
-#include "runtime/filter_channel.hpp"
-#include "runtime/runtime.hpp"
-#include "runtime/sensor_channel.hpp"
+#include "fusion/filter_channel.hpp"
+#include "fusion/sensor_channel.hpp"
+#include "run/runtime.hpp"
 #include "sf/validate.hpp"
 #include "sim/nmea_writer.hpp"
 #include "temp_dir.hpp"

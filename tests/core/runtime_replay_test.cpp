@@ -12,7 +12,7 @@
 
 #include "config/vessel_config.hpp"
 #include "json/json_conversion.hpp"
-#include "runtime/runtime.hpp"
+#include "run/runtime.hpp"
 #include "sf/nmea.hpp"
 #include "sim/nmea_writer.hpp"
 #include "sim/survey_simulator.hpp"

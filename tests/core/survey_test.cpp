@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "config/vessel_config.hpp"
-#include "dataset/csv_table.hpp"
-#include "runtime/runtime.hpp"
+#include "evaluation/csv_table.hpp"
+#include "run/runtime.hpp"
 #include "sf/geodesy.hpp"
 #include "sim/survey_simulator.hpp"
 #include "temp_dir.hpp"

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "config/vessel_config.hpp"
-#include "runtime/runtime.hpp"
+#include "run/runtime.hpp"
 #include "temp_dir.hpp"
 
 namespace sf {

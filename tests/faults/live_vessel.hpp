@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "live_survey.hpp"
-#include "runtime/runtime.hpp"
+#include "run/runtime.hpp"
 #include "temp_dir.hpp"
 
 namespace sf::test {

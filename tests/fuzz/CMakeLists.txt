@@ -24,20 +24,6 @@ if(SEAFUSE_FUZZ)
   endif()
 endif()
 
-# The vessel loader's own sources. seafuse_runtime holds them too, but it also holds
-# every transport, DDS and GDAL output, which the loader does not need and which a
-# sanitizer build would have to compile; these four are all load_vessel_config()
-# reaches (security.cpp for read_dds_security's OpenSSL checks).
-add_library(sf_fuzz_vessel_config STATIC
-  ${PROJECT_SOURCE_DIR}/core/src/config/dds_config.cpp
-  ${PROJECT_SOURCE_DIR}/core/src/config/dds_security_config.cpp
-  ${PROJECT_SOURCE_DIR}/core/src/config/vessel_config.cpp
-  ${PROJECT_SOURCE_DIR}/core/src/dds/security.cpp
-)
-target_include_directories(sf_fuzz_vessel_config PUBLIC ${PROJECT_SOURCE_DIR}/core/src)
-find_package(OpenSSL REQUIRED)
-target_link_libraries(sf_fuzz_vessel_config PUBLIC seafuse::sdk PRIVATE OpenSSL::Crypto fastrtps)
-
 add_custom_target(fuzz_targets)
 if(NOT SEAFUSE_FUZZ)
   add_library(sf_fuzz_replay_main OBJECT replay_main.cpp)
@@ -74,5 +60,5 @@ sf_fuzz_target(ysi_six_series LINK sf_ysi_parser)
 sf_fuzz_target(ysi_sdi12 LINK sf_ysi_parser)
 sf_fuzz_target(nmea_depth LINK sf_depth_parser)
 sf_fuzz_target(nmea_speed_log LINK sf_speed_log_parser)
-sf_fuzz_target(vessel_config LINK sf_fuzz_vessel_config sf_compass_parser sf_gx2_parser
+sf_fuzz_target(vessel_config LINK seafuse_pipeline sf_compass_parser sf_gx2_parser
                sf_ysi_parser)

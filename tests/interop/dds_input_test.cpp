@@ -12,7 +12,7 @@
 
 #include "child_process.hpp"
 #include "config/vessel_config.hpp"
-#include "runtime/runtime.hpp"
+#include "run/runtime.hpp"
 #include "temp_dir.hpp"
 
 namespace sf {

@@ -11,8 +11,8 @@
 #include <thread>
 
 #include "child_process.hpp"
+#include "dds/dds_outputs.hpp"
 #include "dds/participant.hpp"
-#include "output/dds_outputs.hpp"
 #include "sf/geodesy.hpp"
 #include "temp_dir.hpp"
 

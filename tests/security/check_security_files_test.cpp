@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "dds/security.hpp"
+#include "config/security_files.hpp"
 #include "test_pki.hpp"
 
 namespace sf {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "dds/participant_config.hpp"
+#include "config/participant_config.hpp"
 #include "temp_dir.hpp"
 
 namespace sf::test {

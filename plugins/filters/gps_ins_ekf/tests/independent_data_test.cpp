@@ -12,7 +12,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "dataset/csv_table.hpp"
+#include "evaluation/csv_table.hpp"
 #include "navigation_equations.hpp"
 #include "sf/geodesy.hpp"
 #include "sf/mounting.hpp"

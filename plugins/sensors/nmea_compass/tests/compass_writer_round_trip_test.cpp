@@ -1,4 +1,4 @@
-// The simulator's compass writer (core/src/sim/compass_writer) read back by the
+// The simulator's compass writer (core/tools/sim/compass_writer) read back by the
 // plugin's parser: the values written come out, within the printed precision.
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The simulator's YSI writer (core/src/sim/ysi_writer) read back by the plugin: the
+// The simulator's YSI writer (core/tools/sim/ysi_writer) read back by the plugin: the
 // values written come out, within the printed precision.
 
 #include <gtest/gtest.h>

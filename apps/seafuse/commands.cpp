@@ -1,0 +1,196 @@
+#include "commands.hpp"
+
+#include <cstdio>
+#include <memory>
+
+#include <spdlog/spdlog.h>
+
+#include "cli/decode.hpp"
+#include "cli/evaluate.hpp"
+#include "cli/import_sonde.hpp"
+#include "cli/logging.hpp"
+#include "config/vessel_config.hpp"
+#include "report/survey_report.hpp"
+#include "run/runtime.hpp"
+#include "sim/survey_simulator.hpp"
+
+namespace seafuse_app {
+
+namespace {
+const auto kLogLevels = CLI::IsMember({"debug", "info", "warn", "error"});
+}  // namespace
+
+Command add_run(CLI::App& app, std::string& log_level) {
+  auto* cmd = app.add_subcommand("run", "Run the runtime on a vessel file");
+  auto file = std::make_shared<std::string>();
+  cmd->add_option("vessel", *file, "Vessel YAML file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--log-level", log_level, "debug, info, warn or error (default: the file's log.level)")
+      ->check(kLogLevels);
+  return {cmd, [file, &log_level] {
+            sf::VesselConfig config = sf::load_vessel_config(*file);
+            sf::setup_logging(log_level.empty() ? config.log_level : log_level);
+            spdlog::info("seafuse {} — vessel '{}' from {}", SEAFUSE_VERSION, config.vessel, *file);
+            sf::Runtime runtime(std::move(config));
+            sf::log_summary(runtime.run(/*handle_signals=*/true));
+            return 0;
+          }};
+}
+
+namespace {
+
+// What `sim` reads from the command line before it becomes a SurveyConfig.
+struct SimArgs {
+  std::string dir, start = "2026-06-15T09:00:00Z";
+  sf::sim::SurveyConfig config;
+  std::vector<double> outage, jump;
+  double faulty_imu_ramp = 0, faulty_imu_start = -1;
+
+  void apply() {
+    sf::sim::ScenarioConfig& sc = config.scenario;
+    auto t = sf::parse_iso8601(start);
+    if (!t) throw CLI::ValidationError("--start", "expected YYYY-MM-DDThh:mm:ssZ");
+    sc.start_ns = *t;
+    if (outage.size() == 2) {
+      sc.gps_outage_start_s = outage[0];
+      sc.gps_outage_s = outage[1];
+    }
+    if (jump.size() == 3) {
+      sc.gps_jump_start_s = jump[0];
+      sc.gps_jump_s = jump[1];
+      sc.gps_jump_east_m = jump[2];
+    }
+    if (faulty_imu_start >= 0) {
+      sc.second_imu = true;
+      sc.faulty_imu_start_s = faulty_imu_start;
+      sc.faulty_imu_gyro_ramp_dps_per_s = faulty_imu_ramp;
+    }
+  }
+};
+
+}  // namespace
+
+Command add_sim(CLI::App& app) {
+  auto* cmd = app.add_subcommand("sim", "Write a deterministic synthetic survey (recordings + truth)");
+  auto a = std::make_shared<SimArgs>();
+  sf::sim::ScenarioConfig& sc = a->config.scenario;
+  cmd->add_option("-o,--output", a->dir, "Folder for the recordings")->required();
+  cmd->add_option("--seed", sc.seed, "Random seed")->capture_default_str();
+  cmd->add_option("--duration", sc.path.duration_s, "Survey length, s")->capture_default_str();
+  cmd->add_option("--gps-rate", sc.gps.rate_hz, "GPS fixes per second")->capture_default_str();
+  cmd->add_option("--noise-scale", sc.noise_scale, "Multiply every sensor noise")->capture_default_str();
+  cmd->add_option("--corrupt-fraction", a->config.corrupt_fraction, "Fraction of NMEA sentences with a flipped bit")
+      ->capture_default_str();
+  cmd->add_option("--gps-outage", a->outage, "GPS outage: START_S DURATION_S")->expected(2);
+  cmd->add_option("--gps-jump", a->jump, "GPS position jump: START_S DURATION_S EAST_M")->expected(3);
+  cmd->add_option("--faulty-imu", a->faulty_imu_start, "Add a second IMU whose gyro z bias ramps from this time (s)");
+  cmd->add_option("--faulty-imu-ramp", a->faulty_imu_ramp, "Its ramp, °/s per s")->default_val(0.05);
+  cmd->add_flag("--second-imu", sc.second_imu, "Add a second, healthy IMU (imu_b.sfcap)");
+  cmd->add_option("--start", a->start, "UTC start, YYYY-MM-DDThh:mm:ssZ")->capture_default_str();
+  return {cmd, [a] {
+            a->apply();
+            const auto files = sf::sim::write_survey(a->config, a->dir);
+            spdlog::info(
+                "wrote {}: {} GPS epochs ({} without a fix, {} corrupted sentences), {} IMU frames, "
+                "{} compass lines, {} sonde lines, {} sounder pings, {} speed-log readings, truth and dataset/",
+                a->dir, files.gps_epochs, files.gps_no_fix_epochs, files.corrupted_sentences, files.imu_frames,
+                files.compass_lines, files.sonde_lines, files.sounder_pings, files.speed_log_readings);
+            return 0;
+          }};
+}
+
+Command add_decode(CLI::App& app) {
+  auto* cmd = app.add_subcommand("decode", "Run one sensor plugin over a capture; print JSON lines");
+  auto options = std::make_shared<sf::DecodeOptions>();
+  cmd->add_option("plugin", options->plugin, "Sensor plugin name, e.g. topcon_gps")->required();
+  cmd->add_option("capture", options->capture, "Capture file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--params", options->params_yaml, "Plugin params as YAML, e.g. '{require_checksum: false}'");
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("--plugin-path", *dirs, "Extra folder to search for plugins (repeatable)");
+  return {cmd, [options, dirs] {
+            options->plugin_path.assign(dirs->begin(), dirs->end());
+            sf::decode_capture(*options, stdout);
+            return 0;
+          }};
+}
+
+Command add_import_sonde(CLI::App& app) {
+  auto* cmd =
+      app.add_subcommand("import-sonde", "Place a sonde's own log (EcoWatch or KorEXO export) on a recorded track");
+  auto o = std::make_shared<sf::ImportSondeOptions>();
+  cmd->add_option("file", o->file, "The sonde's log file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--vessel", o->vessel, "Vessel YAML file (the sonde's params and mounting)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--states", o->states, "Fused states as JSON lines (outputs.files: {type: jsonl, content: states})")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--survey", o->survey, "Survey GeoPackage to add the samples to (created if missing)")->required();
+  cmd->add_option("--sensor", o->sensor, "The vessel's sonde (default: its only ysi_sonde sensor)");
+  cmd->add_option("--filter", o->filter, "Whose states (default: outputs.survey's filter)");
+  cmd->add_option("--utc-offset", o->utc_offset_h,
+                  "Hours the sonde's clock is ahead of UTC (default: the vessel's utc_offset_h, else 0)");
+  cmd->add_option("--date-order", o->date_order, "y/m/d, m/d/y or d/m/y, when the file does not say");
+  cmd->add_option("--clock-offset", o->clock_offset,
+                  "Seconds the sonde's clock runs ahead after the UTC offset, or auto: estimated from the "
+                  "survey's live samples")
+      ->default_val("0");
+  cmd->add_option("--max-wait", o->max_wait_s, "Seconds outside the recorded track a sample is still placed")
+      ->default_val(5.0)
+      ->check(CLI::PositiveNumber);
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("--plugin-path", *dirs, "Extra folder to search for plugins (repeatable)");
+  return {cmd, [o, dirs] {
+            o->plugin_path.assign(dirs->begin(), dirs->end());
+            return sf::print_import_sonde(sf::import_sonde(*o), stdout);
+          }};
+}
+
+Command add_evaluate(CLI::App& app, std::string& log_level) {
+  auto* cmd = app.add_subcommand("evaluate", "Run a vessel's filters over a dataset folder (CSV) and score them");
+  auto o = std::make_shared<sf::EvaluateOptions>();
+  auto imu_stamp = std::make_shared<std::string>("end");
+  cmd->add_option("vessel", o->vessel, "Vessel YAML file (filters and their params)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--dataset", o->dataset, "Folder in the dataset layout (docs/dataset-format.md)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--filter", o->filter, "Only this filter");
+  cmd->add_option("--log-level", log_level, "debug (every rejected measurement), info, warn or error")
+      ->check(kLogLevels);
+  cmd->add_flag("--json", o->json, "One JSON object per filter");
+  cmd->add_option("--map", o->maps, "Attribute a stream to a sensor: imu|gps|mag|heading=<sensor>");
+  cmd->add_option("--gps-velocity-sigma", o->gps_velocity_sigma_mps,
+                  "1σ per axis (m/s) of gps.csv velocities where it has no sigma_vel_mps column")
+      ->default_val(0.1)
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--imu-stamp", *imu_stamp,
+                  "What an imu.csv row's time marks in the interval its values cover: end (seafuse's "
+                  "convention) or start (a simulator integrating forward)")
+      ->check(CLI::IsMember({"end", "start"}))
+      ->default_val("end");
+  cmd->add_option("--trajectory", o->trajectory_dir, "Write each filter's scored states to DIR/<filter>.csv");
+  cmd->add_option("--window", o->window, "Score only t0:t1, seconds from the dataset's start");
+  cmd->add_option("--outages", o->outages,
+                  "N:S — remove the GPS in N windows of S seconds spread over the scored span, score inside them");
+  return {cmd, [o, imu_stamp] {
+            o->imu_stamp_at_start = *imu_stamp == "start";
+            return sf::evaluate_dataset(*o, stdout);
+          }};
+}
+
+Command add_report(CLI::App& app) {
+  auto* cmd = app.add_subcommand("report", "Draw a survey: track coloured by a parameter, time series, summary");
+  auto o = std::make_shared<sf::ReportOptions>();
+  cmd->add_option("survey", o->survey, "Survey GeoPackage")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->output_dir, "Folder for the picture and the summary")->default_val(".");
+  cmd->add_option("--parameter", o->parameter, "Column to colour by (default: the first)");
+  cmd->add_option("--title", o->title, "Title (default: the file's name)");
+  return {cmd, [o] {
+            const auto files = sf::write_report(*o);
+            spdlog::info("wrote {} and {}", files.svg.string(), files.summary.string());
+            return 0;
+          }};
+}
+
+}  // namespace seafuse_app

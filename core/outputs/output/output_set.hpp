@@ -1,0 +1,44 @@
+#pragma once
+// Every output of a run, as one consumer of the pipeline: each state, measurement
+// and georeferenced sample is handed to every output's own thread (AsyncOutput).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fusion/pipeline.hpp"
+#include "output/async_output.hpp"
+
+namespace sf {
+
+class OutputSet : public FusionConsumer {
+ public:
+  struct Tally {
+    std::string output;
+    std::uint64_t written = 0;
+    std::uint64_t dropped = 0;  ///< live, behind a full queue (never in a replay)
+  };
+
+  /// `replay`: nothing is live, so a full output queue makes fusion wait
+  /// rather than drop (AsyncOutput's wait_when_full).
+  explicit OutputSet(bool replay) : replay_(replay) {}
+
+  void add(std::unique_ptr<Output> output);
+  /// Drains and closes every output (after fusion has ended).
+  void close();
+  /// Destroys the outputs (before the DDS participants their writers belong to).
+  void clear() { outputs_.clear(); }
+  /// Per output, what it wrote and dropped (after close()).
+  std::vector<Tally> tallies() const;
+  bool empty() const { return outputs_.empty(); }
+
+  void on_state(const FusedState& state) override;
+  void on_measurement(const Measurement& m) override;
+  void on_sample(const GeoreferencedSample& sample);
+
+ private:
+  bool replay_;
+  std::vector<std::unique_ptr<AsyncOutput>> outputs_;
+};
+
+}  // namespace sf

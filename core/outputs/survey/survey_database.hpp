@@ -1,0 +1,79 @@
+#pragma once
+// The survey database: a GeoPackage (OGC; SQLite inside) that QGIS opens
+// directly, written through GDAL/OGR. Layer "samples": one point per
+// water-quality sample (WGS-84 longitude/latitude), with its time, every
+// parameter (a column "<name>_<unit>" each, added as new parameters appear), its
+// position uncertainty and quality flags. Layers "soundings" (the sounded bottom
+// points) and "quantities" (sf::Quantity records) the same way, created with their
+// first record. Layer "track": the vessel's fused
+// track as line segments, one per batch. Everything between two commit() calls
+// is one transaction, so a power cut loses at most the last batch.
+
+#include <array>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "output/georeferenced_sample.hpp"
+#include "sf/fused_state.hpp"
+
+class GDALDataset;
+class OGRLayer;
+
+namespace sf {
+
+class SurveyDatabase {
+ public:
+  /// Opens (appending) or creates the file; with `overwrite` an existing file is replaced.
+  /// Throws std::runtime_error naming the file on failure.
+  SurveyDatabase(const std::filesystem::path& file, bool overwrite);
+  ~SurveyDatabase();
+  SurveyDatabase(const SurveyDatabase&) = delete;
+  SurveyDatabase& operator=(const SurveyDatabase&) = delete;
+
+  void add_sample(const GeoreferencedSample& sample);
+  /// A point of the track; points between commits become one segment.
+  void add_track_point(TimeNs t_ns, double lat_deg, double lon_deg);
+  /// Ends the current transaction (and starts the next one).
+  void commit();
+
+  /// Writes the samples layer to GeoJSON and CSV (longitude/latitude columns).
+  void export_to(const std::filesystem::path& geojson, const std::filesystem::path& csv);
+
+  /// Water-quality samples written (soundings_written(), quantities_written() for the others).
+  std::uint64_t samples_written() const { return points_[0].written; }
+  std::uint64_t soundings_written() const { return points_[1].written; }
+  std::uint64_t quantities_written() const { return points_[2].written; }
+  const std::filesystem::path& file() const { return file_; }
+
+  /// The column name of a parameter: "<name>_<unit>", the unit's "%" written
+  /// "pct" and "/" "_per_", any other character outside [A-Za-z0-9_] replaced by
+  /// '_' (e.g. "specific_conductance_uS_per_cm", "do_saturation_pct").
+  static std::string column_name(const WaterQualityParameter& p);
+
+ private:
+  /// A point layer and the columns it has so far.
+  struct PointLayer {
+    OGRLayer* layer = nullptr;
+    std::map<std::string, int> fields;
+    std::uint64_t written = 0;
+  };
+  OGRLayer* layer(const char* name, int geometry_type);
+  PointLayer& point_layer(SurveyRecord record);
+  int parameter_field(PointLayer& layer, const WaterQualityParameter& p);
+
+  std::filesystem::path file_;
+  GDALDataset* dataset_ = nullptr;
+  std::array<PointLayer, 3> points_;  ///< by SurveyRecord
+  OGRLayer* track_layer_ = nullptr;
+  struct TrackPoint {
+    TimeNs t_ns;
+    double lat, lon;
+  };
+  std::vector<TrackPoint> segment_;
+  bool in_transaction_ = false;
+};
+
+}  // namespace sf

@@ -1,0 +1,31 @@
+#pragma once
+// outputs.survey as an Output: georeferenced samples and the track into the
+// GeoPackage (a transaction per flush, about once a second), exported to GeoJSON
+// and CSV when the run ends.
+
+#include <filesystem>
+#include <string>
+
+#include "config/survey_config.hpp"
+#include "output/output.hpp"
+#include "survey/survey_database.hpp"
+
+namespace sf {
+
+class SurveyOutput : public Output {
+ public:
+  explicit SurveyOutput(SurveyOutputConfig config);
+  ~SurveyOutput() override;
+  void on_state(const FusedState& state) override;
+  void on_sample(const GeoreferencedSample& sample) override { db_.add_sample(sample); }
+  bool wants_samples() const override { return true; }
+  void flush() override { db_.commit(); }
+  std::string describe() const override { return "survey " + config_.geopackage.string(); }
+
+ private:
+  SurveyOutputConfig config_;
+  SurveyDatabase db_;
+  TimeNs next_track_ns_ = 0;
+};
+
+}  // namespace sf

@@ -1,0 +1,62 @@
+#include "fusion/pipeline.hpp"
+
+#include <algorithm>
+
+namespace sf {
+
+Pipeline::Pipeline(MeasurementQueue::Options options) : queue_(options) {}
+
+Pipeline::~Pipeline() = default;
+
+FilterChannel::StateHandler Pipeline::state_handler() {
+  return [this](const FusedState& state) { on_state(state); };
+}
+
+void Pipeline::add_filter(std::unique_ptr<FilterChannel> filter, const std::vector<std::string>& inputs) {
+  for (const std::string& sensor : inputs) {
+    auto route = std::find_if(routes_.begin(), routes_.end(), [&](const Route& r) { return r.sensor == sensor; });
+    if (route == routes_.end()) route = routes_.insert(routes_.end(), Route{sensor, {}});
+    // A sensor listed twice would otherwise have each of its measurements fused twice.
+    if (std::find(route->filters.begin(), route->filters.end(), filter.get()) == route->filters.end())
+      route->filters.push_back(filter.get());
+  }
+  last_route_ = nullptr;  // routes_ may have moved
+  filters_.push_back(std::move(filter));
+}
+
+void Pipeline::add_consumer(FusionConsumer& consumer) { consumers_.push_back(&consumer); }
+
+const Pipeline::Route* Pipeline::route_for(std::string_view sensor) {
+  if (last_route_ != nullptr && last_route_->sensor == sensor) return last_route_;
+  for (const Route& r : routes_) {
+    if (r.sensor == sensor) return last_route_ = &r;
+  }
+  return nullptr;
+}
+
+void Pipeline::on_state(const FusedState& state) {
+  ++stats_.states_out;
+  for (FusionConsumer* c : consumers_) c->on_state(state);
+}
+
+void Pipeline::fuse() {
+  using Clock = std::chrono::steady_clock;
+  Clock::duration busy{};
+  while (auto item = queue_.pop()) {
+    const auto start = Clock::now();
+    ++stats_.measurements_in;
+    const Measurement& m = item->measurement;
+    for (FusionConsumer* c : consumers_) c->before_fusing(m);
+    if (const Route* route = route_for(m.header.sensor)) {
+      for (FilterChannel* f : route->filters) f->process(m);
+    }
+    for (FusionConsumer* c : consumers_) c->on_measurement(m);
+    busy += Clock::now() - start;
+  }
+  stats_.busy_s = std::chrono::duration<double>(busy).count();
+  for (FusionConsumer* c : consumers_) c->on_end_of_data();
+  for (auto& f : filters_) f->finish();
+  for (FusionConsumer* c : consumers_) c->on_finished();
+}
+
+}  // namespace sf

@@ -1,0 +1,113 @@
+#pragma once
+// One sensor instance at run time: its transport, its plugin, and the counters
+// the runtime reports. It is the plugin's SensorContext.
+
+#include <array>
+#include <atomic>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "fusion/plugin_log_sink.hpp"
+#include "plugins/plugin_loader.hpp"
+#include "queue/measurement_queue.hpp"
+#include "sf/sensor_plugin.hpp"
+#include "transport/transport.hpp"
+
+namespace sf {
+
+struct SensorCounters {
+  std::uint64_t bytes = 0;
+  std::uint64_t messages = 0;
+  std::uint64_t parse_errors = 0;
+  std::uint64_t dropped_late = 0;
+  std::uint64_t dropped_overflow = 0;
+  std::uint64_t reconnects = 0;
+  /// Exceptions the plugin threw (each call is guarded; the runtime goes on).
+  std::uint64_t plugin_errors = 0;
+  /// Measurements that broke the SDK contract (sf/validate.hpp): counted, not fused.
+  std::uint64_t invalid_measurements = 0;
+  /// The plugin threw kMaxPluginErrors times and is no longer called: the sensor
+  /// is reported faulty.
+  bool plugin_disabled = false;
+  /// Host clock when the last message was emitted (a replay's recorded receive
+  /// times are in the past: age is measured on this clock). 0: none yet.
+  TimeNs last_message_host_ns = 0;
+  std::map<std::string, std::uint64_t, std::less<>> errors_by_reason;
+};
+
+class SensorChannel : public SensorContext {
+ public:
+  using ErrorObserver = std::function<void(std::string_view what, std::string_view detail)>;
+
+  /// After this many exceptions a plugin is no longer called (docs/writing-a-plugin.md,
+  /// "When a plugin fails"): a plugin that throws on every line would otherwise fill
+  /// the log and cost every byte a stack unwinding.
+  static constexpr std::uint64_t kMaxPluginErrors = 100;
+
+  /// `max_time_ahead_ns`: how far after its receive time a measurement may be
+  /// dated (see QueueConfig::max_time_ahead_s).
+  SensorChannel(std::string name, std::shared_ptr<PluginLibrary> library, std::unique_ptr<SensorPlugin> plugin,
+                MeasurementQueue& queue, TimeNs max_time_ahead_ns = kNsPerSecond);
+  ~SensorChannel() override;
+
+  /// Takes the transport and registers the sensor as a queue source. Every
+  /// source is registered before any starts, so none is released early.
+  void attach(std::unique_ptr<Transport> transport);
+  /// Starts the transport; the plugin's start() runs when the link is up.
+  void start();
+  /// Calls the plugin's stop() and stops the transport (on the transport's thread
+  /// for live transports; on the caller's for a replay).
+  void stop();
+  /// The source is finished: no more measurements will come.
+  void finish();
+  /// Destroys the transport (after stop()): its Asio objects must not outlive
+  /// the io_context they were made with.
+  void release_transport() { transport_.reset(); }
+  /// Before start(): `observer` also sees every parse error (`seafuse decode` prints them).
+  void observe_errors(ErrorObserver observer) { error_observer_ = std::move(observer); }
+
+  const std::string& name() const { return name_; }
+  SourceId source() const { return source_; }
+  Transport& transport() { return *transport_; }
+  SensorCounters counters() const;
+
+  // SensorContext
+  void emit(Measurement measurement) override;
+  void write(std::span<const std::uint8_t> bytes) override;
+  void parse_error(std::string_view what, std::string_view detail) override;
+  PluginLog& log() override { return log_; }
+
+ private:
+  void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns);
+  /// Calls into the plugin, catching what it throws (`call` names the entry point).
+  template <class Call>
+  void guarded(const char* call, Call&& f);
+  void plugin_failed(const char* call, const char* what);
+  void on_link(bool first);
+  /// Rejects (counting the reason) a time of validity that cannot be true.
+  bool plausible_time(const Measurement& m);
+
+  std::string name_;
+  std::shared_ptr<PluginLibrary> library_;  // declared before plugin_: outlives it
+  std::unique_ptr<SensorPlugin> plugin_;
+  MeasurementQueue& queue_;
+  SourceId source_;
+  std::unique_ptr<Transport> transport_;
+  PluginLogSink log_;
+  ErrorObserver error_observer_;
+  std::uint64_t next_seq_ = 0;
+  TimeNs max_time_ahead_ns_;
+  /// Per measurement kind, the last time of validity handed on (emit's thread only).
+  std::array<TimeNs, kMeasurementKindCount> last_valid_ns_;
+  bool started_ = false;
+  bool stopped_ = false;
+  bool finished_ = false;
+  bool disabled_ = false;  // the plugin's thread only
+  mutable std::mutex counters_mutex_;
+  SensorCounters counters_;
+};
+
+}  // namespace sf

@@ -1,0 +1,246 @@
+#include "cli/evaluate.hpp"
+
+#include <limits>
+#include <thread>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "dataset/dataset_reader.hpp"
+#include "evaluation/accuracy_table.hpp"
+#include "evaluation/scoring_windows.hpp"
+#include "fusion/filter_factory.hpp"
+#include "fusion/pipeline.hpp"
+#include "output/csv_state_output.hpp"
+
+namespace sf {
+
+namespace {
+
+// The first vessel sensor whose plugin is one of `plugins`.
+std::string first_sensor(const VesselConfig& v, std::initializer_list<const char*> plugins) {
+  for (const auto& s : v.sensors)
+    for (const char* p : plugins)
+      if (s.plugin == p) return s.name;
+  return "";
+}
+
+DatasetMapping mapping_for(const VesselConfig& v, const std::vector<std::string>& overrides) {
+  // Defaults by plugin: the GX2 gives the IMU and magnetometer streams, a GPS
+  // plugin the fixes, the compass the headings.
+  DatasetMapping m{first_sensor(v, {"microstrain_gx2"}), first_sensor(v, {"topcon_gps", "csv_gnss"}),
+                   first_sensor(v, {"microstrain_gx2"}), first_sensor(v, {"nmea_compass"})};
+  for (const auto& o : overrides) {
+    const auto eq = o.find('=');
+    const std::string stream = o.substr(0, eq), sensor = eq == std::string::npos ? "" : o.substr(eq + 1);
+    std::string* slot = stream == "imu"       ? &m.imu
+                        : stream == "gps"     ? &m.gps
+                        : stream == "mag"     ? &m.mag
+                        : stream == "heading" ? &m.heading
+                                              : nullptr;
+    const bool known = std::any_of(v.sensors.begin(), v.sensors.end(), [&](const auto& s) { return s.name == sensor; });
+    if (slot == nullptr || !known)
+      throw std::runtime_error("--map " + o + ": expected imu|gps|mag|heading=<a sensor of the vessel>");
+    *slot = sensor;
+  }
+  return m;
+}
+
+// The GPS stream's measurements inside the outages are taken out.
+std::size_t remove_gps(std::vector<Measurement>& data, const std::string& gps, const std::vector<TimeSpan>& outages) {
+  const auto before = data.size();
+  std::erase_if(data, [&](const Measurement& m) {
+    if (m.header.sensor != gps) return false;
+    return std::any_of(outages.begin(), outages.end(),
+                       [&](const TimeSpan& o) { return o.contains(m.header.t_valid_ns); });
+  });
+  return before - data.size();
+}
+
+std::string health_line(const std::string& name, const FilterHealthReport& h) {
+  std::string text = name + ":";
+  for (const auto& a : h.aiding)
+    text += fmt::format(" {} {} accepted/{} rejected (NIS/dof {:.2f}, noise ×{:.2f});", a.type, a.accepted, a.rejected,
+                        a.mean_nis_per_dof, a.noise_scale);
+  text += fmt::format(" {} resets", h.resets);
+  if (h.resets > 0) text += " (last: " + h.last_reset_reason + ")";
+  return text;
+}
+
+nlohmann::json health_json(const FilterHealthReport& h) {
+  nlohmann::json aiding = nlohmann::json::array();
+  for (const auto& a : h.aiding)
+    aiding.push_back({{"type", a.type},
+                      {"accepted", a.accepted},
+                      {"rejected", a.rejected},
+                      {"mean_nis_per_dof", a.mean_nis_per_dof},
+                      {"noise_scale", a.noise_scale}});
+  return {{"aiding", aiding}, {"resets", h.resets}, {"last_reset_reason", h.last_reset_reason}};
+}
+
+// The span scored (--window within the truth's), and the GPS outages of
+// --outages taken out of the data and handed to the evaluator.
+TimeSpan scoring_span(const EvaluateOptions& options, TimeNs data_start_ns, TruthEvaluator& evaluator) {
+  const std::vector<TruthSample>& truth = evaluator.truth().samples();
+  TimeSpan scored{truth.front().t_ns, truth.back().t_ns + 1};
+  if (options.window.empty()) return scored;
+  const TimeSpan w = parse_window(options.window, data_start_ns);
+  scored = {std::max(scored.begin_ns, w.begin_ns), std::min(scored.end_ns, w.end_ns)};
+  if (scored.end_ns <= scored.begin_ns) throw std::invalid_argument("--window: no truth inside it");
+  evaluator.set_window(scored);
+  return scored;
+}
+
+void make_outages(const EvaluateOptions& options, const std::string& gps, TimeSpan scored, Dataset& data,
+                  TruthEvaluator& evaluator) {
+  if (options.outages.empty()) return;
+  const TimeNs start = data.measurements.front().header.t_valid_ns;
+  const auto outages = spread_outages(parse_outages(options.outages), scored);
+  const std::size_t removed = remove_gps(data.measurements, gps, outages);
+  for (const auto& o : outages)
+    spdlog::info("GPS outage {:.1f}–{:.1f} s", ns_to_seconds(o.begin_ns - start), ns_to_seconds(o.end_ns - start));
+  spdlog::info("{} GPS measurements removed in {} outages", removed, outages.size());
+  evaluator.set_outages(outages);
+}
+
+// Adds the filters under evaluation (all, or --filter's) to the pipeline.
+void add_filters(const EvaluateOptions& options, const VesselConfig& vessel, PluginLoader& loader, Pipeline& pipeline) {
+  for (const auto& f : vessel.filters) {
+    if (!options.filter.empty() && f.name != options.filter) continue;
+    pipeline.add_filter(make_filter_channel(loader, f, vessel.sensors, pipeline.state_handler()), f.inputs);
+  }
+  if (pipeline.filters().empty())
+    throw std::runtime_error(options.vessel.string() + ": no filter " +
+                             (options.filter.empty() ? std::string("at all") : "named '" + options.filter + "'"));
+}
+
+// Scores every filter at each truth time inside `scored`, once every measurement
+// up to it has been fused, and none after the last measurement (that would score
+// an extrapolation). The states a filter publishes are not scored: its
+// prediction at each truth time is, the same instants for every filter.
+class Scoring : public FusionConsumer {
+ public:
+  Scoring(TruthEvaluator& evaluator, TimeSpan scored, const Pipeline& pipeline,
+          const std::filesystem::path& trajectory_dir)
+      : evaluator_(evaluator), truth_(evaluator.truth().samples()), scored_(scored), pipeline_(pipeline) {
+    for (const auto& f : pipeline.filters()) {
+      scored_filters_.push_back(false);
+      trajectories_.push_back(
+          trajectory_dir.empty() ? nullptr : std::make_unique<CsvStateOutput>(trajectory_dir / (f->name() + ".csv")));
+    }
+  }
+
+  void before_fusing(const Measurement& m) override {
+    while (next_ < truth_.size() && truth_[next_].t_ns < m.header.t_valid_ns) score_at(truth_[next_++].t_ns);
+    evaluator_.on_measurement(m);
+    last_t_ns_ = m.header.t_valid_ns;
+  }
+  void on_end_of_data() override {
+    while (next_ < truth_.size() && truth_[next_].t_ns <= last_t_ns_) score_at(truth_[next_++].t_ns);
+  }
+
+  /// The filters that never gave a prediction inside the scored span.
+  std::vector<std::string> never_aligned() const {
+    std::vector<std::string> names;
+    for (std::size_t f = 0; f < scored_filters_.size(); ++f)
+      if (!scored_filters_[f]) names.push_back(pipeline_.filters()[f]->name());
+    return names;
+  }
+
+ private:
+  void score_at(TimeNs t) {
+    if (!scored_.contains(t)) return;
+    const auto& filters = pipeline_.filters();
+    for (std::size_t f = 0; f < filters.size(); ++f) {
+      std::optional<FusedState> s = filters[f]->predict(t);
+      if (!s) continue;
+      s->filter = filters[f]->name();
+      scored_filters_[f] = true;
+      evaluator_.on_state(*s);
+      if (trajectories_[f]) trajectories_[f]->on_state(*s);
+    }
+  }
+
+  TruthEvaluator& evaluator_;
+  const std::vector<TruthSample>& truth_;
+  TimeSpan scored_;
+  const Pipeline& pipeline_;
+  std::vector<bool> scored_filters_;
+  std::vector<std::unique_ptr<CsvStateOutput>> trajectories_;
+  std::size_t next_ = 0;
+  TimeNs last_t_ns_ = std::numeric_limits<TimeNs>::min();
+};
+
+// The dataset, already in time order, through the queue as one replay source (a
+// feeder thread, held back by the queue's replay back-pressure) while this thread fuses.
+void feed_and_fuse(std::vector<Measurement> measurements, Pipeline& pipeline) {
+  MeasurementQueue& queue = pipeline.queue();
+  const SourceId source = queue.add_source("dataset", /*live=*/false);
+  std::thread feeder([&] {
+    for (Measurement& m : measurements) {
+      if (!queue.wait_for_space()) break;
+      queue.push(source, std::move(m));
+    }
+    queue.finish_source(source);
+  });
+  try {
+    pipeline.fuse();
+  } catch (...) {
+    queue.close();
+    feeder.join();
+    throw;
+  }
+  feeder.join();
+  if (const auto late = queue.stats().late; late > 0)
+    throw std::logic_error(fmt::format("{} dataset measurements were out of time order", late));
+}
+
+void print_results(const EvaluateOptions& options, const TruthEvaluator& evaluator, const Pipeline& pipeline,
+                   const std::vector<std::string>& never_aligned, std::FILE* out) {
+  if (options.json) {
+    nlohmann::json rows = accuracy_json(evaluator.filters(), evaluator.sensors(), never_aligned);
+    for (auto& row : rows)
+      for (const auto& f : pipeline.filters())
+        if (row["filter"] == f->name()) row["health"] = health_json(f->health());
+    fmt::print(out, "{}\n", rows.dump(2));
+    return;
+  }
+  for (const auto& line : accuracy_table(evaluator.filters(), evaluator.sensors(), never_aligned))
+    fmt::print(out, "{}\n", line);
+  for (const auto& f : pipeline.filters()) fmt::print(out, "{}\n", health_line(f->name(), f->health()));
+}
+
+}  // namespace
+
+int evaluate_dataset(const EvaluateOptions& options, std::FILE* out) {
+  const VesselConfig vessel = load_vessel_config(options.vessel, VesselUse::evaluate);
+  const DatasetMapping mapping = mapping_for(vessel, options.maps);
+  DatasetOptions reading;
+  for (const auto& s : vessel.sensors) reading.mountings.emplace(s.name, s.mounting);
+  reading.gps_velocity_sigma_mps = options.gps_velocity_sigma_mps;
+  if (options.imu_stamp_at_start) reading.imu_stamp = DatasetOptions::ImuStamp::start;
+  Dataset data = load_dataset(options.dataset, mapping, reading);
+  if (!data.truth) throw std::runtime_error(options.dataset.string() + ": no truth.csv to evaluate against");
+  if (data.measurements.empty()) throw std::runtime_error(options.dataset.string() + ": no measurements");
+  spdlog::info("{}: {} IMU, {} GPS, {} magnetometer, {} heading rows (as sensors '{}', '{}', '{}', '{}')",
+               options.dataset.string(), data.imu_rows, data.gps_rows, data.mag_rows, data.heading_rows, mapping.imu,
+               mapping.gps, mapping.mag, mapping.heading);
+
+  // Every state handed in is scored: evaluate hands in one per truth row.
+  TruthEvaluator evaluator(TruthTrajectory::load(*data.truth), reading.mountings, /*max_rate_hz=*/0);
+  const TimeSpan scored = scoring_span(options, data.measurements.front().header.t_valid_ns, evaluator);
+  make_outages(options, mapping.gps, scored, data, evaluator);
+  PluginLoader loader(plugin_search_path(vessel));
+  Pipeline pipeline(MeasurementQueue::Options{});
+  add_filters(options, vessel, loader, pipeline);
+  Scoring scoring(evaluator, scored, pipeline, options.trajectory_dir);
+  pipeline.add_consumer(scoring);
+  feed_and_fuse(std::move(data.measurements), pipeline);
+
+  const std::vector<std::string> never_aligned = scoring.never_aligned();
+  print_results(options, evaluator, pipeline, never_aligned, out);
+  for (const auto& name : never_aligned) spdlog::error("filter {} never aligned: nothing of it was scored", name);
+  return never_aligned.empty() ? 0 : kExitNeverAligned;
+}
+
+}  // namespace sf
