@@ -25,6 +25,7 @@
 #include "gx2_parser.hpp"
 #include "nmea_compass_parser.hpp"
 #include "nmea_gps_parser.hpp"
+#include "sf/measurement_sink.hpp"
 #include "sf/sensor_plugin.hpp"
 #include "sim/survey_simulator.hpp"
 #include "transport/capture_file.hpp"
@@ -139,7 +140,10 @@ void run(benchmark::State& state, const Capture& capture, Make make, Feed feed) 
 void BM_ParseNmeaGps(benchmark::State& state) {
   run(
       state, captures().gps, [] { return std::make_unique<NmeaGpsParser>(NmeaGpsConfig{}); },
-      [](NmeaGpsParser& p, auto bytes, TimeNs t, SensorContext& c) { p.feed(bytes, t, c); });
+      [](NmeaGpsParser& p, auto bytes, TimeNs t, SensorContext& c) {
+        SensorContextSink sink(c);
+        p.feed(bytes, t, sink);
+      });
 }
 
 void BM_ParseNmeaCompass(benchmark::State& state) {
@@ -148,13 +152,19 @@ void BM_ParseNmeaCompass(benchmark::State& state) {
   config.latency_ns = 20'000'000;
   run(
       state, captures().compass, [&] { return std::make_unique<NmeaCompassParser>(config); },
-      [](NmeaCompassParser& p, auto bytes, TimeNs t, SensorContext& c) { p.feed(bytes, t, c); });
+      [](NmeaCompassParser& p, auto bytes, TimeNs t, SensorContext& c) {
+        SensorContextSink sink(c);
+        p.feed(bytes, t, sink);
+      });
 }
 
 void BM_ParseGx2(benchmark::State& state) {
   run(
       state, captures().gx2, [] { return std::make_unique<Gx2Parser>(Gx2Config{}); },
-      [](Gx2Parser& p, auto bytes, TimeNs t, SensorContext& c) { p.feed(bytes, t, c); });
+      [](Gx2Parser& p, auto bytes, TimeNs t, SensorContext& c) {
+        SensorContextSink sink(c);
+        p.feed(bytes, t, sink);
+      });
 }
 
 void BM_ParseYsi(benchmark::State& state) {

@@ -240,8 +240,9 @@ outputs:                      # optional
                               #   default reliable, transient local, keep last 100000: a late subscriber gets the survey so far
           name: seafuse/example_boat/water_quality
         - {type: gnss_fix, sensor: gps_main}    # raw measurements (idl/Measurements.idl): gnss_fix,
-        - {type: gnss_velocity}                 #   gnss_velocity, imu, attitude, depth, quantity (keyed by
-        - {type: depth, sensor: sounder}        #   sensor and name; the others keyless: one instance per topic),
+        - {type: gnss_velocity}                 #   gnss_velocity, imu, attitude, depth, water_speed,
+        - {type: depth, sensor: sounder}        #   water_current, quantity (keyed by sensor and name; the
+        - {type: water_speed}                   #   others keyless: one instance per topic),
         - {type: imu, sensor: imu, rate_hz: 10} #   from one sensor or every sensor of the kind
         - {type: attitude, sensor: compass}
         - type: ros2_odom     # ROS 2 nav_msgs/Odometry on rt/<vessel>/odom, ENU world / FLU body

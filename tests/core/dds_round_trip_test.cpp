@@ -152,6 +152,69 @@ TEST(DdsRoundTrip, ASoundingArrivesAsPublishedAndABrokenOneIsRefused) {
   EXPECT_NE(why.find("negative"), std::string::npos) << why;
 }
 
+TEST(DdsRoundTrip, ASpeedLogReadingAndACurrentCrossTheBusWithTheirOptionalFields) {
+  // Given a speed log's reading with a heading but no athwartships speed, and a
+  // current measured at 2.5 m with a full covariance, published reliably,
+  const int domain = test::test_domain();
+  auto pub = make_participant(DdsParticipantOptions::loopback(domain));
+  auto sub = make_participant(DdsParticipantOptions::loopback(domain));
+  const TopicQos qos{.reliable = true, .history_depth = 1000, .transient_local = false};  // the topics' default
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::vector<msg::WaterSpeed> speeds;
+  std::vector<msg::WaterCurrent> currents;
+  TopicReader<msg::WaterSpeed, msg::WaterSpeedPubSubType> speed_reader(*sub, "seafuse/test_boat/water_speed", qos,
+                                                                       [&](const msg::WaterSpeed& w) {
+                                                                         std::lock_guard lock(mutex);
+                                                                         speeds.push_back(w);
+                                                                         cv.notify_all();
+                                                                       });
+  TopicReader<msg::WaterCurrent, msg::WaterCurrentPubSubType> current_reader(*sub, "seafuse/test_boat/water_current",
+                                                                             qos, [&](const msg::WaterCurrent& c) {
+                                                                               std::lock_guard lock(mutex);
+                                                                               currents.push_back(c);
+                                                                               cv.notify_all();
+                                                                             });
+  WaterSpeedWriter speed_writer(*pub, "seafuse/test_boat/water_speed", qos);
+  WaterCurrentWriter current_writer(*pub, "seafuse/test_boat/water_current", qos);
+  Eigen::Matrix3d cov;
+  cov << 0.01, 0.002, 0, 0.002, 0.02, 0, 0, 0, 0.03;
+  Measurement m;
+  m.header.sensor = "log";
+  m.header.t_valid_ns = 1781514000000000000;
+  m.header.t_receive_ns = m.header.t_valid_ns + 20'000'000;
+  for (int i = 0; i < 50 && (speed_writer.matched() == 0 || current_writer.matched() == 0); ++i)
+    std::this_thread::sleep_for(100ms);
+  // when each is written once,
+  speed_writer.write(to_message(m, WaterSpeed{2.4, std::nullopt, 0.05, 271.5}, "test-boat"));
+  current_writer.write(to_message(m, WaterCurrent{Eigen::Vector3d(0.3, -0.1, 0.0), cov, 2.5}, "test-boat"));
+  // then each arrives once and converts back to what was sent, absent fields absent.
+  {
+    std::unique_lock lock(mutex);
+    ASSERT_TRUE(cv.wait_for(lock, 5s, [&] { return !speeds.empty() && !currents.empty(); }));
+  }
+  std::string why;
+  const auto speed = from_message(speeds.front(), why);
+  ASSERT_TRUE(speed) << why;
+  const auto& w = std::get<WaterSpeed>(speed->data);
+  EXPECT_EQ(w.forward_mps, 2.4);
+  EXPECT_FALSE(w.starboard_mps.has_value());
+  EXPECT_EQ(w.sigma_mps, 0.05);
+  EXPECT_EQ(w.heading_true_deg, 271.5);
+  EXPECT_EQ(speed->header.t_receive_ns, m.header.t_receive_ns);
+  EXPECT_EQ(speeds.front().header().sensor(), "log");
+  const auto current = from_message(currents.front(), why);
+  ASSERT_TRUE(current) << why;
+  const auto& c = std::get<WaterCurrent>(current->data);
+  EXPECT_EQ(c.v_ned_mps, Eigen::Vector3d(0.3, -0.1, 0.0));
+  EXPECT_EQ(c.cov_ned_m2ps2, cov);  // row-major on the wire: the off-diagonal stays where it was
+  EXPECT_EQ(c.depth_m, 2.5);
+  // and a reading the SDK's contract refuses (a negative σ) is refused on arrival too.
+  msg::WaterSpeed broken = speeds.front();
+  broken.sigma_mps(-1.0);
+  EXPECT_FALSE(from_message(broken, why));
+}
+
 TEST(DdsRoundTrip, ParticipantsOnAnotherDomainSeeNothing) {
   const int domain = test::test_domain(1);
   auto a = make_participant(DdsParticipantOptions::loopback(domain));

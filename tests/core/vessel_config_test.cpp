@@ -54,7 +54,8 @@ TEST(ShippedVesselFiles, TheCommentedExampleIsValidAndSetsEveryKey) {
   const VesselConfig v = load_vessel_config(file);
   EXPECT_EQ(v.vessel, "example-boat");
   ASSERT_EQ(v.dds.size(), 2u);
-  EXPECT_EQ(v.dds[0].topics.size(), 11u);
+  EXPECT_EQ(v.dds[0].topics.size(), 12u);
+  EXPECT_EQ(v.dds[0].topics[5].type, DdsTopicType::water_speed);
   EXPECT_EQ(v.dds[1].profile, DdsLinkConfig::Profile::shore);
   ASSERT_EQ(v.files.size(), 4u);
   EXPECT_EQ(v.files[2].filter, "ekf");

@@ -19,10 +19,14 @@ void run(std::span<const std::uint8_t> data, const sf::Gx2Config& config) {
   sf::fuzz::feed_both_ways(
       data, kNsPerByte, [&](sf::SensorContext&) { return sf::Gx2Parser(config); },
       [](sf::Gx2Parser& p, std::span<const std::uint8_t> bytes, sf::TimeNs t, sf::SensorContext& context) {
-        p.feed(bytes, t, context);
+        sf::SensorContextSink sink(context);
+        p.feed(bytes, t, sink);
       },
       // A reconnect at the end: drops (and counts) a partial reply.
-      [](sf::Gx2Parser& p, sf::SensorContext& context) { p.reset(context); });
+      [](sf::Gx2Parser& p, sf::SensorContext& context) {
+        sf::SensorContextSink sink(context);
+        p.reset(sink);
+      });
 }
 
 }  // namespace

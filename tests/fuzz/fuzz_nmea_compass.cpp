@@ -20,7 +20,8 @@ void run(std::span<const std::uint8_t> data, const sf::CompassConfig& config) {
   sf::fuzz::feed_both_ways(
       data, kNsPerByte, [&](sf::SensorContext&) { return sf::NmeaCompassParser(config); },
       [](sf::NmeaCompassParser& p, std::span<const std::uint8_t> bytes, sf::TimeNs t, sf::SensorContext& context) {
-        p.feed(bytes, t, context);
+        sf::SensorContextSink sink(context);
+        p.feed(bytes, t, sink);
       },
       [](sf::NmeaCompassParser&, sf::SensorContext&) {});
 }

@@ -18,9 +18,13 @@ void run(std::span<const std::uint8_t> data, const sf::NmeaGpsConfig& config) {
   sf::fuzz::feed_both_ways(
       data, kNsPerByte, [&](sf::SensorContext&) { return sf::NmeaGpsParser(config); },
       [](sf::NmeaGpsParser& p, std::span<const std::uint8_t> bytes, sf::TimeNs t, sf::SensorContext& context) {
-        p.feed(bytes, t, context);
+        sf::SensorContextSink sink(context);
+        p.feed(bytes, t, sink);
       },
-      [](sf::NmeaGpsParser& p, sf::SensorContext& context) { p.flush(context); });
+      [](sf::NmeaGpsParser& p, sf::SensorContext& context) {
+        sf::SensorContextSink sink(context);
+        p.flush(sink);
+      });
 }
 
 }  // namespace

@@ -13,6 +13,7 @@ namespace sf::test {
 struct CollectingSink final : MeasurementSink {
   void emit(Measurement m) override { measurements.push_back(std::move(m)); }
   void reject(std::string_view what, std::string_view) override { ++rejected[std::string(what)]; }
+  void note(LogLevel, std::string_view message) override { notes.emplace_back(message); }
   /// The payloads of type T, in the order emitted.
   template <class T>
   std::vector<T> all() const {
@@ -23,6 +24,7 @@ struct CollectingSink final : MeasurementSink {
   }
   std::vector<Measurement> measurements;
   std::map<std::string, int> rejected;
+  std::vector<std::string> notes;
 };
 
 }  // namespace sf::test

@@ -1,10 +1,13 @@
 #pragma once
-// A SensorContext that keeps what a plugin hands over, for parser tests.
+// A SensorContext that keeps what a plugin hands over, for parser tests; it is
+// also a MeasurementSink, so a parser written against the sink is tested with it
+// unchanged (a rejection is a parse error, a note a log line).
 
 #include <map>
 #include <string>
 #include <vector>
 
+#include "sf/measurement_sink.hpp"
 #include "sf/sensor_plugin.hpp"
 
 namespace sf::test {
@@ -15,7 +18,7 @@ class RecordingLog : public PluginLog {
   std::vector<std::string> lines;
 };
 
-class RecordingContext : public SensorContext {
+class RecordingContext : public SensorContext, public MeasurementSink {
  public:
   void emit(Measurement m) override {
     m.header.sensor = "test";
@@ -28,6 +31,8 @@ class RecordingContext : public SensorContext {
     error_details.emplace_back(detail);
   }
   PluginLog& log() override { return log_; }
+  void reject(std::string_view what, std::string_view detail = {}) override { parse_error(what, detail); }
+  void note(LogLevel level, std::string_view message) override { log_.log(level, message); }
 
   template <class T>
   std::vector<T> all() const {

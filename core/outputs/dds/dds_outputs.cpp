@@ -164,6 +164,12 @@ std::vector<std::unique_ptr<Output>> make_dds_outputs(const DdsLinkConfig& link,
       case DdsTopicType::depth:
         out.push_back(std::make_unique<MeasurementTopic<DepthSounding, DepthSoundingWriter>>(p, t, vessel));
         break;
+      case DdsTopicType::water_speed:
+        out.push_back(std::make_unique<MeasurementTopic<WaterSpeed, WaterSpeedWriter>>(p, t, vessel));
+        break;
+      case DdsTopicType::water_current:
+        out.push_back(std::make_unique<MeasurementTopic<WaterCurrent, WaterCurrentWriter>>(p, t, vessel));
+        break;
       case DdsTopicType::quantity:
         out.push_back(std::make_unique<MeasurementTopic<Quantity, QuantityWriter>>(p, t, vessel));
         break;

@@ -197,6 +197,28 @@ msg::DepthSounding to_message(const Measurement& m, const DepthSounding& d, cons
   return out;
 }
 
+msg::WaterSpeed to_message(const Measurement& m, const WaterSpeed& w, const std::string& vessel) {
+  msg::WaterSpeed out;
+  out.header(header(m, vessel));
+  out.forward_mps(w.forward_mps);
+  out.has_starboard(w.starboard_mps.has_value());
+  out.starboard_mps(w.starboard_mps.value_or(0.0));
+  out.sigma_mps(w.sigma_mps);
+  out.has_heading(w.heading_true_deg.has_value());
+  out.heading_true_deg(w.heading_true_deg.value_or(0.0));
+  return out;
+}
+
+msg::WaterCurrent to_message(const Measurement& m, const WaterCurrent& c, const std::string& vessel) {
+  msg::WaterCurrent out;
+  out.header(header(m, vessel));
+  out.v_ned_mps(flat(c.v_ned_mps));
+  out.cov_ned_m2ps2(flat<9>(c.cov_ned_m2ps2));
+  out.has_depth(c.depth_m.has_value());
+  out.depth_m(c.depth_m.value_or(0.0));
+  return out;
+}
+
 msg::Quantity to_message(const Measurement& m, const Quantity& q, const std::string& vessel) {
   msg::Quantity out;
   out.vessel(vessel);
@@ -225,6 +247,23 @@ std::optional<Measurement> from_message(const msg::DepthSounding& in, std::strin
   DepthSounding d{in.depth_m(), in.sigma_m(), std::nullopt};
   if (in.has_draft()) d.draft_m = in.draft_m();
   m.data = d;
+  return checked(std::move(m), why);
+}
+
+std::optional<Measurement> from_message(const msg::WaterSpeed& in, std::string& why) {
+  Measurement m = measurement(in.header());
+  WaterSpeed w{in.forward_mps(), std::nullopt, in.sigma_mps(), std::nullopt};
+  if (in.has_starboard()) w.starboard_mps = in.starboard_mps();
+  if (in.has_heading()) w.heading_true_deg = in.heading_true_deg();
+  m.data = w;
+  return checked(std::move(m), why);
+}
+
+std::optional<Measurement> from_message(const msg::WaterCurrent& in, std::string& why) {
+  Measurement m = measurement(in.header());
+  WaterCurrent c{vector(in.v_ned_mps()), matrix(in.cov_ned_m2ps2()), std::nullopt};
+  if (in.has_depth()) c.depth_m = in.depth_m();
+  m.data = c;
   return checked(std::move(m), why);
 }
 

@@ -18,6 +18,8 @@ msg::GnssVelocity to_message(const Measurement& m, const GnssVelocity& v, const 
 msg::Imu to_message(const Measurement& m, const ImuSample& imu, const std::string& vessel);
 msg::Attitude to_message(const Measurement& m, const Attitude& a, const std::string& vessel);
 msg::DepthSounding to_message(const Measurement& m, const DepthSounding& d, const std::string& vessel);
+msg::WaterSpeed to_message(const Measurement& m, const WaterSpeed& w, const std::string& vessel);
+msg::WaterCurrent to_message(const Measurement& m, const WaterCurrent& c, const std::string& vessel);
 msg::Quantity to_message(const Measurement& m, const Quantity& q, const std::string& vessel);
 
 /// Back to a measurement: times and payload; the runtime sets sensor and seq.
@@ -28,6 +30,8 @@ std::optional<Measurement> from_message(const msg::GnssVelocity& m, std::string&
 std::optional<Measurement> from_message(const msg::Imu& m, std::string& why);
 std::optional<Measurement> from_message(const msg::Attitude& m, std::string& why);
 std::optional<Measurement> from_message(const msg::DepthSounding& m, std::string& why);
+std::optional<Measurement> from_message(const msg::WaterSpeed& m, std::string& why);
+std::optional<Measurement> from_message(const msg::WaterCurrent& m, std::string& why);
 std::optional<Measurement> from_message(const msg::Quantity& m, std::string& why);
 
 using GnssFixWriter = TopicWriter<msg::GnssFix, msg::GnssFixPubSubType>;
@@ -35,6 +39,8 @@ using GnssVelocityWriter = TopicWriter<msg::GnssVelocity, msg::GnssVelocityPubSu
 using ImuWriter = TopicWriter<msg::Imu, msg::ImuPubSubType>;
 using AttitudeWriter = TopicWriter<msg::Attitude, msg::AttitudePubSubType>;
 using DepthSoundingWriter = TopicWriter<msg::DepthSounding, msg::DepthSoundingPubSubType>;
+using WaterSpeedWriter = TopicWriter<msg::WaterSpeed, msg::WaterSpeedPubSubType>;
+using WaterCurrentWriter = TopicWriter<msg::WaterCurrent, msg::WaterCurrentPubSubType>;
 using QuantityWriter = TopicWriter<msg::Quantity, msg::QuantityPubSubType>;
 using GnssFixReader = TopicReader<msg::GnssFix, msg::GnssFixPubSubType>;
 using GnssVelocityReader = TopicReader<msg::GnssVelocity, msg::GnssVelocityPubSubType>;

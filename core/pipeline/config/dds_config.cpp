@@ -21,6 +21,8 @@ const std::vector<std::pair<std::string, DdsTopicType>> kTopicTypes = {
     {"imu", DdsTopicType::imu},
     {"attitude", DdsTopicType::attitude},
     {"depth", DdsTopicType::depth},
+    {"water_speed", DdsTopicType::water_speed},
+    {"water_current", DdsTopicType::water_current},
     {"quantity", DdsTopicType::quantity},
     {"diagnostics", DdsTopicType::diagnostics},
     {"ros2_odom", DdsTopicType::ros2_odom},
@@ -39,6 +41,8 @@ TopicQos default_qos(DdsTopicType t) {
       // A late joiner gets the survey so far.
       return TopicQos{.reliable = true, .history_depth = 100000, .transient_local = true};
     case DdsTopicType::depth:
+    case DdsTopicType::water_speed:
+    case DdsTopicType::water_current:
     case DdsTopicType::quantity:
       // Survey data, a few a second: every one delivered, but only from now on.
       return TopicQos{.reliable = true, .history_depth = 1000, .transient_local = false};

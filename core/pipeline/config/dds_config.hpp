@@ -20,12 +20,14 @@ enum class DdsTopicType {
   gnss_velocity,
   imu,
   attitude,
-  depth,        ///< sf::msg::DepthSounding, raw (below the transducer)
-  quantity,     ///< sf::msg::Quantity, keyed by vessel, sensor and name
-  diagnostics,  ///< sf::msg::SensorDiagnostics and sf::msg::FilterDiagnostics
-  ros2_odom,    ///< nav_msgs/Odometry, ENU/FLU, from a filter
-  ros2_fix,     ///< sensor_msgs/NavSatFix, from a GNSS sensor (or a filter)
-  ros2_imu,     ///< sensor_msgs/Imu, from an IMU (orientation from a filter)
+  depth,          ///< sf::msg::DepthSounding, raw (below the transducer)
+  water_speed,    ///< sf::msg::WaterSpeed, a log's speed through the water
+  water_current,  ///< sf::msg::WaterCurrent, the water's velocity over ground
+  quantity,       ///< sf::msg::Quantity, keyed by vessel, sensor and name
+  diagnostics,    ///< sf::msg::SensorDiagnostics and sf::msg::FilterDiagnostics
+  ros2_odom,      ///< nav_msgs/Odometry, ENU/FLU, from a filter
+  ros2_fix,       ///< sensor_msgs/NavSatFix, from a GNSS sensor (or a filter)
+  ros2_imu,       ///< sensor_msgs/Imu, from an IMU (orientation from a filter)
 };
 
 std::string_view to_string(DdsTopicType type);

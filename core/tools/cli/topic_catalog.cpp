@@ -95,6 +95,8 @@ json to_json_message(const msg::GnssVelocity& m) { return raw_measurement(m); }
 json to_json_message(const msg::Imu& m) { return raw_measurement(m); }
 json to_json_message(const msg::Attitude& m) { return raw_measurement(m); }
 json to_json_message(const msg::DepthSounding& m) { return raw_measurement(m); }
+json to_json_message(const msg::WaterSpeed& m) { return raw_measurement(m); }
+json to_json_message(const msg::WaterCurrent& m) { return raw_measurement(m); }
 json to_json_message(const msg::Quantity& m) {
   std::string why;
   auto measurement = from_message(m, why);
@@ -213,6 +215,8 @@ const std::map<std::string, Factory>& factories() {
       entry<msg::Imu, msg::ImuPubSubType>(),
       entry<msg::Attitude, msg::AttitudePubSubType>(),
       entry<msg::DepthSounding, msg::DepthSoundingPubSubType>(),
+      entry<msg::WaterSpeed, msg::WaterSpeedPubSubType>(),
+      entry<msg::WaterCurrent, msg::WaterCurrentPubSubType>(),
       entry<msg::Quantity, msg::QuantityPubSubType>(),
       entry<msg::SensorDiagnostics, msg::SensorDiagnosticsPubSubType>(),
       entry<msg::FilterDiagnostics, msg::FilterDiagnosticsPubSubType>(),

@@ -84,7 +84,10 @@ class LinearKfPlugin : public FilterPlugin {
         return;
       }
       if (const auto* a = m.get_if<Attitude>()) {
-        heading_->compass(m.header.t_valid_ns, deg_to_rad(a->heading_true_deg), deg_to_rad(a->sigma_heading_deg));
+        // A heading is in its sensor's frame (docs/writing-a-plugin.md): less the
+        // mounting's yaw it is the bow's (small tilts of the mounting aside).
+        const double bow_rad = deg_to_rad(a->heading_true_deg - mounting(m.header.sensor).rpy_deg.z());
+        heading_->compass(m.header.t_valid_ns, bow_rad, deg_to_rad(a->sigma_heading_deg));
         return;
       }
     }
@@ -95,7 +98,7 @@ class LinearKfPlugin : public FilterPlugin {
     const auto* fix = m.get_if<GnssFix>();
     if (fix == nullptr || fix->fix == FixType::none) return;
     const auto outcome = kf_.update_position(m.header.t_valid_ns, {fix->lat_deg, fix->lon_deg, fix->height_m},
-                                             fix->cov_ned_m2, lever_arm(m.header.sensor));
+                                             fix->cov_ned_m2, mounting(m.header.sensor).lever_arm_b_m);
     if (outcome == LinearKf::Outcome::initialised) context.log().info("initialised from the first fix");
     if (outcome == LinearKf::Outcome::reset)
       context.log().warn("fixes rejected repeatedly: position restarted from the fix");
@@ -123,14 +126,15 @@ class LinearKfPlugin : public FilterPlugin {
   }
 
  private:
-  Eigen::Vector3d lever_arm(std::string_view sensor) const {
-    auto it = lever_arms_.find(sensor);
-    return it == lever_arms_.end() ? Eigen::Vector3d::Zero() : it->second;
+  const Mounting& mounting(std::string_view sensor) const {
+    static const Mounting kAtTheReferencePoint;
+    auto it = mountings_.find(sensor);
+    return it == mountings_.end() ? kAtTheReferencePoint : it->second;
   }
 
   LinearKfPlugin(const FilterSetup& setup, const PluginConfig& config) : kf_(config.kf) {
     if (config.heading) heading_.emplace(*config.heading);
-    for (const auto& input : setup.inputs) lever_arms_.emplace(input.sensor, input.mounting.lever_arm_b_m);
+    for (const auto& input : setup.inputs) mountings_.emplace(input.sensor, input.mounting);
   }
 
   // Adds the heading part's estimate: yaw and its variance (the NED-down attitude
@@ -148,7 +152,7 @@ class LinearKfPlugin : public FilterPlugin {
   LinearKf kf_;
   std::optional<HeadingFilter> heading_;
   std::string gyro_sensor_;
-  std::map<std::string, Eigen::Vector3d, std::less<>> lever_arms_;
+  std::map<std::string, Mounting, std::less<>> mountings_;
 };
 
 }  // namespace sf

@@ -174,7 +174,7 @@ TimeNs Gx2Parser::latency_ns(std::size_t reply_bytes) const {
   return seconds_to_ns(static_cast<double>(reply_bytes) * kSecondsPerByte);
 }
 
-void Gx2Parser::feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context) {
+void Gx2Parser::feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, MeasurementSink& sink) {
   if (bytes.empty()) return;
   if (pending_size_ > 0) {
     // A reply that starts in pending_ ends within kMaxReplyBytes − 1 further bytes.
@@ -182,7 +182,7 @@ void Gx2Parser::feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, S
     std::memcpy(stitch_.data(), pending_.data(), pending_size_);
     std::memcpy(stitch_.data() + pending_size_, bytes.data(), take);
     const std::size_t size = pending_size_ + take;
-    const std::size_t stop = scan(stitch_.data(), size, pending_size_, t_receive_ns, context);
+    const std::size_t stop = scan(stitch_.data(), size, pending_size_, t_receive_ns, sink);
     if (stop < pending_size_) {
       // Still incomplete, so the whole chunk went into the stitch: keep waiting.
       pending_size_ = size - stop;
@@ -192,13 +192,13 @@ void Gx2Parser::feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, S
     bytes = bytes.subspan(stop - pending_size_);
     pending_size_ = 0;
   }
-  const std::size_t stop = scan(bytes.data(), bytes.size(), bytes.size(), t_receive_ns, context);
+  const std::size_t stop = scan(bytes.data(), bytes.size(), bytes.size(), t_receive_ns, sink);
   pending_size_ = bytes.size() - stop;  // < one reply: it starts at a header byte
   if (pending_size_ > 0) std::memcpy(pending_.data(), bytes.data() + stop, pending_size_);
 }
 
-void Gx2Parser::reset(SensorContext& context) {
-  if (pending_size_ > 0) context.parse_error("truncated frame", reply_detail(pending_[0]).view());
+void Gx2Parser::reset(MeasurementSink& sink) {
+  if (pending_size_ > 0) sink.reject("truncated frame", reply_detail(pending_[0]).view());
   pending_size_ = 0;
   in_unknown_run_ = false;
   ack_logged_ = false;
@@ -206,7 +206,7 @@ void Gx2Parser::reset(SensorContext& context) {
 }
 
 std::size_t Gx2Parser::scan(const std::uint8_t* data, std::size_t size, std::size_t limit, TimeNs t_receive_ns,
-                            SensorContext& context) {
+                            MeasurementSink& sink) {
   std::size_t p = 0;
   while (p < limit) {
     const std::size_t length = gx2::reply_length(data[p]);
@@ -214,7 +214,7 @@ std::size_t Gx2Parser::scan(const std::uint8_t* data, std::size_t size, std::siz
       // Counted once per run: a stream joined mid-frame or a burst of line noise
       // is one event, not hundreds.
       if (!in_unknown_run_) {
-        context.parse_error("unknown command byte", Detail{}.hex(data[p], 2).view());
+        sink.reject("unknown command byte", Detail{}.hex(data[p], 2).view());
         in_unknown_run_ = true;
       }
       ++p;
@@ -229,17 +229,17 @@ std::size_t Gx2Parser::scan(const std::uint8_t* data, std::size_t size, std::siz
       // byte, inside the span this one claimed (docs/microstrain-gx2.md §7: sync by scanning).
       Detail d;
       d.hex(data[p], 2).text(" reply: checksum ").hex(sent, 4).text(", sum ").hex(sum, 4);
-      context.parse_error("bad checksum", d.view());
+      sink.reject("bad checksum", d.view());
       ++p;
       continue;
     }
-    on_reply(data + p, length, t_receive_ns, context);
+    on_reply(data + p, length, t_receive_ns, sink);
     p += length;
   }
   return p;
 }
 
-void Gx2Parser::on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t_receive_ns, SensorContext& context) {
+void Gx2Parser::on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t_receive_ns, MeasurementSink& sink) {
   const std::uint8_t header = reply[0];
   if (header == gx2::kContinuousAck) {
     // 0xC4 · echoed command · timer · checksum (gcangussu/3dmgx2 parse_set_continuous;
@@ -247,7 +247,7 @@ void Gx2Parser::on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t
     if (!ack_logged_) {
       Detail d;
       d.text("continuous mode acknowledged for ").hex(reply[1], 2).text(" replies");
-      context.log().info(d.view());
+      sink.note(LogLevel::info, d.view());
       ack_logged_ = true;
     }
     return;
@@ -256,7 +256,7 @@ void Gx2Parser::on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t
   // Every field between the header and the timer is a float32.
   Fields f;
   if (!decode_fields(reply + 1, (length - 7) / 4, f))
-    return context.parse_error("non-finite value", reply_detail(header).view());
+    return sink.reject("non-finite value", reply_detail(header).view());
 
   // Field offsets in floats, from the byte tables of docs/microstrain-gx2.md §4. Units as sent:
   // g, rad/s, rad; the magnetometer in Gauss is unconfirmed (docs/microstrain-gx2.md §2.5)
@@ -296,21 +296,21 @@ void Gx2Parser::on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t
                         (!has_mag || mag_gauss.squaredNorm() <= kMaxMag_gauss * kMaxMag_gauss) &&
                         (!has_M || plausible_rotation(M)) &&
                         (!has_euler || euler_rad.cwiseAbs().maxCoeff() <= kMaxAngle_rad);
-  if (!in_range) return context.parse_error("value out of range", reply_detail(header).view());
+  if (!in_range) return sink.reject("value out of range", reply_detail(header).view());
 
   const std::uint32_t ticks = be32(reply + length - 6);
   const TimeNs t_valid_ns = clock_.to_utc(ticks, t_receive_ns - latency_ns(length));
 
-  if (has_euler) emit_attitude(t_valid_ns, t_receive_ns, euler_rad, context);
+  if (has_euler) emit_attitude(t_valid_ns, t_receive_ns, euler_rad, sink);
   if (header != gx2::kEuler) {
     emit_imu(t_valid_ns, t_receive_ns, has_accel ? &accel_g : nullptr, rate_rps, has_mag ? &mag_gauss : nullptr,
-             has_M ? &M : nullptr, context);
+             has_M ? &M : nullptr, sink);
   }
 }
 
 void Gx2Parser::emit_imu(TimeNs t_valid_ns, TimeNs t_receive_ns, const Eigen::Vector3d* accel_g,
                          const Eigen::Vector3d& rate_rps, const Eigen::Vector3d* mag_gauss, const Eigen::Matrix3d* M,
-                         SensorContext& context) const {
+                         MeasurementSink& sink) const {
   ImuSample s;  // in the sensor's frame until rotate_into_body
   if (accel_g) {
     s.f_b_mps2 = *accel_g * config_.gravity_mps2;
@@ -328,11 +328,11 @@ void Gx2Parser::emit_imu(TimeNs t_valid_ns, TimeNs t_receive_ns, const Eigen::Ve
     s.q_nb = (q_tn_mn_ * q_mn_s * q_sb_).normalized();
   }
   // Built in place: a default Measurement would first construct a GnssFix.
-  context.emit(Measurement{make_header(t_valid_ns, t_receive_ns), s});
+  sink.emit(Measurement{make_header(t_valid_ns, t_receive_ns), s});
 }
 
 void Gx2Parser::emit_attitude(TimeNs t_valid_ns, TimeNs t_receive_ns, const Eigen::Vector3d& euler_rad,
-                              SensorContext& context) const {
+                              MeasurementSink& sink) const {
   // The device's Euler angles are Z-Y-X of C_mn_s (docs/microstrain-gx2.md §4.1:
   // pitch = asin(−M13), roll = atan2(M23, M33), yaw = atan2(M12, M11) with M = C_mn_sᵀ).
   Eigen::Vector3d rpy_rad;
@@ -352,7 +352,7 @@ void Gx2Parser::emit_attitude(TimeNs t_valid_ns, TimeNs t_receive_ns, const Eige
   a.heading_true_deg = wrap_360(rad_to_deg(rpy_rad.z()));
   a.sigma_roll_pitch_deg = config_.sigma_roll_pitch_deg;
   a.sigma_heading_deg = config_.sigma_heading_deg;
-  context.emit(Measurement{make_header(t_valid_ns, t_receive_ns), a});
+  sink.emit(Measurement{make_header(t_valid_ns, t_receive_ns), a});
 }
 
 }  // namespace sf

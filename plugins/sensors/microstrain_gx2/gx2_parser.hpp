@@ -1,7 +1,7 @@
 #pragma once
 // MicroStrain 3DM-GX2 single-byte binary replies → IMU samples and attitudes
 // (docs/microstrain-gx2.md). Pure: bytes and receive times in, measurements and error
-// reports out through the SensorContext; no I/O, no system clock, no heap
+// reports out through a MeasurementSink; no I/O, no system clock, no heap
 // allocation per frame.
 //
 // Frames: sensor frame s as printed on the GX2 case (x forward, y right, z down);
@@ -18,8 +18,8 @@
 #include <span>
 
 #include "sf/device_clock.hpp"
+#include "sf/measurement_sink.hpp"
 #include "sf/mounting.hpp"
-#include "sf/sensor_plugin.hpp"
 
 namespace sf {
 
@@ -60,10 +60,10 @@ class Gx2Parser {
   explicit Gx2Parser(const Gx2Config& config);
 
   /// Any chunking: a reply split across calls is completed by the next call.
-  void feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context);
+  void feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, MeasurementSink& sink);
   /// After a reconnect: drops a partial reply (counted as "truncated frame") and
   /// forgets the device clock (the unit may have restarted its timer).
-  void reset(SensorContext& context);
+  void reset(MeasurementSink& sink);
 
   /// Fixed delay assumed between sampling and the arrival of a reply of this length.
   TimeNs latency_ns(std::size_t reply_bytes) const;
@@ -72,12 +72,12 @@ class Gx2Parser {
   /// Scans data[0, size) for replies starting before `limit`; returns where it
   /// stopped: `limit` or beyond, or the start of a reply still incomplete.
   std::size_t scan(const std::uint8_t* data, std::size_t size, std::size_t limit, TimeNs t_receive_ns,
-                   SensorContext& context);
-  void on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t_receive_ns, SensorContext& context);
+                   MeasurementSink& sink);
+  void on_reply(const std::uint8_t* reply, std::size_t length, TimeNs t_receive_ns, MeasurementSink& sink);
   void emit_imu(TimeNs t_valid_ns, TimeNs t_receive_ns, const Eigen::Vector3d* accel_g, const Eigen::Vector3d& rate_rps,
-                const Eigen::Vector3d* mag_gauss, const Eigen::Matrix3d* M, SensorContext& context) const;
+                const Eigen::Vector3d* mag_gauss, const Eigen::Matrix3d* M, MeasurementSink& sink) const;
   void emit_attitude(TimeNs t_valid_ns, TimeNs t_receive_ns, const Eigen::Vector3d& euler_rad,
-                     SensorContext& context) const;
+                     MeasurementSink& sink) const;
 
   Gx2Config config_;
   Eigen::Matrix3d C_bs_;        ///< sensor → body, from the mounting

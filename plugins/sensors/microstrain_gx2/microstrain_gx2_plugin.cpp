@@ -67,11 +67,13 @@ void MicrostrainGx2Plugin::start(SensorContext& context) {
 }
 
 void MicrostrainGx2Plugin::on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context) {
-  parser_.feed(bytes, t_receive_ns, context);
+  SensorContextSink sink(context);
+  parser_.feed(bytes, t_receive_ns, sink);
 }
 
 void MicrostrainGx2Plugin::on_reconnect(SensorContext& context) {
-  parser_.reset(context);
+  SensorContextSink sink(context);
+  parser_.reset(sink);
   start(context);  // the unit may have power-cycled and lost continuous mode
 }
 

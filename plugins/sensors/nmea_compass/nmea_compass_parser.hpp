@@ -1,6 +1,6 @@
 #pragma once
 // Digital-compass sentences → sf::Attitude (docs/compass.md). Pure: bytes and
-// receive times in, measurements and error reports out through the SensorContext;
+// receive times in, measurements and error reports out through a MeasurementSink;
 // no I/O, no clock.
 //
 // Formats: NMEA HDG, HDT, HDM and XDR PITCH/ROLL from any talker; Honeywell
@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "compass_config.hpp"
+#include "sf/measurement_sink.hpp"
 #include "sf/nmea.hpp"
-#include "sf/sensor_plugin.hpp"
 
 namespace sf {
 
@@ -34,7 +34,7 @@ class NmeaCompassParser {
 
   explicit NmeaCompassParser(CompassConfig config);
 
-  void feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context);
+  void feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, MeasurementSink& sink);
   /// After a reconnect: drops a partial sentence and pending XDR pitch/roll (the
   /// chosen heading source stays).
   void reset();
@@ -57,14 +57,14 @@ class NmeaCompassParser {
     TimeNs t_receive_ns;
   };
 
-  void on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
-  void on_hdg(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
-  void on_hdt_or_hdm(const nmea::Sentence& s, HeadingSource source, TimeNs t_receive_ns, SensorContext& context);
-  void on_xdr(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
-  void on_ptnthpr(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
-  void on_os5000(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
-  void on_heading(const HeadingReading& reading, TimeNs t_receive_ns, SensorContext& context);
-  double heading_true_deg(const HeadingReading& reading, SensorContext& context);
+  void on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink);
+  void on_hdg(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink);
+  void on_hdt_or_hdm(const nmea::Sentence& s, HeadingSource source, TimeNs t_receive_ns, MeasurementSink& sink);
+  void on_xdr(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink);
+  void on_ptnthpr(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink);
+  void on_os5000(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink);
+  void on_heading(const HeadingReading& reading, TimeNs t_receive_ns, MeasurementSink& sink);
+  double heading_true_deg(const HeadingReading& reading, MeasurementSink& sink);
   std::optional<double> take_xdr(std::optional<PendingAngle>& pending, TimeNs t_receive_ns);
 
   CompassConfig config_;

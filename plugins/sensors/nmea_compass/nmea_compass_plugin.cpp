@@ -12,7 +12,8 @@ class NmeaCompassPlugin : public SensorPlugin {
   explicit NmeaCompassPlugin(const SensorSetup& setup) : parser_(compass_config_from_yaml(setup.params)) {}
 
   void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context) override {
-    parser_.feed(bytes, t_receive_ns, context);
+    SensorContextSink sink(context);
+    parser_.feed(bytes, t_receive_ns, sink);
   }
   void on_reconnect(SensorContext&) override { parser_.reset(); }
 

@@ -33,13 +33,13 @@ TimeNs closest_dating(TimeNs time_of_day_ns, TimeNs reference_ns) {
 
 }  // namespace
 
-void NmeaGpsParser::feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context) {
+void NmeaGpsParser::feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, MeasurementSink& sink) {
   framer_.feed(
-      bytes, [&](const nmea::Sentence& s) { on_sentence(s, t_receive_ns, context); },
-      [&](nmea::FrameError e, std::string_view raw) { context.parse_error(nmea::to_string(e), raw); });
+      bytes, [&](const nmea::Sentence& s) { on_sentence(s, t_receive_ns, sink); },
+      [&](nmea::FrameError e, std::string_view raw) { sink.reject(nmea::to_string(e), raw); });
 }
 
-void NmeaGpsParser::on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
+void NmeaGpsParser::on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink) {
   if (s.proprietary()) return;  // e.g. Topcon $PTPS…: no public description (docs/nmea-gps.md#proprietary-sentences)
   const std::string_view type = s.type();
   if (type == "GGA" || type == "GNS" || type == "GLL") {
@@ -47,27 +47,27 @@ void NmeaGpsParser::on_sentence(const nmea::Sentence& s, TimeNs t_receive_ns, Se
     on_position(type == "GGA"   ? nmea_gps::decode_gga(fields_)
                 : type == "GNS" ? nmea_gps::decode_gns(fields_)
                                 : nmea_gps::decode_gll(fields_),
-                s, t_receive_ns, context);
+                s, t_receive_ns, sink);
   } else if (type == "RMC") {
-    on_rmc(s, t_receive_ns, context);
+    on_rmc(s, t_receive_ns, sink);
   } else if (type == "GST") {
-    on_gst(s, t_receive_ns, context);
+    on_gst(s, t_receive_ns, sink);
   } else if (type == "VTG") {
-    on_vtg(s, t_receive_ns, context);
+    on_vtg(s, t_receive_ns, sink);
   } else if (type == "GSA") {
     on_gsa(s);
   } else if (type == "ZDA") {
-    on_zda(s, t_receive_ns, context);
+    on_zda(s, t_receive_ns, sink);
   } else if (type == "HDT" || type == "THS") {
-    on_true_heading(s, t_receive_ns, context);
+    on_true_heading(s, t_receive_ns, sink);
   } else {
     return;  // GSV, GRS, …: nothing this plugin uses, and no part of an epoch's cycle
   }
   if (epoch_) epoch_->note(s.tag, t_receive_ns);
-  close_if_complete(context);
+  close_if_complete(sink);
 }
 
-void NmeaGpsParser::close_if_complete(SensorContext& context) {
+void NmeaGpsParser::close_if_complete(MeasurementSink& sink) {
   if (!epoch_ || !epoch_->has_position()) return;
   const int rank = static_cast<int>(epoch_->position().sentence);
   // Before any epoch has closed, a GNS or GGA is as good as it gets (an RMC may
@@ -75,16 +75,16 @@ void NmeaGpsParser::close_if_complete(SensorContext& context) {
   const bool best = closed_epoch_ns_
                         ? rank == best_position_rank_ && (!combined_position_ || epoch_->position_is_combined())
                         : rank <= static_cast<int>(nmea_gps::PositionSentence::gga);
-  if (best && (!epochs_have_statistics_ || epoch_->statistics())) close_epoch(context);
+  if (best && (!epochs_have_statistics_ || epoch_->statistics())) close_epoch(sink);
 }
 
-FixEpoch* NmeaGpsParser::epoch_at(TimeNs tod, TimeNs t_receive_ns, SensorContext& context) {
+FixEpoch* NmeaGpsParser::epoch_at(TimeNs tod, TimeNs t_receive_ns, MeasurementSink& sink) {
   last_epoch_ns_ = tod;
   if (epoch_ && epoch_->time_of_day_ns() == tod) return &*epoch_;
   if (epoch_) {
     // Closed by its successor: what it held is what the stream's epochs hold.
     epochs_have_statistics_ = epoch_->statistics().has_value();
-    close_epoch(context);
+    close_epoch(sink);
   }
   if (closed_epoch_ns_ == tod) return nullptr;  // its epoch is gone (a repeated burst)
   epoch_.emplace(tod, t_receive_ns);
@@ -92,57 +92,58 @@ FixEpoch* NmeaGpsParser::epoch_at(TimeNs tod, TimeNs t_receive_ns, SensorContext
 }
 
 void NmeaGpsParser::on_position(const Decoded<PositionReport>& d, const nmea::Sentence& s, TimeNs t_receive_ns,
-                                SensorContext& context) {
-  if (d.error) return context.parse_error(d.error, text(s.body));
+                                MeasurementSink& sink) {
+  if (d.error) return sink.reject(d.error, text(s.body));
   if (!d.value) return;  // no fix: not an error, nothing to add
   if (d.value->fix == FixType::simulation && !config_.accept_simulation) {
-    if (!warned_simulation_) context.log().warn("the receiver reports simulated fixes: ignored (accept_simulation)");
+    if (!warned_simulation_)
+      sink.note(LogLevel::warn, "the receiver reports simulated fixes: ignored (accept_simulation)");
     warned_simulation_ = true;
     return;
   }
-  add_position(*d.value, s.tag, t_receive_ns, context);
+  add_position(*d.value, s.tag, t_receive_ns, sink);
 }
 
 void NmeaGpsParser::add_position(const PositionReport& r, std::string_view tag, TimeNs t_receive_ns,
-                                 SensorContext& context) {
+                                 MeasurementSink& sink) {
   const int rank = static_cast<int>(r.sentence);
   if (rank < best_position_rank_) {
     best_position_rank_ = rank;
     combined_position_ = false;
   }
   if (rank == best_position_rank_ && tag.starts_with("GN")) combined_position_ = true;
-  if (FixEpoch* e = epoch_at(r.time_of_day_ns, t_receive_ns, context)) e->add_position(r, tag);
+  if (FixEpoch* e = epoch_at(r.time_of_day_ns, t_receive_ns, sink)) e->add_position(r, tag);
 }
 
-void NmeaGpsParser::on_rmc(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
+void NmeaGpsParser::on_rmc(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink) {
   nmea::split_fields(s.body, fields_);
   const auto d = nmea_gps::decode_rmc(fields_);
-  if (d.error) return context.parse_error(d.error, text(s.body));
+  if (d.error) return sink.reject(d.error, text(s.body));
   if (!d.value || !d.value->valid || !d.value->time_of_day_ns) return;  // V: no data, its date neither
   const nmea_gps::RmcReport& r = *d.value;
   // A fix of the previous epoch is dated before this date is learnt (it may
   // belong to the day before, at midnight).
-  FixEpoch* epoch = epoch_at(*r.time_of_day_ns, t_receive_ns, context);
-  learn_date(*r.day, *r.time_of_day_ns, context);
+  FixEpoch* epoch = epoch_at(*r.time_of_day_ns, t_receive_ns, sink);
+  learn_date(*r.day, *r.time_of_day_ns, sink);
   // Its position only where it can matter: an epoch without a better one.
   const int rmc_rank = static_cast<int>(nmea_gps::PositionSentence::rmc);
   if (epoch && (!epoch->has_position() || static_cast<int>(epoch->position().sentence) > rmc_rank)) {
     const auto p = nmea_gps::rmc_position(fields_, r);
-    if (p.error) return context.parse_error(p.error, text(s.body));
-    add_position(*p.value, s.tag, t_receive_ns, context);
+    if (p.error) return sink.reject(p.error, text(s.body));
+    add_position(*p.value, s.tag, t_receive_ns, sink);
   }
   if (velocity_epoch_ns_ == r.time_of_day_ns) return;  // a repeated burst: one velocity per epoch
   velocity_epoch_ns_ = r.time_of_day_ns;
-  emit_velocity("RMC", *r.speed_kn, r.course_deg, *r.day * kNsPerDay + *r.time_of_day_ns, t_receive_ns, context);
+  emit_velocity("RMC", *r.speed_kn, r.course_deg, *r.day * kNsPerDay + *r.time_of_day_ns, t_receive_ns, sink);
 }
 
-void NmeaGpsParser::close_epoch(SensorContext& context) {
+void NmeaGpsParser::close_epoch(MeasurementSink& sink) {
   if (!epoch_) return;
   const FixEpoch epoch = std::move(*epoch_);
   epoch_.reset();
   closed_epoch_ns_ = epoch.time_of_day_ns();
   if (!epoch.has_position()) return;
-  if (auto fix = fix_of(epoch, context)) dispatch({epoch.time_of_day_ns(), epoch.last_receive_ns(), *fix}, context);
+  if (auto fix = fix_of(epoch, sink)) dispatch({epoch.time_of_day_ns(), epoch.last_receive_ns(), *fix}, sink);
 }
 
 std::pair<double, GeoidSource> NmeaGpsParser::separation_at(double lat_deg, double lon_deg) {
@@ -151,7 +152,7 @@ std::pair<double, GeoidSource> NmeaGpsParser::separation_at(double lat_deg, doub
   return {0.0, GeoidSource::configured};
 }
 
-std::optional<GnssFix> NmeaGpsParser::fix_of(const FixEpoch& e, SensorContext& context) {
+std::optional<GnssFix> NmeaGpsParser::fix_of(const FixEpoch& e, MeasurementSink& sink) {
   const PositionReport& p = e.position();
   GnssFix fix;
   fix.fix = p.fix;
@@ -160,7 +161,7 @@ std::optional<GnssFix> NmeaGpsParser::fix_of(const FixEpoch& e, SensorContext& c
   fix.satellites = e.satellites().value_or(0);
   fix.hdop = e.hdop().value_or(0.0);
   fix.sources = e.sources();
-  report_fix_type(fix.fix, context);
+  report_fix_type(fix.fix, sink);
   fix.has_height = e.altitude_msl_m().has_value();
   if (fix.has_height) {
     fix.height_msl_m = *e.altitude_msl_m();
@@ -169,9 +170,9 @@ std::optional<GnssFix> NmeaGpsParser::fix_of(const FixEpoch& e, SensorContext& c
     } else {
       const auto [n, source] = separation_at(fix.lat_deg, fix.lon_deg);
       if (!geoid_ && !config_.geoid_separation_m && !warned_no_geoid_) {
-        context.log().warn(
-            "the receiver gives no geoid separation and no geoid model is loaded: "
-            "heights above MSL are taken as ellipsoidal");
+        sink.note(LogLevel::warn,
+                  "the receiver gives no geoid separation and no geoid model is loaded: "
+                  "heights above MSL are taken as ellipsoidal");
         warned_no_geoid_ = true;
       }
       fix.height_m = fix.height_msl_m + n;
@@ -198,20 +199,20 @@ std::optional<GnssFix> NmeaGpsParser::fix_of(const FixEpoch& e, SensorContext& c
   // (found with the fuzz target's checks): an infinite height or covariance would
   // poison the filters.
   if (!std::isfinite(fix.height_m) || !fix.cov_ned_m2.allFinite()) {
-    context.parse_error("fix with an out-of-range value", fix.sources);
+    sink.reject("fix with an out-of-range value", fix.sources);
     return std::nullopt;
   }
   if (fix.has_height) last_height_m_ = fix.height_m;
   return fix;
 }
 
-void NmeaGpsParser::dispatch(UndatedFix u, SensorContext& context) {
+void NmeaGpsParser::dispatch(UndatedFix u, MeasurementSink& sink) {
   if (auto t = date_time_of_day(u.time_of_day_ns)) {
-    emit_fix(u.fix, *t, u.t_receive_ns, context);
+    emit_fix(u.fix, *t, u.t_receive_ns, sink);
     return;
   }
   undated_.push_back(u);
-  if (undated_.size() > config_.max_undated_fixes) flush(context);
+  if (undated_.size() > config_.max_undated_fixes) flush(sink);
 }
 
 Eigen::Matrix3d NmeaGpsParser::covariance_from_dop(FixType fix, double hdop) const {
@@ -221,13 +222,13 @@ Eigen::Matrix3d NmeaGpsParser::covariance_from_dop(FixType fix, double hdop) con
   return Eigen::Vector3d(sigma_h * sigma_h, sigma_h * sigma_h, sigma_v * sigma_v).asDiagonal();
 }
 
-void NmeaGpsParser::on_gst(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
+void NmeaGpsParser::on_gst(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink) {
   nmea::split_fields(s.body, fields_);
-  if (fields_.size() < 9) return context.parse_error("GST with too few fields", text(s.body));
+  if (fields_.size() < 9) return sink.reject("GST with too few fields", text(s.body));
   if (fields_[1].empty()) return;  // no time: no statistics
   const auto tod = nmea::parse_time_of_day(fields_[1]);
-  if (!tod) return context.parse_error("GST with a malformed time", text(s.body));
-  FixEpoch* epoch = epoch_at(*tod, t_receive_ns, context);
+  if (!tod) return sink.reject("GST with a malformed time", text(s.body));
+  FixEpoch* epoch = epoch_at(*tod, t_receive_ns, sink);
   // A GST for an epoch already gone: the stream sends them after the position,
   // so the next epochs wait for theirs.
   if (!epoch) epochs_have_statistics_ = true;
@@ -250,7 +251,7 @@ void NmeaGpsParser::on_gst(const nmea::Sentence& s, TimeNs t_receive_ns, SensorC
     if (std::isfinite(rho)) cov(0, 1) = cov(1, 0) = std::clamp(rho, -0.99, 0.99) * *sigma_lat * *sigma_lon;
   }
   // σ of 1e200 squares to infinity (found with the fuzz target's checks): no statistics.
-  if (!cov.allFinite()) return context.parse_error("GST with an out-of-range value", text(s.body));
+  if (!cov.allFinite()) return sink.reject("GST with an out-of-range value", text(s.body));
   // A receiver claiming millimetres is never that good: floor at 1 cm.
   for (int i = 0; i < 3; ++i) cov(i, i) = std::max(cov(i, i), 1e-4);
   epoch->add_statistics(cov);
@@ -262,38 +263,38 @@ void NmeaGpsParser::on_gsa(const nmea::Sentence& s) {
   if (auto vdop = nmea::parse_double(fields_[17]); vdop && *vdop > 0) vdop_ = *vdop;
 }
 
-void NmeaGpsParser::on_vtg(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
+void NmeaGpsParser::on_vtg(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink) {
   nmea::split_fields(s.body, fields_);
   // NMEA 3.01+: cog,T,cog_mag,M,sog_kn,N,sog_kmh,K[,mode]; older: cog,cog_mag,sog_kn,sog_kmh
   // (told apart by field 2 being 'T', docs/nmea-gps.md#field-layouts). A receiver without a
   // fix sends the fields empty (the unit letters too) and mode N: no data.
-  if (fields_.size() < 5) return context.parse_error("VTG with too few fields", text(s.body));
+  if (fields_.size() < 5) return sink.reject("VTG with too few fields", text(s.body));
   const bool modern = fields_.size() >= 9 && (fields_[2] == "T" || fields_[6] == "K" || fields_[4] == "N");
   if (modern && fields_.size() > 9 && fields_[9] == "N") return;  // mode N: not valid
   const auto course = nmea::parse_double(fields_[1]);
   const std::string_view speed_field = modern ? fields_[5] : fields_[3];
   if (speed_field.empty()) return;  // no speed: no data
   const auto speed_kn = nmea::parse_double(speed_field);
-  if (!speed_kn || *speed_kn < 0) return context.parse_error("VTG with a malformed speed", text(s.body));
+  if (!speed_kn || *speed_kn < 0) return sink.reject("VTG with a malformed speed", text(s.body));
   // VTG has no time: it belongs to the epoch of the sentences around it.
   std::optional<TimeNs> t;
   if (last_epoch_ns_ && day_) t = *day_ * kNsPerDay + *last_epoch_ns_;
-  emit_velocity("VTG", *speed_kn, course, t, t_receive_ns, context);
+  emit_velocity("VTG", *speed_kn, course, t, t_receive_ns, sink);
 }
 
-void NmeaGpsParser::on_true_heading(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
+void NmeaGpsParser::on_true_heading(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink) {
   // HDT: heading,T. THS (NMEA 4.1): heading,mode with mode A (autonomous) or D
   // (differential) valid; E (estimated), M (manual), S (simulator), V (not valid) not.
   const std::string_view type = s.type();
   if (heading_source_.empty()) heading_source_ = type;
   if (type != heading_source_) return;
   nmea::split_fields(s.body, fields_);
-  if (fields_.size() < 3) return context.parse_error(std::string(type) + " with too few fields", text(s.body));
+  if (fields_.size() < 3) return sink.reject(std::string(type) + " with too few fields", text(s.body));
   if (fields_[1].empty()) return;  // no heading solution (yet)
   if (type == "THS" && fields_[2] != "A" && fields_[2] != "D") return;
   const auto heading = nmea::parse_double(fields_[1]);
   if (!heading || *heading < 0 || *heading > 360)
-    return context.parse_error(std::string(type) + " with a malformed heading", text(s.body));
+    return sink.reject(std::string(type) + " with a malformed heading", text(s.body));
   // Untimed, like VTG: it belongs to the epoch of the sentences around it.
   if (!last_epoch_ns_ || !day_) return;
   Attitude a;
@@ -303,15 +304,15 @@ void NmeaGpsParser::on_true_heading(const nmea::Sentence& s, TimeNs t_receive_ns
   m.header.t_valid_ns = *day_ * kNsPerDay + *last_epoch_ns_;
   m.header.t_receive_ns = t_receive_ns;
   m.data = a;
-  context.emit(std::move(m));
+  sink.emit(std::move(m));
 }
 
 void NmeaGpsParser::emit_velocity(std::string_view source, double speed_kn, std::optional<double> course,
-                                  std::optional<TimeNs> t_valid_ns, TimeNs t_receive_ns, SensorContext& context) {
+                                  std::optional<TimeNs> t_valid_ns, TimeNs t_receive_ns, MeasurementSink& sink) {
   if (config_.velocity_from == "none") return;
   if (config_.velocity_from == "auto" && velocity_source_.empty()) {
     velocity_source_ = source;
-    context.log().info("velocity from " + velocity_source_);
+    sink.note(LogLevel::info, "velocity from " + velocity_source_);
   }
   const std::string_view wanted =
       config_.velocity_from == "auto" ? std::string_view(velocity_source_) : config_.velocity_from;
@@ -332,19 +333,19 @@ void NmeaGpsParser::emit_velocity(std::string_view source, double speed_kn, std:
     var += v.speed_mps * v.speed_mps;
   }
   // A speed of 1e200 kn squares to infinity (found with the fuzz target's checks).
-  if (!std::isfinite(var)) return context.parse_error(std::string(source) + " with an out-of-range speed");
+  if (!std::isfinite(var)) return sink.reject(std::string(source) + " with an out-of-range speed");
   v.cov_ned_m2ps2 = Eigen::Vector3d(var, var, 0.0).asDiagonal();
 
   Measurement m;
   m.header.t_valid_ns = *t_valid_ns;
   m.header.t_receive_ns = t_receive_ns;
   m.data = v;
-  context.emit(std::move(m));
+  sink.emit(std::move(m));
 }
 
-void NmeaGpsParser::on_zda(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context) {
+void NmeaGpsParser::on_zda(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink) {
   nmea::split_fields(s.body, fields_);
-  if (fields_.size() < 5) return context.parse_error("ZDA with too few fields", text(s.body));
+  if (fields_.size() < 5) return sink.reject("ZDA with too few fields", text(s.body));
   // A receiver without time sends the fields empty ($GPZDA,,,,,00,00): no data.
   if (fields_[1].empty() && fields_[2].empty() && fields_[3].empty() && fields_[4].empty()) return;
   const auto tod = nmea::parse_time_of_day(fields_[1]);
@@ -355,14 +356,14 @@ void NmeaGpsParser::on_zda(const nmea::Sentence& s, TimeNs t_receive_ns, SensorC
   // Years from the GPS epoch to 2200 only: a garbled year such as 0226 (found by
   // fuzzing) made day × kNsPerDay overflow TimeNs, which ends in 2262.
   if (dd && mm && yyyy && *yyyy >= kMinZdaYear && *yyyy <= kMaxZdaYear) day = days_from_civil(*yyyy, *mm, *dd);
-  if (!tod || !day) return context.parse_error("ZDA with a malformed time or date", text(s.body));
+  if (!tod || !day) return sink.reject("ZDA with a malformed time or date", text(s.body));
   // A fix of the previous epoch is dated before this one's date is learnt (it
   // may belong to the day before, at midnight).
-  epoch_at(*tod, t_receive_ns, context);
-  learn_date(*day, *tod, context);
+  epoch_at(*tod, t_receive_ns, sink);
+  learn_date(*day, *tod, sink);
 }
 
-void NmeaGpsParser::learn_date(std::int64_t day, TimeNs time_of_day_ns, SensorContext& context) {
+void NmeaGpsParser::learn_date(std::int64_t day, TimeNs time_of_day_ns, MeasurementSink& sink) {
   day_ = day;
   last_time_of_day_ns_ = time_of_day_ns;
   const TimeNs reference = day * kNsPerDay + time_of_day_ns;
@@ -371,7 +372,7 @@ void NmeaGpsParser::learn_date(std::int64_t day, TimeNs time_of_day_ns, SensorCo
   while (!undated_.empty()) {
     UndatedFix u = undated_.front();
     undated_.pop_front();
-    emit_fix(u.fix, closest_dating(u.time_of_day_ns, reference), u.t_receive_ns, context);
+    emit_fix(u.fix, closest_dating(u.time_of_day_ns, reference), u.t_receive_ns, sink);
   }
 }
 
@@ -389,38 +390,39 @@ std::optional<TimeNs> NmeaGpsParser::date_time_of_day(TimeNs time_of_day_ns) {
   return *day_ * kNsPerDay + time_of_day_ns;
 }
 
-void NmeaGpsParser::flush(SensorContext& context) {
-  close_epoch(context);
+void NmeaGpsParser::flush(MeasurementSink& sink) {
+  close_epoch(sink);
   if (undated_.empty()) return;
   if (!warned_host_dating_) {
-    context.log().warn("no RMC or ZDA sentence gives the date: dating fixes from the host clock");
+    sink.note(LogLevel::warn, "no RMC or ZDA sentence gives the date: dating fixes from the host clock");
     warned_host_dating_ = true;
   }
   while (!undated_.empty()) {
     UndatedFix u = undated_.front();
     undated_.pop_front();
     const TimeNs t = closest_dating(u.time_of_day_ns, u.t_receive_ns);
-    emit_fix(u.fix, t, u.t_receive_ns, context);
+    emit_fix(u.fix, t, u.t_receive_ns, sink);
     // Later fixes follow this dating at once, rolling over at midnight.
     day_ = t / kNsPerDay;
     last_time_of_day_ns_ = u.time_of_day_ns;
   }
 }
 
-void NmeaGpsParser::emit_fix(GnssFix fix, TimeNs t_valid_ns, TimeNs t_receive_ns, SensorContext& context) {
+void NmeaGpsParser::emit_fix(GnssFix fix, TimeNs t_valid_ns, TimeNs t_receive_ns, MeasurementSink& sink) {
   Measurement m;
   m.header.t_valid_ns = t_valid_ns;
   m.header.t_receive_ns = t_receive_ns;
   m.data = std::move(fix);
-  context.emit(std::move(m));
+  sink.emit(std::move(m));
 }
 
-void NmeaGpsParser::report_fix_type(FixType fix, SensorContext& context) {
+void NmeaGpsParser::report_fix_type(FixType fix, MeasurementSink& sink) {
   if (last_fix_type_ == fix) return;
   if (last_fix_type_) {
-    context.log().info("fix type " + std::string(to_string(*last_fix_type_)) + " → " + std::string(to_string(fix)));
+    sink.note(LogLevel::info,
+              "fix type " + std::string(to_string(*last_fix_type_)) + " → " + std::string(to_string(fix)));
   } else {
-    context.log().info("first fix type: " + std::string(to_string(fix)));
+    sink.note(LogLevel::info, "first fix type: " + std::string(to_string(fix)));
   }
   last_fix_type_ = fix;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // NMEA 0183 GPS sentences → GNSS fixes, velocities and dual-antenna headings
 // (docs/nmea-gps.md). Pure: bytes and receive times in, measurements and error
-// reports out through the SensorContext; no I/O, no clock.
+// reports out through a MeasurementSink; no I/O, no clock.
 //
 // Fixes are assembled per epoch: every sentence of one time of day, from any
 // talker (GP, GL, GA, GB/BD, GN, GQ), goes into one fix (fix_epoch.hpp says
@@ -36,8 +36,8 @@
 
 #include "fix_epoch.hpp"
 #include "sf/geoid.hpp"
+#include "sf/measurement_sink.hpp"
 #include "sf/nmea.hpp"
-#include "sf/sensor_plugin.hpp"
 
 namespace sf {
 
@@ -75,10 +75,10 @@ class NmeaGpsParser {
   /// The geoid model for receivers that give no geoid separation.
   void set_geoid(std::shared_ptr<const GeoidGrid> geoid) { geoid_ = std::move(geoid); }
 
-  void feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context);
+  void feed(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, MeasurementSink& sink);
   /// End of input: closes the open epoch and hands over fixes still waiting for
   /// a date, dated from the host clock.
-  void flush(SensorContext& context);
+  void flush(MeasurementSink& sink);
   /// After a reconnect: drops a partial sentence (the date and fix state stay).
   void reset() { framer_.reset(); }
 
@@ -91,39 +91,39 @@ class NmeaGpsParser {
     GnssFix fix;
   };
 
-  void on_sentence(const nmea::Sentence& sentence, TimeNs t_receive_ns, SensorContext& context);
+  void on_sentence(const nmea::Sentence& sentence, TimeNs t_receive_ns, MeasurementSink& sink);
   void on_position(const nmea_gps::Decoded<nmea_gps::PositionReport>& d, const nmea::Sentence& s, TimeNs t_receive_ns,
-                   SensorContext& context);
+                   MeasurementSink& sink);
   void add_position(const nmea_gps::PositionReport& r, std::string_view tag, TimeNs t_receive_ns,
-                    SensorContext& context);
-  void on_rmc(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
-  void on_zda(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
-  void on_gst(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
+                    MeasurementSink& sink);
+  void on_rmc(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink);
+  void on_zda(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink);
+  void on_gst(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink);
   void on_gsa(const nmea::Sentence& s);
-  void on_vtg(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
-  void on_true_heading(const nmea::Sentence& s, TimeNs t_receive_ns, SensorContext& context);
+  void on_vtg(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink);
+  void on_true_heading(const nmea::Sentence& s, TimeNs t_receive_ns, MeasurementSink& sink);
   /// A velocity from RMC or VTG; `source` decides whether it is the one in use.
   void emit_velocity(std::string_view source, double speed_kn, std::optional<double> course_deg,
-                     std::optional<TimeNs> t_valid_ns, TimeNs t_receive_ns, SensorContext& context);
+                     std::optional<TimeNs> t_valid_ns, TimeNs t_receive_ns, MeasurementSink& sink);
 
   /// A sentence of epoch `time_of_day_ns` arrived: the open epoch of another
   /// time closes; returns the epoch to add to, or nullptr for one already
   /// emitted (a sentence that came after its epoch was closed).
-  FixEpoch* epoch_at(TimeNs time_of_day_ns, TimeNs t_receive_ns, SensorContext& context);
-  void close_epoch(SensorContext& context);
+  FixEpoch* epoch_at(TimeNs time_of_day_ns, TimeNs t_receive_ns, MeasurementSink& sink);
+  void close_epoch(MeasurementSink& sink);
   /// Closes the open epoch if it holds what the stream's epochs hold.
-  void close_if_complete(SensorContext& context);
-  std::optional<GnssFix> fix_of(const FixEpoch& epoch, SensorContext& context);
+  void close_if_complete(MeasurementSink& sink);
+  std::optional<GnssFix> fix_of(const FixEpoch& epoch, MeasurementSink& sink);
   /// The geoid separation for a receiver that gives none.
   std::pair<double, GeoidSource> separation_at(double lat_deg, double lon_deg);
 
   /// Dates a complete fix and emits it (or keeps it until the date is known).
-  void dispatch(UndatedFix fix, SensorContext& context);
-  void learn_date(std::int64_t day, TimeNs time_of_day_ns, SensorContext& context);
+  void dispatch(UndatedFix fix, MeasurementSink& sink);
+  void learn_date(std::int64_t day, TimeNs time_of_day_ns, MeasurementSink& sink);
   /// The UTC time of a time of day, from the known date (advancing it at midnight).
   std::optional<TimeNs> date_time_of_day(TimeNs time_of_day_ns);
-  void emit_fix(GnssFix fix, TimeNs t_valid_ns, TimeNs t_receive_ns, SensorContext& context);
-  void report_fix_type(FixType fix, SensorContext& context);
+  void emit_fix(GnssFix fix, TimeNs t_valid_ns, TimeNs t_receive_ns, MeasurementSink& sink);
+  void report_fix_type(FixType fix, MeasurementSink& sink);
 
   NmeaGpsConfig config_;
   nmea::Framer framer_;

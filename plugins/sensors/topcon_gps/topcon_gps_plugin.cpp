@@ -60,10 +60,14 @@ class TopconGpsPlugin : public SensorPlugin {
   }
 
   void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns, SensorContext& context) override {
-    parser_.feed(bytes, t_receive_ns, context);
+    SensorContextSink sink(context);
+    parser_.feed(bytes, t_receive_ns, sink);
   }
   void on_reconnect(SensorContext&) override { parser_.reset(); }
-  void stop(SensorContext& context) override { parser_.flush(context); }
+  void stop(SensorContext& context) override {
+    SensorContextSink sink(context);
+    parser_.flush(sink);
+  }
 
  private:
   explicit TopconGpsPlugin(PluginConfig config) : parser_(config.parser), geoid_model_(std::move(config.geoid_model)) {}

@@ -3,7 +3,7 @@
 namespace sf {
 
 void LaggedSampleEmitter::emit(const std::vector<WaterQualityParameter>& parameters, TimeNs t_reading_ns,
-                               TimeNs t_receive_ns, SensorContext& context) const {
+                               TimeNs t_receive_ns, MeasurementSink& sink) const {
   std::map<TimeNs, WaterQualitySample> by_lag;
   for (const auto& p : parameters) {
     const auto lag = lag_ns_.find(p.name);
@@ -15,7 +15,7 @@ void LaggedSampleEmitter::emit(const std::vector<WaterQualityParameter>& paramet
     m.header.t_valid_ns = t_reading_ns - it->first;
     m.header.t_receive_ns = t_receive_ns;
     m.data = std::move(it->second);
-    context.emit(std::move(m));
+    sink.emit(std::move(m));
   }
 }
 

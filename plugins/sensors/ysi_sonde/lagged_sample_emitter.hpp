@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "sf/measurement.hpp"
-#include "sf/sensor_plugin.hpp"
+#include "sf/measurement_sink.hpp"
 
 namespace sf {
 
@@ -22,7 +22,7 @@ class LaggedSampleEmitter {
   /// `parameters` in column order (kept within each measurement); `t_reading_ns` is
   /// the reading's time of validity before any lag.
   void emit(const std::vector<WaterQualityParameter>& parameters, TimeNs t_reading_ns, TimeNs t_receive_ns,
-            SensorContext& context) const;
+            MeasurementSink& sink) const;
 
  private:
   std::map<std::string, TimeNs, std::less<>> lag_ns_;

@@ -136,7 +136,8 @@ void Sdi12Session::on_complete(TimeNs t_receive_ns, SensorContext& context) {
       return abandon("SDI-12 value out of range", std::to_string(i) + ": " + c.name, context);
     parameters.push_back({c.name, c.unit, normalised});
   }
-  emitter_.emit(parameters, t_receive_ns - latency_ns_, t_receive_ns, context);
+  SensorContextSink sink(context);
+  emitter_.emit(parameters, t_receive_ns - latency_ns_, t_receive_ns, sink);
   request_measurement(context);
 }
 

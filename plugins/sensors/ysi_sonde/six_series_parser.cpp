@@ -95,16 +95,16 @@ SixSeriesParser::SixSeriesParser(const YsiConfig& config)
   warned_text_in_column_.assign(columns_.size(), false);
 }
 
-void SixSeriesParser::reject(std::string_view reason, std::string_view line, SensorContext& context) {
+void SixSeriesParser::reject(std::string_view reason, std::string_view line, MeasurementSink& sink) {
   tally_.reject(reason);
-  context.parse_error(reason, line);
+  sink.reject(reason, line);
 }
 
-void SixSeriesParser::on_line(std::string_view raw, TimeNs t_receive_ns, SensorContext& context) {
+void SixSeriesParser::on_line(std::string_view raw, TimeNs t_receive_ns, MeasurementSink& sink) {
   const std::string text = without_prompt(raw);
   const std::string_view line = text;
   if (ysi::trim(line).empty()) return;
-  if (line.find('\0') != std::string_view::npos) return reject("NUL bytes in line", {}, context);
+  if (line.find('\0') != std::string_view::npos) return reject("NUL bytes in line", {}, sink);
   if (ysi::contains_ci(line, "stabiliz")) {
     ++tally_.stabilizing_lines;
     return;
@@ -116,12 +116,12 @@ void SixSeriesParser::on_line(std::string_view raw, TimeNs t_receive_ns, SensorC
   const auto fields = split_fields(line, separator_);
   const bool data = is_data_line(fields);
   if (pending_names_) {
-    if (!data) return on_units_line(line, context);
-    on_pending_names_then_data(context);
+    if (!data) return on_units_line(line, sink);
+    on_pending_names_then_data(sink);
   }
-  if (data) return on_data_line(line, fields, t_receive_ns, context);
-  if (on_preamble_line(line, fields) || on_header_line(line, fields, context)) return;
-  if (ysi::contains_ci(line, "error")) return reject("sonde error message", line, context);
+  if (data) return on_data_line(line, fields, t_receive_ns, sink);
+  if (on_preamble_line(line, fields) || on_header_line(line, fields, sink)) return;
+  if (ysi::contains_ci(line, "error")) return reject("sonde error message", line, sink);
   tally_.text(line);
 }
 
@@ -143,11 +143,11 @@ bool SixSeriesParser::on_preamble_line(std::string_view line, const std::vector<
 }
 
 bool SixSeriesParser::on_header_line(std::string_view line, const std::vector<TextField>& fields,
-                                     SensorContext& context) {
+                                     MeasurementSink& sink) {
   auto one_line = header_with_units_in_names(fields);
   if (one_line && has_any_unit(*one_line)) {
     ++tally_.header_lines;
-    set_columns(std::move(*one_line), "the file's header", context);
+    set_columns(std::move(*one_line), "the file's header", sink);
     return true;
   }
   if (!one_line && !is_names_line(fields)) return false;
@@ -156,38 +156,37 @@ bool SixSeriesParser::on_header_line(std::string_view line, const std::vector<Te
   return true;
 }
 
-void SixSeriesParser::on_units_line(std::string_view line, SensorContext& context) {
+void SixSeriesParser::on_units_line(std::string_view line, MeasurementSink& sink) {
   const std::string names = std::move(*pending_names_);
   pending_names_.reset();
   std::string why;
   auto specs = pair_header(names, line, separator_, why);
   if (!specs) {
-    return reject("header units do not line up with its names", why + ": " + names + " / " + std::string(line),
-                  context);
+    return reject("header units do not line up with its names", why + ": " + names + " / " + std::string(line), sink);
   }
   ++tally_.header_lines;
-  set_columns(std::move(*specs), "the sonde's header", context);
+  set_columns(std::move(*specs), "the sonde's header", sink);
 }
 
-void SixSeriesParser::on_pending_names_then_data(SensorContext& context) {
+void SixSeriesParser::on_pending_names_then_data(MeasurementSink& sink) {
   const std::string names = std::move(*pending_names_);
   pending_names_.reset();
   // A header of names only (a spreadsheet's "DateTime,Temp,SpCond"): the names are
   // the columns, without units.
   auto specs = header_with_units_in_names(split_fields(names, separator_));
-  if (!specs) return reject("header names line without a units line", names, context);
-  set_columns(std::move(*specs), "the file's header", context);
+  if (!specs) return reject("header names line without a units line", names, sink);
+  set_columns(std::move(*specs), "the file's header", sink);
 }
 
-void SixSeriesParser::set_columns(std::vector<ColumnSpec> specs, std::string_view origin, SensorContext& context) {
+void SixSeriesParser::set_columns(std::vector<ColumnSpec> specs, std::string_view origin, MeasurementSink& sink) {
   if (specs == specs_) return;  // the same header again (a run restarted): nothing new
   const bool replacing = !specs_.empty();
   specs_ = std::move(specs);
   columns_.clear();
   for (const auto& c : specs_) columns_.push_back(map_column(c));
   warned_text_in_column_.assign(columns_.size(), false);
-  context.log().info(std::string(replacing ? "column map replaced by " : "columns from ") + std::string(origin) + ": " +
-                     describe(columns_, specs_));
+  sink.note(LogLevel::info, std::string(replacing ? "column map replaced by " : "columns from ") + std::string(origin) +
+                                ": " + describe(columns_, specs_));
 }
 
 std::optional<DateOrder> SixSeriesParser::date_order(std::size_t column) const {
@@ -203,20 +202,20 @@ std::optional<double> SixSeriesParser::number(std::string_view text) {
 }
 
 void SixSeriesParser::on_data_line(std::string_view line, const std::vector<TextField>& fields, TimeNs t_receive_ns,
-                                   SensorContext& context) {
+                                   MeasurementSink& sink) {
   if (columns_.empty()) {
     if (!warned_no_columns_) {
-      context.log().warn(
-          "data lines arrive but no header was recognised: set `columns` in the vessel file "
-          "(the sonde's Report setup order, docs/ysi-sonde.md)");
+      sink.note(LogLevel::warn,
+                "data lines arrive but no header was recognised: set `columns` in the vessel file "
+                "(the sonde's Report setup order, docs/ysi-sonde.md)");
       warned_no_columns_ = true;
     }
-    return reject("data line before any header", line, context);
+    return reject("data line before any header", line, sink);
   }
   // Spreadsheets pad rows with empty fields; anything else must match the header.
   std::size_t count = fields.size();
   while (count > columns_.size() && fields[count - 1].text.empty()) --count;
-  if (count != columns_.size()) return reject("wrong column count", line, context);
+  if (count != columns_.size()) return reject("wrong column count", line, sink);
 
   parameters_.clear();
   std::optional<ysi::CivilDate> date;
@@ -233,7 +232,7 @@ void SixSeriesParser::on_data_line(std::string_view line, const std::vector<Text
         date_seen = true;
         const bool joint = c.role == ColumnRole::datetime;
         if (!(joint ? ysi::is_datetime_shape(text) : ysi::is_date_shape(text)))
-          return reject(joint ? "malformed date and time" : "malformed date", line, context);
+          return reject(joint ? "malformed date and time" : "malformed date", line, sink);
         auto order = date_order(i);
         if (!order && ysi::is_year_first(text)) order = DateOrder::ymd;
         if (!order) {
@@ -249,57 +248,57 @@ void SixSeriesParser::on_data_line(std::string_view line, const std::vector<Text
                         date_text + " reads as " + std::string(to_string(*other)) + ", not as " +
                             std::string(to_string(*order)) + ": set date_order: " + std::string(to_string(*other)) +
                             " (KorEXO writes dates in the exporting computer's locale)",
-                        context);
+                        sink);
         }
-        return reject(joint ? "malformed date and time" : "malformed date", line, context);
+        return reject(joint ? "malformed date and time" : "malformed date", line, sink);
       }
       case ColumnRole::time:
-        if (!(seconds_of_day = ysi::parse_time_of_day(text))) return reject("malformed time", line, context);
+        if (!(seconds_of_day = ysi::parse_time_of_day(text))) return reject("malformed time", line, sink);
         break;
       case ColumnRole::time_fraction: {
         const auto f = text.empty() ? std::optional<double>(0.0) : number(text);
-        if (!f || *f < 0.0 || *f >= 1.0) return reject("malformed time fraction", line, context);
+        if (!f || *f < 0.0 || *f >= 1.0) return reject("malformed time fraction", line, sink);
         fraction = *f;
         break;
       }
       case ColumnRole::text: break;
       case ColumnRole::parameter: {
         if (is_no_reading(text)) break;  // e.g. a sensor added mid-file
-        if (is_error_marker(text)) return reject("sonde error value", line, context);
+        if (is_error_marker(text)) return reject("sonde error value", line, sink);
         const auto value = number(text);
         if (!value && !c.known) {
           // A column the table does not know, holding text: not a parameter.
           if (!warned_text_in_column_[i]) {
-            context.log().warn("column '" + specs_[i].name + "' holds text ('" + std::string(text) +
-                               "'): not read as a parameter");
+            sink.note(LogLevel::warn, "column '" + specs_[i].name + "' holds text ('" + std::string(text) +
+                                          "'): not read as a parameter");
             warned_text_in_column_[i] = true;
           }
           break;
         }
-        if (!value) return reject("non-numeric value", line, context);
+        if (!value) return reject("non-numeric value", line, sink);
         const double normalised = *value * c.scale + c.offset;
         // A 300-digit "value" times a unit scale (mS/cm → µS/cm) is infinite (found with
         // the fuzz target's checks): not a reading; it must not reach the survey database.
-        if (!std::isfinite(normalised)) return reject("value out of range", line, context);
+        if (!std::isfinite(normalised)) return reject("value out of range", line, sink);
         parameters_.push_back({c.name, c.unit, normalised});
         break;
       }
     }
   }
-  if (parameters_.empty()) return reject("line without any value", line, context);
+  if (parameters_.empty()) return reject("line without any value", line, sink);
 
   TimeNs t_reading_ns = t_receive_ns - latency_ns_;
   if (time_source_ == TimeSource::sonde) {
     if (!datetime_ns && !order_unknown && (!date_seen || !seconds_of_day))
-      return reject("no sonde date and time columns for time_source: sonde", line, context);
-    if (order_unknown) return reject("sonde date order unknown: set date_order", line, context);
+      return reject("no sonde date and time columns for time_source: sonde", line, sink);
+    if (order_unknown) return reject("sonde date order unknown: set date_order", line, sink);
     const auto t_local_ns = datetime_ns ? std::optional<TimeNs>(*datetime_ns + seconds_to_ns(fraction))
                                         : ysi::to_time_ns(*date, *seconds_of_day + fraction);
-    if (!t_local_ns) return reject("malformed date", line, context);
+    if (!t_local_ns) return reject("malformed date", line, sink);
     t_reading_ns = *t_local_ns - utc_offset_ns_;
   }
   ++tally_.sample_lines;
-  emitter_.emit(parameters_, t_reading_ns, t_receive_ns, context);
+  emitter_.emit(parameters_, t_reading_ns, t_receive_ns, sink);
 }
 
 }  // namespace sf

@@ -2,7 +2,7 @@
 // YSI sonde text → sf::WaterQualitySample: the 6-series run/discrete output over
 // RS-232 (docs/ysi-sonde.md §2) and the files of the same data that EcoWatch and KorEXO
 // export (docs/ysi-sonde.md §4). Pure: lines and receive times in, measurements
-// and error reports out through the SensorContext; no I/O, no clock.
+// and error reports out through a MeasurementSink; no I/O, no clock.
 //
 // The column map comes from the header — a names line and a units line, optionally
 // between `===` and `---` rules, fixed-width or comma/quoted; or one line whose
@@ -32,7 +32,7 @@
 #include <vector>
 
 #include "lagged_sample_emitter.hpp"
-#include "sf/sensor_plugin.hpp"
+#include "sf/measurement_sink.hpp"
 #include "six_series_fields.hpp"
 #include "ysi_config.hpp"
 #include "ysi_line_tally.hpp"
@@ -43,9 +43,9 @@ class SixSeriesParser {
  public:
   explicit SixSeriesParser(const YsiConfig& config);
 
-  void on_line(std::string_view line, TimeNs t_receive_ns, SensorContext& context);
+  void on_line(std::string_view line, TimeNs t_receive_ns, MeasurementSink& sink);
   /// A line the framer cut off as too long (`start`: its first characters).
-  void on_overlong_line(std::string_view start, SensorContext& context) { reject("line too long", start, context); }
+  void on_overlong_line(std::string_view start, MeasurementSink& sink) { reject("line too long", start, sink); }
   /// After a reconnect: forgets a names line waiting for its units line. The column
   /// map stays: the sonde prints its header only when a run starts.
   void reset() { pending_names_.reset(); }
@@ -56,15 +56,15 @@ class SixSeriesParser {
 
  private:
   bool on_preamble_line(std::string_view line, const std::vector<TextField>& fields);
-  bool on_header_line(std::string_view line, const std::vector<TextField>& fields, SensorContext& context);
-  void on_units_line(std::string_view line, SensorContext& context);
-  void on_pending_names_then_data(SensorContext& context);
-  void set_columns(std::vector<ColumnSpec> specs, std::string_view origin, SensorContext& context);
+  bool on_header_line(std::string_view line, const std::vector<TextField>& fields, MeasurementSink& sink);
+  void on_units_line(std::string_view line, MeasurementSink& sink);
+  void on_pending_names_then_data(MeasurementSink& sink);
+  void set_columns(std::vector<ColumnSpec> specs, std::string_view origin, MeasurementSink& sink);
   void on_data_line(std::string_view line, const std::vector<TextField>& fields, TimeNs t_receive_ns,
-                    SensorContext& context);
+                    MeasurementSink& sink);
   std::optional<DateOrder> date_order(std::size_t column) const;
   std::optional<double> number(std::string_view text);
-  void reject(std::string_view reason, std::string_view line, SensorContext& context);
+  void reject(std::string_view reason, std::string_view line, MeasurementSink& sink);
 
   TimeSource time_source_;
   TimeNs utc_offset_ns_;

@@ -44,12 +44,14 @@ void YsiSondePlugin::on_text(std::string_view text, TimeNs t_receive_ns, SensorC
         if (sdi12_) {
           sdi12_->on_line(line, t_receive_ns, context);
         } else {
-          six_series_->on_line(line, t_receive_ns, context);
+          SensorContextSink sink(context);
+          six_series_->on_line(line, t_receive_ns, sink);
         }
       },
       [&](std::string_view start) {
         if (six_series_) {
-          six_series_->on_overlong_line(start.substr(0, kDetailChars), context);
+          SensorContextSink sink(context);
+          six_series_->on_overlong_line(start.substr(0, kDetailChars), sink);
         } else {
           context.parse_error("line too long", start.substr(0, kDetailChars));
         }
