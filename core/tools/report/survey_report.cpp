@@ -109,12 +109,13 @@ std::pair<std::string, std::string> parameter_label(const std::string& column) {
   return {name, unit};
 }
 
-ReportFiles write_report(const ReportOptions& options) {
-  const SurveyData data = read_survey(options.survey);
-  if (data.samples.empty()) throw std::runtime_error(options.survey.string() + ": no samples");
+namespace {
+
+// The column to colour by: the one asked for, else what a reader of a lake survey
+// looks at first, else the first column with values.
+std::string choose_parameter(const SurveyData& data, const ReportOptions& options) {
   std::string parameter = options.parameter;
   if (parameter.empty()) {
-    // What a reader of a lake survey looks at first, else the first column with values.
     auto has_values = [&](const std::string& p) {
       return std::any_of(data.samples.begin(), data.samples.end(), [&](const auto& s) { return s.values.count(p); });
     };
@@ -125,51 +126,67 @@ ReportFiles write_report(const ReportOptions& options) {
   }
   if (std::find(data.parameters.begin(), data.parameters.end(), parameter) == data.parameters.end())
     throw std::runtime_error(options.survey.string() + ": no parameter column '" + parameter + "'");
-  std::filesystem::create_directories(options.output_dir);
-  const std::string title = options.title.empty() ? options.survey.stem().string() : options.title;
+  return parameter;
+}
 
-  // Extent, time span, per-parameter ranges and means.
-  Range lat, lon, time, shown;
+// Extent, time span, per-parameter ranges and means.
+struct SurveyStats {
+  Range lat, lon, time;
   std::map<std::string, Range> ranges;
   std::map<std::string, std::pair<double, long>> sums;
   long with_fix = 0;
+  std::vector<std::string> plotted;  ///< the parameters with values, in the file's order
+};
+
+SurveyStats survey_stats(const SurveyData& data) {
+  SurveyStats st;
   for (const auto& s : data.samples) {
-    time.add(s.t_s);
+    st.time.add(s.t_s);
     if (s.has_fix) {
-      ++with_fix;
-      lat.add(s.lat_deg);
-      lon.add(s.lon_deg);
+      ++st.with_fix;
+      st.lat.add(s.lat_deg);
+      st.lon.add(s.lon_deg);
     }
     for (const auto& [name, v] : s.values) {
-      ranges[name].add(v);
-      sums[name].first += v;
-      ++sums[name].second;
+      st.ranges[name].add(v);
+      st.sums[name].first += v;
+      ++st.sums[name].second;
     }
   }
   for (const auto& seg : data.track)
     for (const auto& [x, y] : seg) {
-      lon.add(x);
-      lat.add(y);
+      st.lon.add(x);
+      st.lat.add(y);
     }
-  if (!lat.valid()) throw std::runtime_error(options.survey.string() + ": no sample has a position");
-  shown = ranges[parameter];
+  for (const auto& p : data.parameters)
+    if (st.ranges.count(p)) st.plotted.push_back(p);
+  return st;
+}
 
-  // Map panel: a local equirectangular projection in metres, aspect kept.
-  const double lat0 = 0.5 * (lat.lo + lat.hi), lon0 = 0.5 * (lon.lo + lon.hi);
-  const double m_per_deg_lat = deg_to_rad(1.0) * (wgs84::meridian_radius_m(deg_to_rad(lat0)));
-  const double m_per_deg_lon =
-      deg_to_rad(1.0) * wgs84::prime_vertical_radius_m(deg_to_rad(lat0)) * std::cos(deg_to_rad(lat0));
-  const double width_m = std::max(1.0, lon.span() * m_per_deg_lon),
-               height_m = std::max(1.0, lat.span() * m_per_deg_lat);
-  const double map_x = 60, map_y = 90, map_w = 640, map_h = 640;
-  const double scale = 0.92 * std::min(map_w / width_m, map_h / height_m);  // px per metre
-  auto px = [&](double lon_deg, double lat_deg) {
-    return std::pair{map_x + map_w / 2 + (lon_deg - lon0) * m_per_deg_lon * scale,
-                     map_y + map_h / 2 - (lat_deg - lat0) * m_per_deg_lat * scale};
-  };
+// Map panel: a local equirectangular projection in metres, aspect kept.
+struct MapFrame {
+  static constexpr double x = 60, y = 90, w = 640, h = 640;
+  double lat0, lon0, m_per_deg_lat, m_per_deg_lon, width_m, height_m, scale;  // scale: px per metre
 
+  explicit MapFrame(const SurveyStats& st)
+      : lat0(0.5 * (st.lat.lo + st.lat.hi)),
+        lon0(0.5 * (st.lon.lo + st.lon.hi)),
+        m_per_deg_lat(deg_to_rad(1.0) * (wgs84::meridian_radius_m(deg_to_rad(lat0)))),
+        m_per_deg_lon(deg_to_rad(1.0) * wgs84::prime_vertical_radius_m(deg_to_rad(lat0)) * std::cos(deg_to_rad(lat0))),
+        width_m(std::max(1.0, st.lon.span() * m_per_deg_lon)),
+        height_m(std::max(1.0, st.lat.span() * m_per_deg_lat)),
+        scale(0.92 * std::min(w / width_m, h / height_m)) {}
+
+  std::pair<double, double> px(double lon_deg, double lat_deg) const {
+    return std::pair{x + w / 2 + (lon_deg - lon0) * m_per_deg_lon * scale,
+                     y + h / 2 - (lat_deg - lat0) * m_per_deg_lat * scale};
+  }
+};
+
+std::string svg_heading(const SurveyData& data, const SurveyStats& st, const std::string& title,
+                        const std::string& parameter) {
+  constexpr double W = 1400, H = 860;
   std::string svg;
-  const double W = 1400, H = 860;
   svg += fmt::format(
       R"(<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" viewBox="0 0 {} {}" font-family="DejaVu Sans, Helvetica, Arial, sans-serif">)"
       "\n",
@@ -177,55 +194,62 @@ ReportFiles write_report(const ReportOptions& options) {
   svg += fmt::format(R"(<rect width="{}" height="{}" fill="white"/>)"
                      "\n",
                      W, H);
-  const auto [pname, punit] = parameter_label(parameter);
+  const auto pname = parameter_label(parameter).first;
   svg += fmt::format(R"(<text x="{}" y="40" font-size="22" font-weight="bold">{}</text>)"
                      "\n",
-                     map_x, escape(title));
+                     MapFrame::x, escape(title));
   svg += fmt::format(
       R"(<text x="{}" y="64" font-size="14" fill="#444">{} — {} · {} samples ({:.0f} % with a fix) · coloured by {}</text>)"
       "\n",
-      map_x, format_iso8601(seconds_to_ns(time.lo)).substr(0, 19) + "Z",
-      format_iso8601(seconds_to_ns(time.hi)).substr(11, 8) + "Z", data.samples.size(),
-      100.0 * with_fix / data.samples.size(), escape(pname));
+      MapFrame::x, format_iso8601(seconds_to_ns(st.time.lo)).substr(0, 19) + "Z",
+      format_iso8601(seconds_to_ns(st.time.hi)).substr(11, 8) + "Z", data.samples.size(),
+      100.0 * st.with_fix / data.samples.size(), escape(pname));
+  return svg;
+}
+
+// The track, the samples coloured by the parameter, a scale bar and a north arrow.
+std::string svg_map(const SurveyData& data, const MapFrame& map, const std::string& parameter, const Range& shown) {
+  std::string svg;
   svg += fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" fill="#eef4f8" stroke="#99a"/>)"
                      "\n",
-                     map_x, map_y, map_w, map_h);
-  // Track.
+                     MapFrame::x, MapFrame::y, MapFrame::w, MapFrame::h);
   for (const auto& seg : data.track) {
     std::string points;
     for (const auto& [x, y] : seg) {
-      const auto [u, v] = px(x, y);
+      const auto [u, v] = map.px(x, y);
       points += fmt::format("{:.1f},{:.1f} ", u, v);
     }
     svg += fmt::format(R"(<polyline points="{}" fill="none" stroke="#8a8f98" stroke-width="1.2"/>)"
                        "\n",
                        points);
   }
-  // Samples, coloured by the parameter.
   for (const auto& s : data.samples) {
     auto it = s.values.find(parameter);
     if (!s.has_fix || it == s.values.end()) continue;
-    const auto [u, v] = px(s.lon_deg, s.lat_deg);
+    const auto [u, v] = map.px(s.lon_deg, s.lat_deg);
     const bool doubtful = s.flags & (kSampleExtrapolated | kSampleDeadReckoning | kSampleStateGap);
     svg += fmt::format(R"(<circle cx="{:.1f}" cy="{:.1f}" r="3.2" fill="{}"{}/>)"
                        "\n",
                        u, v, colour((it->second - shown.lo) / shown.span()),
                        doubtful ? R"( stroke="red" stroke-width="1")" : "");
   }
-  // Scale bar and north arrow.
-  const double bar_m = nice_below(width_m / 4);
-  const double bx = map_x + 20, by = map_y + map_h - 24;
+  const double bar_m = nice_below(map.width_m / 4);
+  const double bx = MapFrame::x + 20, by = MapFrame::y + MapFrame::h - 24;
   svg += fmt::format(
       R"(<rect x="{}" y="{}" width="{:.1f}" height="6" fill="black"/><text x="{}" y="{}" font-size="13">{:g} m</text>)"
       "\n",
-      bx, by, bar_m * scale, bx, by - 6, bar_m);
+      bx, by, bar_m * map.scale, bx, by - 6, bar_m);
   svg += fmt::format(
       R"(<path d="M {0} {1} l 8 22 l -8 -6 l -8 6 z" fill="black"/><text x="{2}" y="{3}" font-size="14" font-weight="bold">N</text>)"
       "\n",
-      map_x + map_w - 30, map_y + 16, map_x + map_w - 35, map_y + 54);
-  // Colour bar.
-  const double cx = map_x + map_w + 20, cy = map_y + 40, ch = 300;
-  svg += R"(<defs><linearGradient id="bar" x1="0" y1="1" x2="0" y2="0">)";
+      MapFrame::x + MapFrame::w - 30, MapFrame::y + 16, MapFrame::x + MapFrame::w - 35, MapFrame::y + 54);
+  return svg;
+}
+
+std::string svg_colour_bar(const std::string& parameter, const Range& shown) {
+  const auto [pname, punit] = parameter_label(parameter);
+  const double cx = MapFrame::x + MapFrame::w + 20, cy = MapFrame::y + 40, ch = 300;
+  std::string svg = R"(<defs><linearGradient id="bar" x1="0" y1="1" x2="0" y2="0">)";
   for (int k = 0; k <= 10; ++k)
     svg += fmt::format(R"(<stop offset="{:.1f}" stop-color="{}"/>)", k / 10.0, colour(k / 10.0));
   svg += "</linearGradient></defs>\n";
@@ -241,16 +265,17 @@ ReportFiles write_report(const ReportOptions& options) {
   svg += fmt::format(R"(<text x="{}" y="{}" font-size="13">{}{}</text>)"
                      "\n",
                      cx - 4, cy - 12, escape(pname), punit.empty() ? "" : " (" + punit + ")");
+  return svg;
+}
 
-  // Time series, one small panel per parameter.
-  std::vector<std::string> plotted;
-  for (const auto& p : data.parameters)
-    if (ranges.count(p)) plotted.push_back(p);
+// One small panel per parameter against time, and the picture's footnote.
+std::string svg_time_series(const SurveyData& data, const SurveyStats& st, const std::string& parameter) {
+  std::string svg;
   const double tx = 880, tw = 480, ty0 = 90, th_total = 700;
-  const double th = th_total / std::max<std::size_t>(1, plotted.size());
-  for (std::size_t k = 0; k < plotted.size(); ++k) {
-    const std::string& p = plotted[k];
-    const Range r = ranges[p];
+  const double th = th_total / std::max<std::size_t>(1, st.plotted.size());
+  for (std::size_t k = 0; k < st.plotted.size(); ++k) {
+    const std::string& p = st.plotted[k];
+    const Range r = st.ranges.at(p);
     const double y0 = ty0 + k * th;
     const auto [name, unit] = parameter_label(p);
     svg += fmt::format(R"(<text x="{}" y="{:.1f}" font-size="12" fill="#222">{}{}</text>)"
@@ -267,7 +292,7 @@ ReportFiles write_report(const ReportOptions& options) {
     for (const auto& s : data.samples) {
       auto it = s.values.find(p);
       if (it == s.values.end()) continue;
-      const double u = tx + (s.t_s - time.lo) / time.span() * tw;
+      const double u = tx + (s.t_s - st.time.lo) / st.time.span() * tw;
       const double v = y0 + th - 8 - (it->second - r.lo) / r.span() * (th - 26);
       points += fmt::format("{:.1f},{:.1f} ", u, v);
     }
@@ -278,33 +303,53 @@ ReportFiles write_report(const ReportOptions& options) {
   svg += fmt::format(
       R"(<text x="{}" y="{}" font-size="11" fill="#666">0</text><text x="{}" y="{}" font-size="11" fill="#666" text-anchor="end">{:.1f} min</text>)"
       "\n",
-      tx, ty0 + th_total + 14, tx + tw, ty0 + th_total + 14, time.span() / 60.0);
+      tx, ty0 + th_total + 14, tx + tw, ty0 + th_total + 14, st.time.span() / 60.0);
   svg += fmt::format(
       R"(<text x="{}" y="{}" font-size="11" fill="#666">Points ringed in red: placed by extrapolation or dead reckoning. Track: the fused path.</text>)"
       "\n",
-      map_x, map_y + map_h + 24);
-  svg += "</svg>\n";
+      MapFrame::x, MapFrame::y + MapFrame::h + 24);
+  return svg;
+}
+
+std::string summary_markdown(const SurveyData& data, const SurveyStats& st, const MapFrame& map,
+                             const std::string& title, const std::filesystem::path& svg) {
+  std::string md = fmt::format("# Survey {}\n\n", title);
+  md += fmt::format("- Time: {} to {} ({:.1f} min)\n", format_iso8601(seconds_to_ns(st.time.lo)),
+                    format_iso8601(seconds_to_ns(st.time.hi)), st.time.span() / 60.0);
+  md += fmt::format("- Extent: latitude {:.6f}° to {:.6f}°, longitude {:.6f}° to {:.6f}° ({:.0f} m × {:.0f} m)\n",
+                    st.lat.lo, st.lat.hi, st.lon.lo, st.lon.hi, map.width_m, map.height_m);
+  md += fmt::format("- Samples: {}, of which {} ({:.1f} %) with a valid fix\n\n", data.samples.size(), st.with_fix,
+                    100.0 * st.with_fix / data.samples.size());
+  md += "| parameter | unit | samples | min | mean | max |\n|---|---|---|---|---|---|\n";
+  for (const auto& p : st.plotted) {
+    const auto [name, unit] = parameter_label(p);
+    const auto& [sum, n] = st.sums.at(p);
+    md += fmt::format("| {} | {} | {} | {:.4g} | {:.4g} | {:.4g} |\n", name, unit, n, st.ranges.at(p).lo, sum / n,
+                      st.ranges.at(p).hi);
+  }
+  md += soundings_summary(data);
+  md += fmt::format("\n![survey]({})\n", svg.filename().string());
+  return md;
+}
+
+}  // namespace
+
+ReportFiles write_report(const ReportOptions& options) {
+  const SurveyData data = read_survey(options.survey);
+  if (data.samples.empty()) throw std::runtime_error(options.survey.string() + ": no samples");
+  const std::string parameter = choose_parameter(data, options);
+  std::filesystem::create_directories(options.output_dir);
+  const std::string title = options.title.empty() ? options.survey.stem().string() : options.title;
+  const SurveyStats st = survey_stats(data);
+  if (!st.lat.valid()) throw std::runtime_error(options.survey.string() + ": no sample has a position");
+  const Range shown = st.ranges.at(parameter);
+  const MapFrame map(st);
 
   ReportFiles files{options.output_dir / (options.survey.stem().string() + ".svg"),
                     options.output_dir / (options.survey.stem().string() + "-summary.md")};
-  std::ofstream(files.svg) << svg;
-
-  std::string md = fmt::format("# Survey {}\n\n", title);
-  md += fmt::format("- Time: {} to {} ({:.1f} min)\n", format_iso8601(seconds_to_ns(time.lo)),
-                    format_iso8601(seconds_to_ns(time.hi)), time.span() / 60.0);
-  md += fmt::format("- Extent: latitude {:.6f}° to {:.6f}°, longitude {:.6f}° to {:.6f}° ({:.0f} m × {:.0f} m)\n",
-                    lat.lo, lat.hi, lon.lo, lon.hi, width_m, height_m);
-  md += fmt::format("- Samples: {}, of which {} ({:.1f} %) with a valid fix\n\n", data.samples.size(), with_fix,
-                    100.0 * with_fix / data.samples.size());
-  md += "| parameter | unit | samples | min | mean | max |\n|---|---|---|---|---|---|\n";
-  for (const auto& p : plotted) {
-    const auto [name, unit] = parameter_label(p);
-    md += fmt::format("| {} | {} | {} | {:.4g} | {:.4g} | {:.4g} |\n", name, unit, sums[p].second, ranges[p].lo,
-                      sums[p].first / sums[p].second, ranges[p].hi);
-  }
-  md += soundings_summary(data);
-  md += fmt::format("\n![survey]({})\n", files.svg.filename().string());
-  std::ofstream(files.summary) << md;
+  std::ofstream(files.svg) << svg_heading(data, st, title, parameter) << svg_map(data, map, parameter, shown)
+                           << svg_colour_bar(parameter, shown) << svg_time_series(data, st, parameter) << "</svg>\n";
+  std::ofstream(files.summary) << summary_markdown(data, st, map, title, files.svg);
   return files;
 }
 
