@@ -45,6 +45,35 @@ TEST(SensorHealth, IsJudgedFromItsCountersAndTheFilters) {
   EXPECT_EQ(assess_sensor("gps", counters(30, 0.1), counters(20, 0.2), 1.0, kNow, 2.0, true, true).state, "faulty");
 }
 
+TEST(SensorHealth, BytesThatNeverParseAreGarbledNotSilentAndADeviceWithNothingToSayIsNot) {
+  // A wrong baud rate: parse errors for 2.5 s and no measurement since, errors this period.
+  SensorCounters wrong_baud = counters(30, 2.6), before = counters(30, 1.6);
+  wrong_baud.parse_errors = 40;
+  before.parse_errors = 25;
+  wrong_baud.errors_since_message = 40;
+  wrong_baud.first_error_since_message_host_ns = kNow - 2'500'000'000;
+  EXPECT_EQ(assess_sensor("gps", wrong_baud, before, 1.0, kNow, 2.0, false).state, "garbled");
+  // Never a measurement at all: garbled too, not waiting.
+  SensorCounters never = wrong_baud, never_before = before;
+  never.last_message_host_ns = never_before.last_message_host_ns = 0;
+  EXPECT_EQ(assess_sensor("gps", never, never_before, 1.0, kNow, 2.0, false).state, "garbled");
+  // Only 1.5 s of errors: not yet (under the stale time).
+  SensorCounters recent = wrong_baud;
+  recent.first_error_since_message_host_ns = kNow - 1'500'000'000;
+  EXPECT_NE(assess_sensor("gps", recent, before, 1.0, kNow, 2.0, false).state, "garbled");
+  // The errors stopped this period (the line went quiet): stale, not garbled.
+  EXPECT_EQ(assess_sensor("gps", wrong_baud, wrong_baud, 1.0, kNow, 2.0, false).state, "stale");
+  // A receiver without a fix sends valid sentences and no errors: stale, not garbled.
+  EXPECT_EQ(assess_sensor("gps", counters(30, 2.6), counters(30, 1.6), 1.0, kNow, 2.0, false).state, "stale");
+  // Fewer errors than SensorChannel::kNoValidDataErrors since the last measurement
+  // (a rare corrupt sentence from a receiver without a fix): stale.
+  SensorCounters rare = wrong_baud;
+  rare.errors_since_message = SensorChannel::kNoValidDataErrors - 1;
+  EXPECT_EQ(assess_sensor("gps", rare, before, 1.0, kNow, 2.0, false).state, "stale");
+  // Unplugged wins: the device is being reopened.
+  EXPECT_EQ(assess_sensor("gps", wrong_baud, before, 1.0, kNow, 2.0, false, true).state, "disconnected");
+}
+
 TEST(DiagnosticsTopic, ARunningVesselPublishesItsSensorsAndFiltersHealth) {
   test::TempDir dir;
   sim::SurveyConfig survey;

@@ -3,8 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <mutex>
 #include <random>
+#include <sstream>
+
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
 
 #include "Diagnostics.h"
 #include "DiagnosticsPubSubTypes.h"
@@ -100,6 +105,65 @@ TEST(DeviceFaults, ASerialDeviceThatVanishesAndComesBackIsReconnectedAndNothingE
     states_in_gap += t > unplug && t < plug;
   }
   EXPECT_GT(states_in_gap, 0.9 * 3 * 100) << "3 s at 100 Hz";
+}
+
+TEST(DeviceFaults, AGpsAtTheWrongBaudRateIsReportedGarbledWithinSecondsAndOkOnceRight) {
+  // Given a live vessel publishing its diagnostics every 0.5 s (stale after 2 s),
+  const int domain = test_domain(6);
+  auto options = live_options(14);
+  options.outputs = "  dds:\n    - {domain: " + std::to_string(domain) +
+                    ", interfaces: [127.0.0.1], peers: [127.0.0.1], topics: [{type: diagnostics, period_s: 0.5}]}\n";
+  LiveVessel v(options);
+  auto participant = make_participant(DdsParticipantOptions::loopback(domain));
+  std::mutex mutex;
+  std::vector<std::pair<TimeNs, std::string>> gps_states;  // (host time, state)
+  TopicReader<msg::SensorDiagnostics, msg::SensorDiagnosticsPubSubType> diagnostics(
+      *participant, "seafuse/fault_boat/diagnostics/sensors",
+      TopicQos{.reliable = true, .history_depth = 1, .transient_local = true}, [&](const msg::SensorDiagnostics& m) {
+        if (m.sensor() != "gps") return;
+        std::lock_guard lock(mutex);
+        gps_states.emplace_back(host_now_ns(), m.state());
+      });
+  // when from 4 s to 9 s the GPS's bytes arrive as a UART at the wrong baud rate
+  // delivers them (as many bytes, none of them the ones sent),
+  const TimeNs wrong_from = v.at(4), wrong_to = v.at(9);
+  std::ostringstream log;  // what the operator reads
+  auto log_sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(log);
+  spdlog::default_logger()->sinks().push_back(log_sink);
+  std::mt19937 random(11);
+  std::uniform_int_distribution<int> byte(0, 255);
+  const RunSummary s = v.run([&](WireEvent& e) {
+    if (e.stream == "gps" && e.t_ns >= wrong_from && e.t_ns < wrong_to)
+      for (auto& b : e.bytes) b = static_cast<std::uint8_t>(byte(random));
+    return true;
+  });
+  auto& sinks = spdlog::default_logger()->sinks();
+  sinks.erase(std::remove(sinks.begin(), sinks.end(), log_sink), sinks.end());
+  // then the log says once that nothing valid comes, with the hint,
+  const std::string text = log.str();
+  const auto hint = text.find("gps: no valid data for");
+  ASSERT_NE(hint, std::string::npos) << text;
+  EXPECT_NE(text.find("baud rate", hint), std::string::npos);
+  EXPECT_EQ(text.find("gps: no valid data for", hint + 1), std::string::npos) << "once, not per error";
+  // the garbage is counted as parse errors and no fix comes from it,
+  const auto& gps = v.sensor(s, "gps").counters;
+  EXPECT_GT(gps.parse_errors, 10u);
+  for (const auto& m : v.measurements("gps")) {
+    const TimeNs t = m["t_receive_ns"].get<TimeNs>();
+    EXPECT_FALSE(t > wrong_from + 200'000'000 && t < wrong_to) << "a fix at " << v.since_start(t) << " s";
+  }
+  // the diagnostics say "garbled" from the stale time (2 s) plus a period after
+  // it began until it ends (before that the last fix is recent: "ok"), and "ok"
+  // again at the end.
+  std::lock_guard lock(mutex);
+  int garbled = 0;
+  for (const auto& [t, state] : gps_states) {
+    if (t > wrong_from + 2'600'000'000 && t < wrong_to) EXPECT_EQ(state, "garbled") << v.since_start(t) << " s";
+    garbled += state == "garbled";
+  }
+  EXPECT_GE(garbled, 4) << "about 2.4 s of it, every 0.5 s";
+  ASSERT_FALSE(gps_states.empty());
+  EXPECT_EQ(gps_states.back().second, "ok");
 }
 
 TEST(DeviceFaults, ATcpSensorWhoseServerRestartsIsReconnected) {

@@ -171,6 +171,9 @@ void SensorChannel::emit(Measurement measurement) {
   std::lock_guard lock(counters_mutex_);
   ++counters_.messages;
   counters_.last_message_host_ns = host_now_ns();
+  counters_.errors_since_message = 0;
+  counters_.first_error_since_message_host_ns = 0;
+  warned_no_valid_data_ = false;
   if (result == MeasurementQueue::PushResult::late) {
     if (counters_.dropped_late++ < kLoggedErrorsPerReason)
       spdlog::warn(
@@ -197,6 +200,20 @@ void SensorChannel::parse_error(std::string_view what, std::string_view detail) 
   } else if (n % kErrorLogInterval == 0) {
     spdlog::warn("{}: {} ({} so far)", name_, what, n);
   }
+  note_error_without_data(what);
+}
+
+void SensorChannel::note_error_without_data(std::string_view what) {
+  const TimeNs now = host_now_ns();
+  if (counters_.errors_since_message++ == 0) counters_.first_error_since_message_host_ns = now;
+  if (warned_no_valid_data_ || counters_.errors_since_message < kNoValidDataErrors ||
+      now - counters_.first_error_since_message_host_ns < kNoValidDataNs)
+    return;
+  warned_no_valid_data_ = true;
+  spdlog::warn(
+      "{}: no valid data for {:.1f} s: {} parse errors and no measurement (the latest: {}). Bytes arrive but do "
+      "not parse: is the port's baud rate the device's, and is this the device the plugin expects?",
+      name_, ns_to_seconds(now - counters_.first_error_since_message_host_ns), counters_.errors_since_message, what);
 }
 
 SensorCounters SensorChannel::counters() const {

@@ -35,6 +35,10 @@ struct SensorCounters {
   /// Host clock when the last message was emitted (a replay's recorded receive
   /// times are in the past: age is measured on this clock). 0: none yet.
   TimeNs last_message_host_ns = 0;
+  /// Parse errors since the last measurement, and the host time of the first of
+  /// them (0: none): bytes that arrive but never parse (a wrong baud rate) show here.
+  std::uint64_t errors_since_message = 0;
+  TimeNs first_error_since_message_host_ns = 0;
   std::map<std::string, std::uint64_t, std::less<>> errors_by_reason;
 };
 
@@ -46,6 +50,10 @@ class SensorChannel : public SensorContext {
   /// "When a plugin fails"): a plugin that throws on every line would otherwise fill
   /// the log and cost every byte a stack unwinding.
   static constexpr std::uint64_t kMaxPluginErrors = 100;
+  /// Parse errors for this long, and at least kNoValidDataErrors of them, with no
+  /// measurement in between: logged once with a hint (a wrong baud rate or device).
+  static constexpr TimeNs kNoValidDataNs = 3 * kNsPerSecond;
+  static constexpr std::uint64_t kNoValidDataErrors = 5;
 
   /// `max_time_ahead_ns`: how far after its receive time a measurement may be
   /// dated (see QueueConfig::max_time_ahead_s).
@@ -89,6 +97,8 @@ class SensorChannel : public SensorContext {
   void on_link(bool first);
   /// Rejects (counting the reason) a time of validity that cannot be true.
   bool plausible_time(const Measurement& m);
+  /// counters_mutex_ held: counts a parse error towards "no valid data" and warns once.
+  void note_error_without_data(std::string_view what);
 
   std::string name_;
   std::shared_ptr<PluginLibrary> library_;  // declared before plugin_: outlives it
@@ -105,7 +115,8 @@ class SensorChannel : public SensorContext {
   bool started_ = false;
   bool stopped_ = false;
   bool finished_ = false;
-  bool disabled_ = false;  // the plugin's thread only
+  bool disabled_ = false;              // the plugin's thread only
+  bool warned_no_valid_data_ = false;  // under counters_mutex_
   mutable std::mutex counters_mutex_;
   SensorCounters counters_;
 };

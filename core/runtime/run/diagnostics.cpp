@@ -17,6 +17,13 @@ SensorHealth assess_sensor(const std::string& sensor, const SensorCounters& now,
     h.state = "faulty";
   } else if (disconnected) {
     h.state = "disconnected";
+  } else if (now.errors_since_message >= SensorChannel::kNoValidDataErrors && now.parse_errors > before.parse_errors &&
+             now_ns - now.first_error_since_message_host_ns > static_cast<TimeNs>(stale_after_s * 1e9)) {
+    // Bytes arrive and fail to parse (errors this period, several since the last
+    // measurement), and nothing valid came for the stale time: not silence, and not
+    // a device that has nothing to say (a receiver without a fix sends valid
+    // sentences, no errors).
+    h.state = "garbled";
   } else if (now.last_message_host_ns == 0) {
     h.state = "waiting";
   } else if (h.age_s > stale_after_s) {
