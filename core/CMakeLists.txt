@@ -99,6 +99,7 @@ target_link_libraries(seafuse_survey PUBLIC seafuse_output GDAL::GDAL)
 # Scoring against a truth trajectory (outputs.truth, `seafuse evaluate`).
 add_library(seafuse_evaluation STATIC
   outputs/evaluation/accuracy_table.cpp
+  outputs/evaluation/csv_reader.cpp
   outputs/evaluation/csv_table.cpp
   outputs/evaluation/scoring_windows.cpp
   outputs/evaluation/truth_evaluator.cpp

@@ -29,7 +29,8 @@ sf_test(test_linear_kf plugins/linear_kf_test.cpp
 sf_test(test_core core/vessel_config_test.cpp core/dds_config_test.cpp core/measurement_queue_test.cpp
         core/sample_georeferencer_test.cpp core/clock_offset_test.cpp
         core/plugin_loader_test.cpp core/pipeline_test.cpp plugins/linear_kf_plugin_test.cpp
-        LINK seafuse_runtime)
+        core/dataset_stream_test.cpp
+        LINK seafuse_runtime seafuse_tools)
 # The shipped vessel files load every in-tree plugin.
 add_dependencies(test_core abi_mismatch_plugin not_a_plugin programs)
 

@@ -110,7 +110,7 @@ TEST(LinearKf, FusedErrorIsBelowRawGpsErrorOnASimulatedSurvey) {
   survey.write_dataset = false;
   const auto files = sim::write_survey(survey, dir.path());
   const TimeNs start_ns = survey.scenario.start_ns;
-  const TruthTrajectory truth = TruthTrajectory::load(files.truth);
+  TruthTrajectory truth = TruthTrajectory::open(files.truth);
 
   std::ifstream in(files.gps, std::ios::binary);
   const std::string nmea((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

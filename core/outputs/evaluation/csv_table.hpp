@@ -1,6 +1,7 @@
 #pragma once
-// A numeric CSV file with a header row, read by column name: what the dataset
-// layout (docs/dataset-format.md) and the simulator's truth files are.
+// A numeric CSV file with a header row held whole in memory, read by row and
+// column: for tests and small tables. What reads a dataset streams it with
+// CsvReader (csv_reader.hpp), whose rules (comments, empty fields) this shares.
 
 #include <cmath>
 #include <filesystem>
@@ -11,9 +12,7 @@ namespace sf {
 
 class CsvTable {
  public:
-  /// Reads the whole file. Throws std::runtime_error "file:line: message" for a
-  /// missing required column, a row of the wrong width or a non-numeric field.
-  /// Empty fields read as NaN ("no data").
+  /// Reads the whole file with CsvReader, whose errors it throws.
   static CsvTable load(const std::filesystem::path& file, const std::vector<std::string>& required);
 
   /// Index of a column, or -1.

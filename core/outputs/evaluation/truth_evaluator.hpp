@@ -79,6 +79,7 @@ class TruthEvaluator {
   const std::map<std::string, ErrorStats, std::less<>>& filters() const { return filters_; }
   const std::map<std::string, ErrorStats, std::less<>>& sensors() const { return sensors_; }
   const TruthTrajectory& truth() const { return truth_; }
+  TruthTrajectory& truth() { return truth_; }
 
  private:
   void add_position(ErrorStats& stats, const Eigen::Vector3d& error_ned_m, const Eigen::Matrix2d& cov_ne);

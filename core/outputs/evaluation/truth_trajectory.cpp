@@ -3,87 +3,151 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
-#include "evaluation/csv_table.hpp"
+#include <spdlog/spdlog.h>
 
 namespace sf {
 
 namespace {
 
+const std::vector<std::string> kRequiredColumns{"t_s", "lat_deg", "lon_deg", "h_m"};
+
 // Three columns that are given together or not at all in a row.
-std::optional<Eigen::Vector3d> optional_triple(const CsvTable& t, std::size_t row, const int (&c)[3],
-                                               const char* what) {
+std::optional<Eigen::Vector3d> optional_triple(const CsvReader& r, const int (&c)[3], const char* what) {
   int present = 0;
-  for (int i : c) present += CsvTable::empty(t.at(row, i)) ? 0 : 1;
+  for (int i : c) present += CsvReader::empty(r.at(i)) ? 0 : 1;
   if (present == 0) return std::nullopt;
   if (present < 3) {
     for (int i : c)
-      if (CsvTable::empty(t.at(row, i)))
-        throw std::runtime_error(t.where(row, i) + " is empty while the rest of the " + what +
+      if (CsvReader::empty(r.at(i)))
+        throw std::runtime_error(r.where(i) + " is empty while the rest of the " + what +
                                  " is given: give all three or none");
   }
-  return Eigen::Vector3d(t.at(row, c[0]), t.at(row, c[1]), t.at(row, c[2]));
+  return Eigen::Vector3d(r.at(c[0]), r.at(c[1]), r.at(c[2]));
 }
+
+Eigen::Vector3d radians(const Eigen::Vector3d& deg) { return deg * (kPi / 180.0); }
 
 }  // namespace
 
-TruthTrajectory TruthTrajectory::load(const std::filesystem::path& file) {
-  const CsvTable t = CsvTable::load(file, {"t_s", "lat_deg", "lon_deg", "h_m"});
-  const int ct = t.column("t_s"), cp[3] = {t.column("lat_deg"), t.column("lon_deg"), t.column("h_m")};
-  const int cv[3] = {t.column("vn"), t.column("ve"), t.column("vd")};
-  const int ca[3] = {t.column("roll_deg"), t.column("pitch_deg"), t.column("yaw_deg")};
-  std::vector<TruthSample> samples;
-  for (std::size_t r = 0; r < t.rows(); ++r) {
-    t.require(r, {ct, cp[0], cp[1], cp[2]}, "a truth row needs t_s, lat_deg, lon_deg and h_m");
-    TruthSample s;
-    s.t_ns = seconds_to_ns(t.at(r, ct));
-    s.lat_deg = t.at(r, cp[0]);
-    s.lon_deg = t.at(r, cp[1]);
-    s.height_m = t.at(r, cp[2]);
-    s.v_ned_mps = optional_triple(t, r, cv, "velocity");
-    s.rpy_deg = optional_triple(t, r, ca, "attitude");
-    if (!samples.empty() && s.t_ns <= samples.back().t_ns)
-      throw std::runtime_error(t.where(r, ct) + ": not after the previous row (truth rows go forward in time)");
-    samples.push_back(s);
-  }
-  if (samples.size() < 2) throw std::runtime_error(file.string() + ": fewer than 2 truth rows");
-  return TruthTrajectory(std::move(samples));
+TruthTrajectory::Columns::Columns(const CsvReader& r)
+    : t(r.column("t_s")),
+      position{r.column("lat_deg"), r.column("lon_deg"), r.column("h_m")},
+      velocity{r.column("vn"), r.column("ve"), r.column("vd")},
+      attitude{r.column("roll_deg"), r.column("pitch_deg"), r.column("yaw_deg")} {}
+
+struct TruthTrajectory::Summary {
+  TruthSample first;
+  TimeNs last_ns = 0;
+  TimeNs max_gap_ns = 0;
+};
+
+TruthSample TruthTrajectory::read_sample(const CsvReader& r, const Columns& c) {
+  r.require({c.t, c.position[0], c.position[1], c.position[2]}, "a truth row needs t_s, lat_deg, lon_deg and h_m");
+  TruthSample s;
+  s.t_ns = seconds_to_ns(r.at(c.t));
+  s.lat_deg = r.at(c.position[0]);
+  s.lon_deg = r.at(c.position[1]);
+  s.height_m = r.at(c.position[2]);
+  s.v_ned_mps = optional_triple(r, c.velocity, "velocity");
+  s.rpy_deg = optional_triple(r, c.attitude, "attitude");
+  return s;
 }
 
-TruthTrajectory::TruthTrajectory(std::vector<TruthSample> samples)
-    : samples_(std::move(samples)),
-      plane_(samples_.front().lat_deg, samples_.front().lon_deg, samples_.front().height_m) {
-  ned_m_.reserve(samples_.size());
-  for (const auto& s : samples_) ned_m_.push_back(plane_.ned_from_lla_deg(s.lat_deg, s.lon_deg, s.height_m));
+TruthTrajectory::Summary TruthTrajectory::summarise(const std::filesystem::path& file) {
+  CsvReader reader(file, kRequiredColumns);
+  const Columns columns(reader);
+  Summary summary;
   std::vector<TimeNs> intervals;
-  for (std::size_t i = 1; i < samples_.size(); ++i) intervals.push_back(samples_[i].t_ns - samples_[i - 1].t_ns);
+  std::size_t rows = 0;
+  while (reader.next()) {
+    const TruthSample s = read_sample(reader, columns);
+    if (rows == 0) {
+      summary.first = s;
+    } else {
+      if (s.t_ns <= summary.last_ns)
+        throw std::runtime_error(reader.where(columns.t) +
+                                 ": not after the previous row (truth rows go forward in time)");
+      if (intervals.size() < 10'000) intervals.push_back(s.t_ns - summary.last_ns);
+    }
+    summary.last_ns = s.t_ns;
+    ++rows;
+  }
+  if (rows < 2) throw std::runtime_error(file.string() + ": fewer than 2 truth rows");
   std::nth_element(intervals.begin(), intervals.begin() + intervals.size() / 2, intervals.end());
-  max_gap_ns_ = intervals[intervals.size() / 2] * 5 / 2;
+  summary.max_gap_ns = intervals[intervals.size() / 2] * 5 / 2;
+  return summary;
 }
 
-std::optional<TruthTrajectory::Pose> TruthTrajectory::at(TimeNs t_ns) const {
-  if (t_ns < samples_.front().t_ns || t_ns > samples_.back().t_ns) return std::nullopt;
-  auto it = std::lower_bound(samples_.begin(), samples_.end(), t_ns,
-                             [](const TruthSample& s, TimeNs t) { return s.t_ns < t; });
-  const std::size_t i1 = static_cast<std::size_t>(it - samples_.begin());
-  const auto rad = [](const Eigen::Vector3d& deg) -> Eigen::Vector3d { return deg * (kPi / 180.0); };
-  if (it->t_ns == t_ns) {  // a sample's own time: its own values
-    Pose pose{ned_m_[i1], it->v_ned_mps, std::nullopt};
-    if (it->rpy_deg) pose.rpy_rad = rad(*it->rpy_deg);
+TruthTrajectory TruthTrajectory::open(const std::filesystem::path& file, TimeNs keep_ns) {
+  return TruthTrajectory(file, summarise(file), keep_ns);
+}
+
+TruthTrajectory::TruthTrajectory(const std::filesystem::path& file, const Summary& summary, TimeNs keep_ns)
+    : reader_(file, kRequiredColumns),
+      columns_(reader_),
+      keep_ns_(keep_ns),
+      first_ns_(summary.first.t_ns),
+      last_ns_(summary.last_ns),
+      max_gap_ns_(summary.max_gap_ns),
+      plane_(summary.first.lat_deg, summary.first.lon_deg, summary.first.height_m),
+      latest_lookup_ns_(first_ns_) {}
+
+bool TruthTrajectory::read_until(TimeNs t_ns) {
+  while (window_.empty() || window_.back().sample.t_ns < t_ns) {
+    if (!reader_.next()) return false;
+    TruthSample s = read_sample(reader_, columns_);
+    const Eigen::Vector3d ned = plane_.ned_from_lla_deg(s.lat_deg, s.lon_deg, s.height_m);
+    window_.push_back({std::move(s), ned});
+  }
+  return true;
+}
+
+void TruthTrajectory::forget_before(TimeNs t_ns) {
+  // The sample before t stays: it brackets t with the one after.
+  while (window_.size() > 2 && window_[1].sample.t_ns <= t_ns) window_.pop_front();
+}
+
+std::optional<TimeNs> TruthTrajectory::sample_after(TimeNs t_ns) {
+  if (t_ns >= last_ns_ || !read_until(t_ns + 1)) return std::nullopt;
+  const auto it =
+      std::upper_bound(window_.begin(), window_.end(), t_ns, [](TimeNs t, const Held& h) { return t < h.sample.t_ns; });
+  return it == window_.end() ? std::nullopt : std::optional<TimeNs>(it->sample.t_ns);
+}
+
+std::optional<TruthTrajectory::Pose> TruthTrajectory::at(TimeNs t_ns) {
+  if (t_ns < first_ns_ || t_ns > last_ns_ || !read_until(t_ns)) return std::nullopt;
+  if (t_ns > latest_lookup_ns_) {
+    latest_lookup_ns_ = t_ns;
+    forget_before(t_ns - keep_ns_);
+  }
+  if (t_ns < window_.front().sample.t_ns) {
+    if (forgotten_lookups_++ == 0)
+      spdlog::warn("truth: a lookup {:.1f} s before the latest one, more than the {:.0f} s held: not scored",
+                   ns_to_seconds(latest_lookup_ns_ - t_ns), ns_to_seconds(keep_ns_));
+    return std::nullopt;
+  }
+  const auto it =
+      std::lower_bound(window_.begin(), window_.end(), t_ns, [](const Held& h, TimeNs t) { return h.sample.t_ns < t; });
+  const TruthSample& b = it->sample;
+  if (b.t_ns == t_ns) {  // a sample's own time: its own values
+    Pose pose{it->ned_m, b.v_ned_mps, std::nullopt};
+    if (b.rpy_deg) pose.rpy_rad = radians(*b.rpy_deg);
     return pose;
   }
-  const std::size_t i0 = i1 - 1;
-  const TruthSample &a = samples_[i0], &b = samples_[i1];
+  const Held& before = *(it - 1);
+  const TruthSample& a = before.sample;
   if (b.t_ns - a.t_ns > max_gap_ns_) return std::nullopt;
   const double w = static_cast<double>(t_ns - a.t_ns) / static_cast<double>(b.t_ns - a.t_ns);
   Pose pose;
-  pose.p_ned_m = ned_m_[i0] + w * (ned_m_[i1] - ned_m_[i0]);
+  pose.p_ned_m = before.ned_m + w * (it->ned_m - before.ned_m);
   if (a.v_ned_mps && b.v_ned_mps) pose.v_ned_mps = *a.v_ned_mps + w * (*b.v_ned_mps - *a.v_ned_mps);
   if (a.rpy_deg && b.rpy_deg) {
     Eigen::Vector3d d = *b.rpy_deg - *a.rpy_deg;
     d.x() = std::remainder(d.x(), 360.0);  // roll and heading wrap
     d.z() = std::remainder(d.z(), 360.0);
-    pose.rpy_rad = rad(*a.rpy_deg + w * d);
+    pose.rpy_rad = radians(*a.rpy_deg + w * d);
   }
   return pose;
 }

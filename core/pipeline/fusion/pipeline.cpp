@@ -39,18 +39,26 @@ void Pipeline::on_state(const FusedState& state) {
   for (FusionConsumer* c : consumers_) c->on_state(state);
 }
 
+void Pipeline::fuse_one(const Measurement& m) {
+  ++stats_.measurements_in;
+  for (FusionConsumer* c : consumers_) c->before_fusing(m);
+  if (const Route* route = route_for(m.header.sensor)) {
+    for (FilterChannel* f : route->filters) f->process(m);
+  }
+  for (FusionConsumer* c : consumers_) c->on_measurement(m);
+}
+
 void Pipeline::fuse() {
   using Clock = std::chrono::steady_clock;
   Clock::duration busy{};
-  while (auto item = queue_.pop()) {
+  // Taken a few at a time: one lock for several measurements, so that a replay
+  // feeding as fast as it reads does not contend for the queue on each one.
+  constexpr std::size_t kBatch = 64;
+  std::vector<MeasurementQueue::Released> batch;
+  batch.reserve(kBatch);
+  while (queue_.pop_batch(batch, kBatch) > 0) {
     const auto start = Clock::now();
-    ++stats_.measurements_in;
-    const Measurement& m = item->measurement;
-    for (FusionConsumer* c : consumers_) c->before_fusing(m);
-    if (const Route* route = route_for(m.header.sensor)) {
-      for (FilterChannel* f : route->filters) f->process(m);
-    }
-    for (FusionConsumer* c : consumers_) c->on_measurement(m);
+    for (const auto& item : batch) fuse_one(item.measurement);
     busy += Clock::now() - start;
   }
   stats_.busy_s = std::chrono::duration<double>(busy).count();

@@ -75,6 +75,7 @@ class Pipeline {
     std::vector<FilterChannel*> filters;
   };
   const Route* route_for(std::string_view sensor);
+  void fuse_one(const Measurement& m);
   void on_state(const FusedState& state);
 
   MeasurementQueue queue_;

@@ -33,6 +33,8 @@ MeasurementQueue::PushResult MeasurementQueue::push(SourceId source, Measurement
     std::push_heap(heap_.begin(), heap_.end(), Later{});
     ++stats_.pushed;
     stats_.max_size = std::max(stats_.max_size, heap_.size());
+    // A wake-up costs a system call: only when fusion is waiting for one.
+    if (!consumer_waiting_) return PushResult::accepted;
   }
   ready_.notify_one();
   return PushResult::accepted;
@@ -73,18 +75,36 @@ bool MeasurementQueue::releasable(std::optional<Clock::time_point>& wait_until) 
 }
 
 std::optional<MeasurementQueue::Released> MeasurementQueue::pop() {
+  std::vector<Released> one;
+  if (pop_batch(one, 1) == 0) return std::nullopt;
+  return std::move(one.front());
+}
+
+std::size_t MeasurementQueue::pop_batch(std::vector<Released>& out, std::size_t max) {
+  out.clear();
   std::unique_lock lock(mutex_);
-  while (true) {
-    std::optional<Clock::time_point> wait_until;
-    if (releasable(wait_until)) break;
+  std::optional<Clock::time_point> wait_until;
+  while (!releasable(wait_until)) {
     const bool all_finished = std::all_of(sources_.begin(), sources_.end(), [](const Source& s) { return s.finished; });
-    if (heap_.empty() && (closed_ || all_finished)) return std::nullopt;
+    if (heap_.empty() && (closed_ || all_finished)) return 0;
+    consumer_waiting_ = true;
     if (wait_until) {
       ready_.wait_until(lock, *wait_until);
     } else {
       ready_.wait(lock);
     }
+    consumer_waiting_ = false;
   }
+  do {
+    out.push_back(release_top());
+  } while (out.size() < max && releasable(wait_until));
+  const bool wake_producers = producers_waiting_ > 0 && heap_.size() <= replay_low_mark();
+  lock.unlock();
+  if (wake_producers) space_.notify_all();
+  return out.size();
+}
+
+MeasurementQueue::Released MeasurementQueue::release_top() {
   if (heap_.size() >= options_.capacity && !closed_) {
     // Count as forced only when the ordering rule alone would not have allowed it.
     const TimeNs t = heap_.front().measurement.header.t_valid_ns;
@@ -97,20 +117,26 @@ std::optional<MeasurementQueue::Released> MeasurementQueue::pop() {
   heap_.pop_back();
   last_released_ns_ = std::max(last_released_ns_, out.measurement.header.t_valid_ns);
   ++stats_.released;
-  lock.unlock();
-  space_.notify_one();
   return out;
 }
 
+// A replay needs to run only a little ahead of fusion: the driver interleaves
+// the files by time, so what it holds back is about a chunk's worth per source.
+// Filling a 65536-item queue instead cost ~14 MB of RSS for nothing
+// (scripts/bench-replay).
+std::size_t MeasurementQueue::replay_limit() const { return std::min(options_.capacity, kReplayAhead); }
+std::size_t MeasurementQueue::replay_low_mark() const { return replay_limit() / 2; }
+
 bool MeasurementQueue::wait_for_space() {
   std::unique_lock lock(mutex_);
-  // A replay needs to run only a little ahead of fusion: the driver interleaves
-  // the files by time, so what it holds back is about a chunk's worth per source.
-  // Filling a 65536-item queue instead cost ~14 MB of RSS for nothing
-  // (scripts/bench-replay). Leave headroom for what one chunk may hold.
-  const std::size_t limit = std::min(options_.capacity, kReplayAhead);
-  const std::size_t headroom = std::max<std::size_t>(1, limit / 8);
-  space_.wait(lock, [&] { return closed_ || heap_.size() + headroom <= limit; });
+  // Headroom for what one chunk may hold.
+  const std::size_t headroom = std::max<std::size_t>(1, replay_limit() / 8);
+  if (closed_ || heap_.size() + headroom <= replay_limit()) return !closed_;
+  // Once full, wait until fusion has taken half: one wake-up per half a queue,
+  // not one per measurement.
+  ++producers_waiting_;
+  space_.wait(lock, [&] { return closed_ || heap_.size() <= replay_low_mark(); });
+  --producers_waiting_;
   return !closed_;
 }
 

@@ -70,13 +70,18 @@ class MeasurementQueue {
   /// Blocks until an item may be released; nullopt once every source has
   /// finished (or close() was called) and the queue is empty.
   std::optional<Released> pop();
+  /// pop() for up to `max` items at once, under one lock: blocks as pop() does
+  /// for the first, then takes those that may go now. Fills `out` (cleared
+  /// first; its capacity is reused) and returns how many; 0 as pop()'s nullopt.
+  std::size_t pop_batch(std::vector<Released>& out, std::size_t max);
   /// Stops waiting for watermarks: what is held is released in order, then pop()
   /// returns nullopt.
   void close();
 
-  /// Blocks while the queue holds more than a replay needs ahead of fusion
-  /// (kReplayAhead, or the capacity if smaller, less headroom for one chunk's
-  /// measurements): replay back-pressure. False after close().
+  /// Replay back-pressure: returns at once while the queue holds less than a
+  /// replay needs ahead of fusion (kReplayAhead, or the capacity if smaller,
+  /// less headroom for one chunk's measurements); past that, blocks until fusion
+  /// has drained it to half. False after close().
   bool wait_for_space();
 
   TimeNs watermark(SourceId source) const;
@@ -106,6 +111,9 @@ class MeasurementQueue {
 
   /// With the lock held: may the top item go now? If not, until when to wait.
   bool releasable(std::optional<Clock::time_point>& wait_until) const;
+  Released release_top();  ///< with the lock held and the heap not empty
+  std::size_t replay_limit() const;
+  std::size_t replay_low_mark() const;
 
   Options options_;
   mutable std::mutex mutex_;
@@ -115,6 +123,8 @@ class MeasurementQueue {
   std::vector<Source> sources_;
   bool any_live_ = false;
   bool closed_ = false;
+  bool consumer_waiting_ = false;  ///< pop() is waiting on ready_
+  int producers_waiting_ = 0;      ///< replays waiting on space_
   std::uint64_t next_order_ = 0;
   TimeNs last_released_ns_ = std::numeric_limits<TimeNs>::min();
   Stats stats_;

@@ -131,7 +131,7 @@ void Runtime::Impl::make_filters(const VesselConfig& config) {
   if (config.truth) {
     std::map<std::string, Mounting, std::less<>> mountings;
     for (const auto& s : config.sensors) mountings.emplace(s.name, s.mounting);
-    evaluator.emplace(TruthTrajectory::load(config.truth->file), std::move(mountings));
+    evaluator.emplace(TruthTrajectory::open(config.truth->file), std::move(mountings));
     truth.emplace(*evaluator);
   }
 }

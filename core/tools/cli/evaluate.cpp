@@ -46,17 +46,6 @@ DatasetMapping mapping_for(const VesselConfig& v, const std::vector<std::string>
   return m;
 }
 
-// The GPS stream's measurements inside the outages are taken out.
-std::size_t remove_gps(std::vector<Measurement>& data, const std::string& gps, const std::vector<TimeSpan>& outages) {
-  const auto before = data.size();
-  std::erase_if(data, [&](const Measurement& m) {
-    if (m.header.sensor != gps) return false;
-    return std::any_of(outages.begin(), outages.end(),
-                       [&](const TimeSpan& o) { return o.contains(m.header.t_valid_ns); });
-  });
-  return before - data.size();
-}
-
 std::string health_line(const std::string& name, const FilterHealthReport& h) {
   std::string text = name + ":";
   for (const auto& a : h.aiding)
@@ -78,11 +67,10 @@ nlohmann::json health_json(const FilterHealthReport& h) {
   return {{"aiding", aiding}, {"resets", h.resets}, {"last_reset_reason", h.last_reset_reason}};
 }
 
-// The span scored (--window within the truth's), and the GPS outages of
-// --outages taken out of the data and handed to the evaluator.
+// The span scored (--window within the truth's).
 TimeSpan scoring_span(const EvaluateOptions& options, TimeNs data_start_ns, TruthEvaluator& evaluator) {
-  const std::vector<TruthSample>& truth = evaluator.truth().samples();
-  TimeSpan scored{truth.front().t_ns, truth.back().t_ns + 1};
+  const TruthTrajectory& truth = evaluator.truth();
+  TimeSpan scored{truth.first_ns(), truth.last_ns() + 1};
   if (options.window.empty()) return scored;
   const TimeSpan w = parse_window(options.window, data_start_ns);
   scored = {std::max(scored.begin_ns, w.begin_ns), std::min(scored.end_ns, w.end_ns)};
@@ -91,16 +79,17 @@ TimeSpan scoring_span(const EvaluateOptions& options, TimeNs data_start_ns, Trut
   return scored;
 }
 
-void make_outages(const EvaluateOptions& options, const std::string& gps, TimeSpan scored, Dataset& data,
-                  TruthEvaluator& evaluator) {
-  if (options.outages.empty()) return;
-  const TimeNs start = data.measurements.front().header.t_valid_ns;
+// The GPS outages of --outages, handed to the evaluator; the feeder leaves the
+// GPS stream's measurements inside them out.
+std::vector<TimeSpan> make_outages(const EvaluateOptions& options, TimeNs data_start_ns, TimeSpan scored,
+                                   TruthEvaluator& evaluator) {
+  if (options.outages.empty()) return {};
   const auto outages = spread_outages(parse_outages(options.outages), scored);
-  const std::size_t removed = remove_gps(data.measurements, gps, outages);
   for (const auto& o : outages)
-    spdlog::info("GPS outage {:.1f}–{:.1f} s", ns_to_seconds(o.begin_ns - start), ns_to_seconds(o.end_ns - start));
-  spdlog::info("{} GPS measurements removed in {} outages", removed, outages.size());
+    spdlog::info("GPS outage {:.1f}–{:.1f} s", ns_to_seconds(o.begin_ns - data_start_ns),
+                 ns_to_seconds(o.end_ns - data_start_ns));
   evaluator.set_outages(outages);
+  return outages;
 }
 
 // Adds the filters under evaluation (all, or --filter's) to the pipeline.
@@ -122,7 +111,7 @@ class Scoring : public FusionConsumer {
  public:
   Scoring(TruthEvaluator& evaluator, TimeSpan scored, const Pipeline& pipeline,
           const std::filesystem::path& trajectory_dir)
-      : evaluator_(evaluator), truth_(evaluator.truth().samples()), scored_(scored), pipeline_(pipeline) {
+      : evaluator_(evaluator), scored_(scored), pipeline_(pipeline) {
     for (const auto& f : pipeline.filters()) {
       scored_filters_.push_back(false);
       trajectories_.push_back(
@@ -131,12 +120,12 @@ class Scoring : public FusionConsumer {
   }
 
   void before_fusing(const Measurement& m) override {
-    while (next_ < truth_.size() && truth_[next_].t_ns < m.header.t_valid_ns) score_at(truth_[next_++].t_ns);
+    score_until([&](TimeNs t) { return t < m.header.t_valid_ns; });
     evaluator_.on_measurement(m);
     last_t_ns_ = m.header.t_valid_ns;
   }
   void on_end_of_data() override {
-    while (next_ < truth_.size() && truth_[next_].t_ns <= last_t_ns_) score_at(truth_[next_++].t_ns);
+    score_until([&](TimeNs t) { return t <= last_t_ns_; });
   }
 
   /// The filters that never gave a prediction inside the scored span.
@@ -148,6 +137,18 @@ class Scoring : public FusionConsumer {
   }
 
  private:
+  // Scores at each truth instant after the last one scored while `due` says so.
+  template <typename Due>
+  void score_until(Due due) {
+    TruthTrajectory& truth = evaluator_.truth();
+    while (true) {
+      const std::optional<TimeNs> t = next_ ? truth.sample_after(*next_ - 1) : truth.first_ns();
+      if (!t || !due(*t)) return;
+      score_at(*t);
+      next_ = *t + 1;
+    }
+  }
+
   void score_at(TimeNs t) {
     if (!scored_.contains(t)) return;
     const auto& filters = pipeline_.filters();
@@ -162,24 +163,52 @@ class Scoring : public FusionConsumer {
   }
 
   TruthEvaluator& evaluator_;
-  const std::vector<TruthSample>& truth_;
   TimeSpan scored_;
   const Pipeline& pipeline_;
   std::vector<bool> scored_filters_;
   std::vector<std::unique_ptr<CsvStateOutput>> trajectories_;
-  std::size_t next_ = 0;
+  std::optional<TimeNs> next_;  ///< the earliest truth instant not yet scored
   TimeNs last_t_ns_ = std::numeric_limits<TimeNs>::min();
 };
 
-// The dataset, already in time order, through the queue as one replay source (a
-// feeder thread, held back by the queue's replay back-pressure) while this thread fuses.
-void feed_and_fuse(std::vector<Measurement> measurements, Pipeline& pipeline) {
+// The dataset's measurements: the first, already taken, then the rest as the
+// reader gives them, less the GPS stream's inside the outages.
+struct DatasetFeed {
+  DatasetReader& reader;
+  Measurement first;
+  std::string_view gps;
+  std::vector<TimeSpan> outages;
+  std::size_t removed = 0;
+
+  bool removed_by_outage(const Measurement& m) {
+    if (m.header.sensor != gps) return false;
+    const bool in =
+        std::any_of(outages.begin(), outages.end(), [&](const TimeSpan& o) { return o.contains(m.header.t_valid_ns); });
+    removed += in ? 1 : 0;
+    return in;
+  }
+};
+
+// The dataset through the queue as one replay source, read by a feeder thread
+// (held back by the queue's replay back-pressure) while this thread fuses.
+void feed_and_fuse(DatasetFeed& feed, Pipeline& pipeline) {
   MeasurementQueue& queue = pipeline.queue();
   const SourceId source = queue.add_source("dataset", /*live=*/false);
+  std::exception_ptr reading_failed;
   std::thread feeder([&] {
-    for (Measurement& m : measurements) {
-      if (!queue.wait_for_space()) break;
-      queue.push(source, std::move(m));
+    try {
+      // Back-pressure once per kChunk measurements: within the queue's headroom
+      // for a chunk, and one lock instead of one per measurement.
+      constexpr std::size_t kChunk = 256;
+      std::size_t pushed = 0;
+      std::optional<Measurement> m = std::move(feed.first);
+      for (; m; m = feed.reader.next()) {
+        if (feed.removed_by_outage(*m)) continue;
+        if (pushed++ % kChunk == 0 && !queue.wait_for_space()) break;
+        queue.push(source, std::move(*m));
+      }
+    } catch (...) {
+      reading_failed = std::current_exception();
     }
     queue.finish_source(source);
   });
@@ -191,6 +220,7 @@ void feed_and_fuse(std::vector<Measurement> measurements, Pipeline& pipeline) {
     throw;
   }
   feeder.join();
+  if (reading_failed) std::rethrow_exception(reading_failed);
   if (const auto late = queue.stats().late; late > 0)
     throw std::logic_error(fmt::format("{} dataset measurements were out of time order", late));
 }
@@ -219,23 +249,27 @@ int evaluate_dataset(const EvaluateOptions& options, std::FILE* out) {
   for (const auto& s : vessel.sensors) reading.mountings.emplace(s.name, s.mounting);
   reading.gps_velocity_sigma_mps = options.gps_velocity_sigma_mps;
   if (options.imu_stamp_at_start) reading.imu_stamp = DatasetOptions::ImuStamp::start;
-  Dataset data = load_dataset(options.dataset, mapping, reading);
-  if (!data.truth) throw std::runtime_error(options.dataset.string() + ": no truth.csv to evaluate against");
-  if (data.measurements.empty()) throw std::runtime_error(options.dataset.string() + ": no measurements");
-  spdlog::info("{}: {} IMU, {} GPS, {} magnetometer, {} heading rows (as sensors '{}', '{}', '{}', '{}')",
-               options.dataset.string(), data.imu_rows, data.gps_rows, data.mag_rows, data.heading_rows, mapping.imu,
-               mapping.gps, mapping.mag, mapping.heading);
+  DatasetReader reader(options.dataset, mapping, reading);
+  if (!reader.truth()) throw std::runtime_error(options.dataset.string() + ": no truth.csv to evaluate against");
+  std::optional<Measurement> first = reader.next();
+  if (!first) throw std::runtime_error(options.dataset.string() + ": no measurements");
+  const TimeNs data_start_ns = first->header.t_valid_ns;
 
   // Every state handed in is scored: evaluate hands in one per truth row.
-  TruthEvaluator evaluator(TruthTrajectory::load(*data.truth), reading.mountings, /*max_rate_hz=*/0);
-  const TimeSpan scored = scoring_span(options, data.measurements.front().header.t_valid_ns, evaluator);
-  make_outages(options, mapping.gps, scored, data, evaluator);
+  TruthEvaluator evaluator(TruthTrajectory::open(*reader.truth()), reading.mountings, /*max_rate_hz=*/0);
+  const TimeSpan scored = scoring_span(options, data_start_ns, evaluator);
+  DatasetFeed feed{reader, std::move(*first), mapping.gps, make_outages(options, data_start_ns, scored, evaluator)};
   PluginLoader loader(plugin_search_path(vessel));
   Pipeline pipeline(MeasurementQueue::Options{});
   add_filters(options, vessel, loader, pipeline);
   Scoring scoring(evaluator, scored, pipeline, options.trajectory_dir);
   pipeline.add_consumer(scoring);
-  feed_and_fuse(std::move(data.measurements), pipeline);
+  feed_and_fuse(feed, pipeline);
+  spdlog::info("{}: {} IMU, {} GPS, {} magnetometer, {} heading rows (as sensors '{}', '{}', '{}', '{}')",
+               options.dataset.string(), reader.imu_rows(), reader.gps_rows(), reader.mag_rows(), reader.heading_rows(),
+               mapping.imu, mapping.gps, mapping.mag, mapping.heading);
+  if (!feed.outages.empty())
+    spdlog::info("{} GPS measurements removed in {} outages", feed.removed, feed.outages.size());
 
   const std::vector<std::string> never_aligned = scoring.never_aligned();
   print_results(options, evaluator, pipeline, never_aligned, out);

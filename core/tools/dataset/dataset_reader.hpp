@@ -1,10 +1,12 @@
 #pragma once
 // Reads a dataset folder in the documented CSV layout (docs/dataset-format.md)
-// into time-ordered measurements, so data from elsewhere runs through the
-// filters without the parsers.
+// as one time-ordered stream of measurements, so data from elsewhere runs
+// through the filters without the parsers. The files are read row by row as
+// the measurements are taken: memory does not grow with the dataset's length.
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,15 +38,36 @@ struct DatasetOptions {
   ImuStamp imu_stamp = ImuStamp::end;
 };
 
-struct Dataset {
-  std::vector<Measurement> measurements;  ///< sorted by time of validity
-  std::optional<std::filesystem::path> truth;
-  std::size_t imu_rows = 0, gps_rows = 0, mag_rows = 0, heading_rows = 0;
-};
+class DatasetStream;
 
-/// Loads imu.csv, gps.csv and, when present, mag.csv, heading.csv and truth.csv.
-/// Throws std::runtime_error "file:line: column 'name' (n) …" for a malformed file.
-Dataset load_dataset(const std::filesystem::path& folder, const DatasetMapping& mapping,
-                     const DatasetOptions& options = {});
+class DatasetReader {
+ public:
+  /// Opens imu.csv and gps.csv and, when present, mag.csv and heading.csv, of
+  /// the streams `mapping` uses. The measurements' sensor names point into
+  /// `mapping`, which must outlive them. Throws std::runtime_error
+  /// "file:line: …" for a missing file or column.
+  DatasetReader(const std::filesystem::path& folder, const DatasetMapping& mapping, const DatasetOptions& options = {});
+  ~DatasetReader();
+  DatasetReader(DatasetReader&&) noexcept;
+
+  /// The next measurement by time of validity (at equal times: IMU, GPS fix,
+  /// GPS velocity, magnetometer, heading), nullopt after the last. Each row is
+  /// checked against the SDK's contract (sf/validate.hpp) as a plugin's output
+  /// is. Throws std::runtime_error "file:line: column 'name' (n) …" for a
+  /// malformed row, and for a row dated before the one above it (each file is
+  /// in time order, as a recording is).
+  std::optional<Measurement> next();
+
+  /// Rows read so far: each file's count once next() has given nullopt.
+  std::size_t imu_rows() const, gps_rows() const, mag_rows() const, heading_rows() const;
+  /// truth.csv, when the folder has one.
+  const std::optional<std::filesystem::path>& truth() const { return truth_; }
+
+ private:
+  std::size_t rows_of(std::size_t stream) const;
+
+  std::vector<std::unique_ptr<DatasetStream>> streams_;  ///< imu, gps, mag, heading; null: not read
+  std::optional<std::filesystem::path> truth_;
+};
 
 }  // namespace sf
