@@ -12,6 +12,7 @@ namespace sf {
 // 2: FilterPlugin::health(); 3: resets, NIS mean, GnssFix 2-D/geoid/sources;
 // 4: Measurement gained DepthSounding, WaterSpeed, WaterCurrent and Quantity (the
 //    variant's size and alternatives changed: every plugin must be rebuilt).
-inline constexpr std::uint32_t kAbiVersion = 4;
+// 5: FilterContext::wants_state() (a virtual added: a plugin built for 4 must be rebuilt).
+inline constexpr std::uint32_t kAbiVersion = 5;
 
 }  // namespace sf

@@ -45,6 +45,12 @@ class FilterContext {
   /// Hands a state to every output. The runtime fills state.filter.
   virtual void publish(const FusedState& state) = 0;
   virtual PluginLog& log() = 0;
+  /// Whether a state at t_ns would go anywhere: the outputs take states at their
+  /// own rates by data time (a 10 Hz topic, a 1 Hz track), and evaluate scores
+  /// predictions, so a filter can skip building a state nobody takes (a
+  /// covariance read, a copy). A filter that never asks publishes every state,
+  /// as it may; the runtime keeps only those wanted.
+  virtual bool wants_state(TimeNs /*t_ns*/) const { return true; }
 };
 
 class FilterPlugin {

@@ -20,6 +20,7 @@ class StateTopic : public Output {
  public:
   StateTopic(DomainParticipant& p, const DdsTopicConfig& t, std::string vessel)
       : writer_(p, t.name, t.qos), config_(t), vessel_(std::move(vessel)), decimator_(t.rate_hz) {}
+  StateDemand state_demand() const override { return {true, config_.filter, config_.rate_hz}; }
   void on_state(const FusedState& s) override {
     if (!config_.filter.empty() && s.filter != config_.filter) return;
     if (decimator_.admit(s.filter, s.t_ns)) writer_.write(to_message(s, vessel_));
@@ -37,6 +38,7 @@ class WaterQualityTopic : public Output {
  public:
   WaterQualityTopic(DomainParticipant& p, const DdsTopicConfig& t, std::string vessel)
       : writer_(p, t.name, t.qos), config_(t), vessel_(std::move(vessel)) {}
+  StateDemand state_demand() const override { return {false, "", 0}; }
   void on_sample(const GeoreferencedSample& s) override {
     // Soundings and other quantities are not water-quality samples: this topic's
     // subscribers read every record on it as one.
@@ -57,6 +59,7 @@ class MeasurementTopic : public Output {
  public:
   MeasurementTopic(DomainParticipant& p, const DdsTopicConfig& t, std::string vessel)
       : writer_(p, t.name, t.qos), config_(t), vessel_(std::move(vessel)), decimator_(t.rate_hz) {}
+  StateDemand state_demand() const override { return {false, "", 0}; }
   void on_measurement(const Measurement& m) override {
     const auto* payload = m.get_if<Payload>();
     if (payload == nullptr || (!config_.sensor.empty() && m.header.sensor != config_.sensor)) return;
@@ -78,6 +81,7 @@ class Ros2Odometry : public Output {
       : writer_(p, t.name, t.qos), config_(t), decimator_(t.rate_hz) {
     if (t.origin) plane_.emplace(t.origin->lat_deg, t.origin->lon_deg, t.origin->height_m);
   }
+  StateDemand state_demand() const override { return {true, config_.filter, config_.rate_hz}; }
   void on_state(const FusedState& s) override {
     if (s.filter != config_.filter || !s.has(kPositionValid)) return;
     // Without a configured origin, the world frame starts at the first position.
@@ -98,6 +102,9 @@ class Ros2Fix : public Output {
  public:
   Ros2Fix(DomainParticipant& p, const DdsTopicConfig& t)
       : writer_(p, t.name, t.qos), config_(t), decimator_(t.rate_hz) {}
+  StateDemand state_demand() const override {
+    return config_.filter.empty() ? StateDemand{false, "", 0} : StateDemand{true, config_.filter, config_.rate_hz};
+  }
   void on_state(const FusedState& s) override {
     if (config_.filter.empty() || s.filter != config_.filter) return;
     if (decimator_.admit(s.filter, s.t_ns)) writer_.write(ros2::to_nav_sat_fix(s, config_.frame_id));
@@ -121,6 +128,10 @@ class Ros2Imu : public Output {
  public:
   Ros2Imu(DomainParticipant& p, const DdsTopicConfig& t)
       : writer_(p, t.name, t.qos), config_(t), decimator_(t.rate_hz) {}
+  // Every state of its filter: the attitude published with each IMU sample is the latest.
+  StateDemand state_demand() const override {
+    return config_.filter.empty() ? StateDemand{false, "", 0} : StateDemand{true, config_.filter, 0};
+  }
   void on_state(const FusedState& s) override {
     if (!config_.filter.empty() && s.filter == config_.filter) attitude_ = s;
   }

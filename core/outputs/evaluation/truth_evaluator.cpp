@@ -62,6 +62,12 @@ bool TruthEvaluator::in_outage(TimeNs t) const {
   return last_fix_ns_ && t - *last_fix_ns_ > std::max(kNsPerSecond, 3 * fix_interval_ns_);
 }
 
+bool TruthEvaluator::wants_state(std::string_view filter, TimeNs t_ns) const {
+  if (!window_.contains(t_ns)) return false;
+  const auto it = last_scored_ns_.find(filter);
+  return it == last_scored_ns_.end() || t_ns - it->second >= min_spacing_ns_;
+}
+
 void TruthEvaluator::on_state(const FusedState& state) {
   if (!state.has(kPositionValid) || !window_.contains(state.t_ns)) return;
   auto [it, fresh] = last_scored_ns_.try_emplace(std::string(state.filter), state.t_ns);

@@ -73,6 +73,9 @@ class TruthEvaluator {
   void set_outages(std::vector<TimeSpan> outages) { outages_ = std::move(outages); }
 
   void on_state(const FusedState& state);
+  /// Whether on_state() would score a state of `filter` at t (inside the window,
+  /// at most max_rate_hz).
+  bool wants_state(std::string_view filter, TimeNs t_ns) const;
   void on_measurement(const Measurement& measurement);
 
   /// Keyed by filter name and by sensor name.

@@ -11,6 +11,7 @@ class TruthTap : public FusionConsumer {
  public:
   explicit TruthTap(TruthEvaluator& evaluator) : evaluator_(evaluator) {}
   void on_state(const FusedState& state) override { evaluator_.on_state(state); }
+  bool wants_state(std::string_view filter, TimeNs t_ns) const override { return evaluator_.wants_state(filter, t_ns); }
   void on_measurement(const Measurement& m) override { evaluator_.on_measurement(m); }
 
  private:

@@ -29,6 +29,7 @@ class AsyncOutput {
   std::uint64_t dropped() const;
   std::uint64_t written() const;
   std::string describe() const { return output_->describe(); }
+  StateDemand state_demand() const { return output_->state_demand(); }
 
  private:
   using Entry = std::variant<FusedState, Measurement, GeoreferencedSample>;

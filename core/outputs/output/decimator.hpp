@@ -22,16 +22,24 @@ class Decimator {
       last_ns_.emplace(std::string(key), t_ns);
       return true;
     }
-    // A sample stream at exactly the output rate jitters by a few µs: allow 0.1 %
-    // of a period early. Time going backwards (a restarted source) starts afresh.
-    if (t_ns - it->second >= period_ns_ - period_ns_ / 1000 || t_ns < it->second) {
-      it->second = t_ns;
-      return true;
-    }
-    return false;
+    if (!due(it->second, t_ns)) return false;
+    it->second = t_ns;
+    return true;
+  }
+  /// What admit() would answer, without taking the sample.
+  bool would_admit(std::string_view key, TimeNs t_ns) const {
+    if (period_ns_ == 0) return true;
+    const auto it = last_ns_.find(key);
+    return it == last_ns_.end() || due(it->second, t_ns);
   }
 
  private:
+  // A sample stream at exactly the output rate jitters by a few µs: allow 0.1 %
+  // of a period early. Time going backwards (a restarted source) starts afresh.
+  bool due(TimeNs last_ns, TimeNs t_ns) const {
+    return t_ns - last_ns >= period_ns_ - period_ns_ / 1000 || t_ns < last_ns;
+  }
+
   TimeNs period_ns_;
   std::map<std::string, TimeNs, std::less<>> last_ns_;
 };

@@ -11,9 +11,19 @@
 
 namespace sf {
 
+/// Which states an output takes, declared once so that the fusion thread can
+/// leave out the others before they are built (OutputSet).
+struct StateDemand {
+  bool states = true;  ///< false: none at all
+  std::string filter;  ///< empty: every filter's
+  double rate_hz = 0;  ///< by data time, per filter (Decimator); 0: every state
+};
+
 class Output {
  public:
   virtual ~Output() = default;
+  virtual StateDemand state_demand() const { return {}; }
+  /// Gets at least the states state_demand() asks for (maybe more).
   virtual void on_state(const FusedState& /*state*/) {}
   virtual void on_measurement(const Measurement& /*measurement*/) {}
   /// False: raw measurements are not even queued for this output.

@@ -1,5 +1,7 @@
 #include "output/output_set.hpp"
 
+#include <algorithm>
+
 namespace sf {
 
 namespace {
@@ -8,6 +10,7 @@ constexpr std::size_t kOutputQueueCapacity = 8192;
 }  // namespace
 
 void OutputSet::add(std::unique_ptr<Output> output) {
+  gates_.emplace_back(output->state_demand());
   outputs_.push_back(std::make_unique<AsyncOutput>(std::move(output), kOutputQueueCapacity, replay_));
 }
 
@@ -21,8 +24,16 @@ std::vector<OutputSet::Tally> OutputSet::tallies() const {
   return out;
 }
 
+bool OutputSet::wants_state(std::string_view filter, TimeNs t_ns) const {
+  return std::any_of(gates_.begin(), gates_.end(), [&](const StateGate& g) { return g.would_take(filter, t_ns); });
+}
+
 void OutputSet::on_state(const FusedState& state) {
-  for (auto& o : outputs_) o->on_state(state);
+  for (std::size_t i = 0; i < outputs_.size(); ++i) {
+    if (!gates_[i].would_take(state.filter, state.t_ns)) continue;
+    gates_[i].decimator.admit(state.filter, state.t_ns);
+    outputs_[i]->on_state(state);
+  }
 }
 
 void OutputSet::on_measurement(const Measurement& m) {

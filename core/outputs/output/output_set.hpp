@@ -8,6 +8,7 @@
 
 #include "fusion/pipeline.hpp"
 #include "output/async_output.hpp"
+#include "output/decimator.hpp"
 
 namespace sf {
 
@@ -27,18 +28,34 @@ class OutputSet : public FusionConsumer {
   /// Drains and closes every output (after fusion has ended).
   void close();
   /// Destroys the outputs (before the DDS participants their writers belong to).
-  void clear() { outputs_.clear(); }
+  void clear() {
+    outputs_.clear();
+    gates_.clear();
+  }
   /// Per output, what it wrote and dropped (after close()).
   std::vector<Tally> tallies() const;
   bool empty() const { return outputs_.empty(); }
 
+  bool wants_state(std::string_view filter, TimeNs t_ns) const override;
   void on_state(const FusedState& state) override;
   void on_measurement(const Measurement& m) override;
   void on_sample(const GeoreferencedSample& sample);
 
  private:
+  /// An output's StateDemand on the fusion thread: a state goes to the output's
+  /// thread only when its own rule would take it (the same rule: Decimator).
+  struct StateGate {
+    explicit StateGate(const StateDemand& d) : demand(d), decimator(d.rate_hz) {}
+    bool would_take(std::string_view filter, TimeNs t) const {
+      return demand.states && (demand.filter.empty() || filter == demand.filter) && decimator.would_admit(filter, t);
+    }
+    StateDemand demand;
+    Decimator decimator;
+  };
+
   bool replay_;
   std::vector<std::unique_ptr<AsyncOutput>> outputs_;
+  std::vector<StateGate> gates_;  ///< one per output
 };
 
 }  // namespace sf

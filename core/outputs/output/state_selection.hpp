@@ -14,8 +14,11 @@ namespace sf {
 class StateSelection : public Output {
  public:
   StateSelection(std::unique_ptr<Output> inner, std::string filter, double rate_hz)
-      : inner_(std::move(inner)), filter_(std::move(filter)), decimator_(rate_hz) {}
+      : inner_(std::move(inner)), filter_(std::move(filter)), rate_hz_(rate_hz), decimator_(rate_hz) {}
 
+  StateDemand state_demand() const override {
+    return inner_->state_demand().states ? StateDemand{true, filter_, rate_hz_} : StateDemand{false, "", 0};
+  }
   void on_state(const FusedState& state) override {
     if (!filter_.empty() && state.filter != filter_) return;
     if (decimator_.admit(state.filter, state.t_ns)) inner_->on_state(state);
@@ -30,6 +33,7 @@ class StateSelection : public Output {
  private:
   std::unique_ptr<Output> inner_;
   std::string filter_;
+  double rate_hz_;
   Decimator decimator_;
 };
 

@@ -16,6 +16,7 @@ class SurveyOutput : public Output {
  public:
   explicit SurveyOutput(SurveyOutputConfig config);
   ~SurveyOutput() override;
+  StateDemand state_demand() const override { return {true, config_.filter, config_.track_rate_hz}; }
   void on_state(const FusedState& state) override;
   void on_sample(const GeoreferencedSample& sample) override { db_.add_sample(sample); }
   bool wants_samples() const override { return true; }

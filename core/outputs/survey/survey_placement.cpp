@@ -5,7 +5,8 @@ namespace sf {
 SurveyPlacement::SurveyPlacement(FilterChannel& filter, double max_wait_s, double history_s,
                                  std::map<std::string, Eigen::Vector3d, std::less<>> lever_arms,
                                  SampleGeoreferencer::Sink sink)
-    : sink_(std::move(sink)),
+    : filter_(filter.name()),
+      sink_(std::move(sink)),
       georeferencer_(
           filter.name(), max_wait_s, history_s,
           [arms = std::move(lever_arms)](std::string_view sensor) {

@@ -24,6 +24,8 @@ class SurveyPlacement : public FusionConsumer {
                   std::map<std::string, Eigen::Vector3d, std::less<>> lever_arms, SampleGeoreferencer::Sink sink);
 
   void on_state(const FusedState& state) override { georeferencer_.on_state(state); }
+  /// Every state of the placing filter: samples are interpolated between them.
+  bool wants_state(std::string_view filter, TimeNs) const override { return filter == filter_; }
   void on_measurement(const Measurement& m) override;
   void on_finished() override { georeferencer_.flush(); }
 
@@ -32,6 +34,7 @@ class SurveyPlacement : public FusionConsumer {
  private:
   void placed(const GeoreferencedSample& sample);
 
+  std::string filter_;
   SampleGeoreferencer::Sink sink_;
   PlacementCounts counts_[3];  // by SurveyRecord
   SampleGeoreferencer georeferencer_;

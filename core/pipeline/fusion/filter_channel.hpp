@@ -14,6 +14,8 @@ namespace sf {
 class FilterChannel : public FilterContext {
  public:
   using StateHandler = std::function<void(const FusedState&)>;
+  /// Whether anything takes a state of the filter named so at a time.
+  using StateDemand = std::function<bool(std::string_view filter, TimeNs t_ns)>;
 
   FilterChannel(std::string name, std::shared_ptr<PluginLibrary> library, std::unique_ptr<FilterPlugin> plugin,
                 StateHandler on_state);
@@ -37,15 +39,20 @@ class FilterChannel : public FilterContext {
   std::uint64_t failures() const { return failures_; }
   bool disabled() const { return disabled_; }
 
+  /// Set by the pipeline that runs it; without one every state is wanted.
+  void set_state_demand(StateDemand demand) { demand_ = std::move(demand); }
+
   // FilterContext
   void publish(const FusedState& state) override;
   PluginLog& log() override { return log_; }
+  bool wants_state(TimeNs t_ns) const override { return !demand_ || demand_(name_, t_ns); }
 
  private:
   std::string name_;
   std::shared_ptr<PluginLibrary> library_;  // outlives plugin_
   std::unique_ptr<FilterPlugin> plugin_;
   StateHandler on_state_;
+  StateDemand demand_;
   PluginLogSink log_;
   /// Runs one call into the plugin: an exception is counted and logged (the first
   /// few, then every hundredth), and after kMaxFailures the plugin is no longer called.

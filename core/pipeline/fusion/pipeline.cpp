@@ -21,6 +21,7 @@ void Pipeline::add_filter(std::unique_ptr<FilterChannel> filter, const std::vect
       route->filters.push_back(filter.get());
   }
   last_route_ = nullptr;  // routes_ may have moved
+  filter->set_state_demand([this](std::string_view name, TimeNs t) { return state_wanted(name, t); });
   filters_.push_back(std::move(filter));
 }
 
@@ -32,6 +33,11 @@ const Pipeline::Route* Pipeline::route_for(std::string_view sensor) {
     if (r.sensor == sensor) return last_route_ = &r;
   }
   return nullptr;
+}
+
+bool Pipeline::state_wanted(std::string_view filter, TimeNs t_ns) const {
+  return std::any_of(consumers_.begin(), consumers_.end(),
+                     [&](const FusionConsumer* c) { return c->wants_state(filter, t_ns); });
 }
 
 void Pipeline::on_state(const FusedState& state) {

@@ -28,8 +28,12 @@ class FusionConsumer {
   virtual void before_fusing(const Measurement& /*m*/) {}
   /// After the filters that read its sensor have fused `m`.
   virtual void on_measurement(const Measurement& /*m*/) {}
-  /// A state a filter published while fusing.
+  /// A state a filter published while fusing (one some consumer wanted: a
+  /// consumer may get states it did not ask for).
   virtual void on_state(const FusedState& /*state*/) {}
+  /// Whether it takes a state of `filter` at t (asked before the filter builds
+  /// one; states nobody wants are not built). Default: every state.
+  virtual bool wants_state(std::string_view /*filter*/, TimeNs /*t_ns*/) const { return true; }
   /// The queue is empty and every source has finished; the filters can still predict.
   virtual void on_end_of_data() {}
   /// The filters have finished (their last states are out).
@@ -77,6 +81,7 @@ class Pipeline {
   const Route* route_for(std::string_view sensor);
   void fuse_one(const Measurement& m);
   void on_state(const FusedState& state);
+  bool state_wanted(std::string_view filter, TimeNs t_ns) const;
 
   MeasurementQueue queue_;
   std::vector<std::unique_ptr<FilterChannel>> filters_;

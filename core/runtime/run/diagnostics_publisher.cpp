@@ -25,7 +25,12 @@ void DiagnosticsPublisher::close() {
   writers_.clear();
 }
 
+bool DiagnosticsPublisher::wants_state(std::string_view filter, TimeNs t_ns) const {
+  return latest_rate_.would_admit(filter, t_ns);
+}
+
 void DiagnosticsPublisher::on_state(const FusedState& state) {
+  if (!latest_rate_.admit(state.filter, state.t_ns)) return;
   std::lock_guard lock(latest_mutex_);
   latest_states_.insert_or_assign(std::string(state.filter), state);
 }

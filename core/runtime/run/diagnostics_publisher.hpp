@@ -18,6 +18,7 @@
 #include "config/vessel_config.hpp"
 #include "fusion/pipeline.hpp"
 #include "fusion/sensor_channel.hpp"
+#include "output/decimator.hpp"
 #include "run/diagnostics.hpp"
 
 namespace sf {
@@ -37,6 +38,9 @@ class DiagnosticsPublisher : public FusionConsumer {
   void close();
 
   // FusionConsumer (fusion thread)
+  /// Each filter's latest state, kept at 10 Hz of data time: diagnostics publish
+  /// at 1 Hz or less, so it is never more than 0.1 s older than the filter.
+  bool wants_state(std::string_view filter, TimeNs t_ns) const override;
   void on_state(const FusedState& state) override;
   void on_measurement(const Measurement& m) override;
 
@@ -55,6 +59,7 @@ class DiagnosticsPublisher : public FusionConsumer {
 
   std::mutex latest_mutex_;
   std::map<std::string, FusedState, std::less<>> latest_states_;
+  Decimator latest_rate_{10.0};                    ///< fusion thread only
   std::vector<FilterHealthReport> filter_health_;  // by filter, as of the last request
   std::atomic<bool> health_wanted_{false};         // set by a topic's timer
 };

@@ -127,6 +127,8 @@ class Scoring : public FusionConsumer {
   void on_end_of_data() override {
     score_until([&](TimeNs t) { return t <= last_t_ns_; });
   }
+  // Predictions are scored, not the states the filters publish: none is built.
+  bool wants_state(std::string_view, TimeNs) const override { return false; }
 
   /// The filters that never gave a prediction inside the scored span.
   std::vector<std::string> never_aligned() const {

@@ -18,12 +18,10 @@ NavState advance(const NavState& x, const StateRates& r, double dt) {
 
 }  // namespace
 
-void ErrorStateKf::propagate(const ImuInput& u, double dt, const ImuNoise& noise) {
-  if (dt <= 0) return;
-  // Covariance first, linearised about the state at the start of the step.
+void propagate_covariance(ErrorMatrix& P, const NavState& x, const ImuInput& u, double dt, const ImuNoise& noise) {
   ErrorMatrix F;
   Eigen::Matrix<double, kErrorStates, kNoiseStates> G;
-  error_dynamics(x_, u, F, G);
+  error_dynamics(x, u, F, G);
 
   // Φ − I = F dt + ½ (F dt)²: only the attitude, position and velocity rows are
   // non-zero (bias and scale rows of F are zero), so Φ P Φᵀ = P + E P + (E P)ᵀ + E P Eᵀ
@@ -35,12 +33,12 @@ void ErrorStateKf::propagate(const ImuInput& u, double dt, const ImuNoise& noise
   Eigen::Matrix<double, 9, kErrorStates> E = Fdt;
   E.noalias() += (0.5 * Fdt.leftCols<9>()).lazyProduct(Fdt);
   Eigen::Matrix<double, 9, kErrorStates> EP;
-  EP.noalias() = E.lazyProduct(P_);
+  EP.noalias() = E.lazyProduct(P);
   Eigen::Matrix<double, 9, 9> EPEt;
   EPEt.noalias() = EP.lazyProduct(E.transpose());
-  P_.topRows<9>() += EP;
-  P_.leftCols<9>() += EP.transpose();
-  P_.topLeftCorner<9, 9>() += EPEt;
+  P.topRows<9>() += EP;
+  P.leftCols<9>() += EP.transpose();
+  P.topLeftCorner<9, 9>() += EPEt;
 
   // Q_d = G Q Gᵀ dt; G is block diagonal over (attitude, β_g, velocity, β_a).
   const double qgv = noise.gyro_noise_rps_rthz * noise.gyro_noise_rps_rthz;
@@ -48,17 +46,45 @@ void ErrorStateKf::propagate(const ImuInput& u, double dt, const ImuNoise& noise
   const double qav = noise.accel_noise_mps2_rthz * noise.accel_noise_mps2_rthz;
   const double qau = noise.accel_bias_walk_mps3_rthz * noise.accel_bias_walk_mps3_rthz;
   const Matrix3 Ga = G.block<3, 3>(kAtt, 0), Gv = G.block<3, 3>(kVel, 6);
-  P_.block<3, 3>(kAtt, kAtt) += qgv * dt * Ga * Ga.transpose();
-  P_.block<3, 3>(kVel, kVel) += qav * dt * Gv * Gv.transpose();
-  P_.block<3, 3>(kBg, kBg).diagonal().array() += qgu * dt;
-  P_.block<3, 3>(kBa, kBa).diagonal().array() += qau * dt;
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  P.block<3, 3>(kAtt, kAtt) += qgv * dt * Ga * Ga.transpose();
+  P.block<3, 3>(kVel, kVel) += qav * dt * Gv * Gv.transpose();
+  P.block<3, 3>(kBg, kBg).diagonal().array() += qgu * dt;
+  P.block<3, 3>(kBa, kBa).diagonal().array() += qau * dt;
+  P = 0.5 * (P + P.transpose()).eval();
+}
+
+bool ErrorStateKf::propagate(const ImuInput& u, double dt, const ImuNoise& noise) {
+  if (dt <= 0) return false;
+  // Covariance: linearised about the state at the start of the step (or of the
+  // interval gathered), so it is noted before the mean moves on.
+  if (pending_.dt_s == 0) {
+    pending_.x_start = x_;
+    pending_.omega_dt_rad.setZero();
+    pending_.f_dt_mps.setZero();
+  }
+  pending_.omega_dt_rad += u.omega_b_rps * dt;
+  pending_.f_dt_mps += u.f_b_mps2 * dt;
+  pending_.dt_s += dt;
+  pending_.noise = noise;
 
   // Mean: RK2 (midpoint) for position and velocity; attitude by the midpoint body rate.
   const StateRates k1 = state_rates(x_, u);
   const NavState mid = advance(x_, k1, 0.5 * dt);
   const StateRates k2 = state_rates(mid, u);
   x_ = advance(x_, k2, dt);
+
+  // A sliver of tolerance, so that an interval of n samples of dt is not n + 1.
+  if (pending_.dt_s < covariance_interval_s_ * (1 - 1e-6)) return false;
+  bring_covariance_up_to_date();
+  return true;
+}
+
+void ErrorStateKf::bring_covariance_up_to_date() const {
+  if (pending_.dt_s == 0) return;
+  const double dt = pending_.dt_s;
+  const ImuInput mean{pending_.omega_dt_rad / dt, pending_.f_dt_mps / dt};
+  propagate_covariance(P_, pending_.x_start, mean, dt, pending_.noise);
+  pending_.dt_s = 0;
 }
 
 template <int M>
@@ -67,6 +93,7 @@ UpdateResult ErrorStateKf::update(const Eigen::Matrix<double, M, 1>& nu,
                                   const Eigen::Matrix<double, M, M>& R_stated, double gate, double noise_scale) {
   UpdateResult result;
   result.dof = M;
+  bring_covariance_up_to_date();
   const Eigen::Matrix<double, kErrorStates, M> PHt = P_ * H.transpose();
   const Eigen::Matrix<double, M, M> HPHt = H * PHt;
   const Eigen::Matrix<double, M, M> R = noise_scale * R_stated;
@@ -104,6 +131,7 @@ template UpdateResult ErrorStateKf::update<3>(const Eigen::Matrix<double, 3, 1>&
                                               const Eigen::Matrix<double, 3, 3>&, double, double);
 
 bool ErrorStateKf::check_covariance() {
+  bring_covariance_up_to_date();
   const Eigen::LLT<ErrorMatrix> llt(P_);
   if (llt.info() == Eigen::Success && P_.allFinite()) return true;
   // Repair: the nearest symmetric matrix with eigenvalues no smaller than a tiny

@@ -22,16 +22,27 @@ class ErrorStateKf {
   void initialise(const NavState& x, const ErrorMatrix& P) {
     x_ = x;
     P_ = P;
+    pending_.dt_s = 0;
   }
+
+  /// How much time of IMU samples the covariance may gather before it is
+  /// propagated in one step (0: every sample). The mean is integrated at every
+  /// sample whatever this is; P() and update() bring the covariance up to date
+  /// first, so what a caller reads or updates is always at the mean's time.
+  void set_covariance_interval(double interval_s) { covariance_interval_s_ = interval_s; }
 
   /// Integrates the navigation equations over dt with the sample u (second-order
   /// Runge–Kutta for position and velocity, the exact rotation-vector update for
   /// attitude), and the covariance with Φ = I + F dt + ½(F dt)² and the
-  /// rectangular Q_d = G Q Gᵀ dt. At 100 Hz ‖F dt‖ ≤ 3e-3 (turn rate ≤ 0.3 rad/s;
-  /// the Schuler and Earth-rate terms are 10⁴ times smaller), so Φ's truncation
-  /// is (‖F dt‖)³/6 ≈ 5e-9 per step and Q_d's relative error about ‖F dt‖/2 ≈ 2e-3,
-  /// far below what anyone knows of a sensor's noise densities.
-  void propagate(const ImuInput& u, double dt_s, const ImuNoise& noise);
+  /// rectangular Q_d = G Q Gᵀ dt: at each sample, or over the samples of a
+  /// covariance interval at once (set_covariance_interval), F and G taken at the
+  /// interval's first state and its mean IMU input. At 100 Hz ‖F dt‖ ≤ 3e-3 (turn
+  /// rate ≤ 0.3 rad/s; the Schuler and Earth-rate terms are 10⁴ times smaller),
+  /// so Φ's truncation is (‖F dt‖)³/6 ≈ 5e-9 per step and Q_d's relative error
+  /// about ‖F dt‖/2 ≈ 2e-3; over a 40 ms interval 3e-7 and 6e-3, still far below
+  /// what anyone knows of a sensor's noise densities. Returns true when the
+  /// covariance was propagated by this call.
+  bool propagate(const ImuInput& u, double dt_s, const ImuNoise& noise);
 
   /// Innovation ν (M), its Jacobian H (M×21) and noise noise_scale·R: gates on
   /// νᵀS⁻¹ν ≤ gate (gate ≤ 0: no gate) and applies the update, with the
@@ -47,13 +58,36 @@ class ErrorStateKf {
 
   const NavState& x() const { return x_; }
   NavState& x() { return x_; }
-  const ErrorMatrix& P() const { return P_; }
-  ErrorMatrix& P() { return P_; }
+  /// The covariance at the mean's time (a gathered interval propagated first:
+  /// reading it is what makes it due, hence the const member that updates it).
+  const ErrorMatrix& P() const {
+    bring_covariance_up_to_date();
+    return P_;
+  }
+  ErrorMatrix& P() {
+    bring_covariance_up_to_date();
+    return P_;
+  }
 
  private:
+  /// IMU samples whose covariance propagation is still to be done.
+  struct PendingCovariance {
+    NavState x_start;                        ///< the state at the interval's start: F and G are taken here
+    Vector3 omega_dt_rad = Vector3::Zero();  ///< Σ ω dt of the samples
+    Vector3 f_dt_mps = Vector3::Zero();      ///< Σ f dt
+    double dt_s = 0;
+    ImuNoise noise;
+  };
+  void bring_covariance_up_to_date() const;
+
   NavState x_;
-  ErrorMatrix P_ = ErrorMatrix::Identity();
+  mutable ErrorMatrix P_ = ErrorMatrix::Identity();
+  double covariance_interval_s_ = 0;
+  mutable PendingCovariance pending_;
 };
+
+/// Φ P Φᵀ + Q_d over dt, with F and G at the state x and the IMU input u.
+void propagate_covariance(ErrorMatrix& P, const NavState& x, const ImuInput& u, double dt_s, const ImuNoise& noise);
 
 extern template UpdateResult ErrorStateKf::update<1>(const Eigen::Matrix<double, 1, 1>&,
                                                      const Eigen::Matrix<double, 1, kErrorStates>&,

@@ -62,6 +62,9 @@ struct GpsInsConfig {
   /// Declination applied to a magnetometer heading at alignment (rad, E positive).
   double declination_rad = 0.0;
   double max_imu_step_s = 0.02;  ///< longer gaps are integrated in steps of this
+  /// The covariance is propagated once per this much IMU time, the mean at every
+  /// sample (ErrorStateKf::set_covariance_interval; 0: every sample).
+  double covariance_interval_s = 0.02;
   int innovation_window = 20;
 };
 

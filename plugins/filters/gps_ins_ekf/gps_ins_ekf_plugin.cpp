@@ -34,6 +34,9 @@ ins::GpsInsConfig config_from_yaml(const YamlNode& node) {
     c.init_sigma_accel_scale = i.get("sigma_accel_scale", c.init_sigma_accel_scale, positive);
     i.finish();
   }
+  c.covariance_interval_s = p.get("covariance_interval_s", c.covariance_interval_s, [](const double& v) {
+    return v >= 0 && v <= 0.1 ? std::string() : "must be in [0, 0.1] s (0: at every IMU sample)";
+  });
   c.heading_source = p.get<std::string>("heading_source", c.heading_source, [](const std::string& v) {
     return v == "auto" || v == "compass" || v == "magnetometer" || v == "gps_course"
                ? ""
@@ -109,7 +112,7 @@ class GpsInsEkfPlugin : public FilterPlugin {
   explicit GpsInsEkfPlugin(const FilterSetup& setup) : filter_(config_from_yaml(setup.params), setup.inputs) {}
 
   void process(const Measurement& m, FilterContext& context) override {
-    if (filter_.process(m, context.log())) {
+    if (filter_.process(m, context.log()) && context.wants_state(m.header.t_valid_ns)) {
       if (auto s = filter_.state()) context.publish(*s);
     }
   }

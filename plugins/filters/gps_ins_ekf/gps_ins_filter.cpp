@@ -47,6 +47,7 @@ GpsInsFilter::GpsInsFilter(GpsInsConfig config, std::vector<FilterInput> inputs)
       velocity_track_("gps_velocity", track_policy(config_)),
       current_(config_.current_time_constant_s, config_.current_drift_mps_per_sqrt_s) {
   for (const auto& in : inputs) inputs_.emplace_back(in, config_);
+  kf_.set_covariance_interval(config_.covariance_interval_s);
   gate_pos_ = gate(config_.gate_gps_position, 3);
   gate_vel_2d_ = gate(config_.gate_gps_velocity, 2);
   gate_vel_3d_ = gate(config_.gate_gps_velocity, 3);
@@ -82,17 +83,19 @@ bool GpsInsFilter::process(const Measurement& m, PluginLog& log) {
   return false;
 }
 
-void GpsInsFilter::propagate_to(TimeNs t_ns) {
-  if (t_ns <= t_ns_) return;
+bool GpsInsFilter::propagate_to(TimeNs t_ns) {
+  if (t_ns <= t_ns_) return false;
   double remaining = ns_to_seconds(t_ns - t_ns_);
   if (remaining > 5 * config_.max_imu_step_s) ++counters_.imu_gaps;
   // A gap is bridged in short steps with the last sample held (a pure prediction).
+  bool covariance_moved = false;
   while (remaining > 1e-12) {
     const double dt = std::min(remaining, config_.max_imu_step_s);
-    kf_.propagate(last_imu_, dt, config_.noise);
+    covariance_moved = kf_.propagate(last_imu_, dt, config_.noise) || covariance_moved;
     remaining -= dt;
   }
   t_ns_ = t_ns;
+  return covariance_moved;
 }
 
 void GpsInsFilter::on_imu(int index, const Measurement& m, const ImuSample& s, PluginLog& log) {
@@ -128,8 +131,9 @@ void GpsInsFilter::on_inertial(int index, TimeNs t, const ImuInput& u, PluginLog
   if (index == primary_) {
     // The sample closes the interval that ends at its time (zero-order hold).
     last_imu_ = u;
-    propagate_to(t);
-    if (!kf_.P().diagonal().allFinite() || (kf_.P().diagonal().array() <= 0).any()) {
+    // Checked when the covariance moved: reading it at every sample would
+    // propagate it at every sample (ErrorStateKf::set_covariance_interval).
+    if (propagate_to(t) && (!kf_.P().diagonal().allFinite() || (kf_.P().diagonal().array() <= 0).any())) {
       kf_.check_covariance();
       ++counters_.covariance_repairs;
       covariance_repaired_ns_ = t;

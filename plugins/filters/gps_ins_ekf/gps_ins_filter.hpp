@@ -82,7 +82,8 @@ class GpsInsFilter {
   void on_magnetometer(int index, TimeNs t, const Vector3& mag_b, PluginLog& log);
   void on_water_speed(const Measurement& m, const WaterSpeed& w);
   void try_initialise(TimeNs t_ns, PluginLog& log);
-  void propagate_to(TimeNs t_ns);
+  /// True when the covariance moved too (it may gather samples first).
+  bool propagate_to(TimeNs t_ns);
   /// A GPS test's outcome, for the health report and the track monitors;
   /// restarts from GPS when a monitor says the filter has lost track.
   /// `innovation`: in metres (position, NED) or m/s (velocity); `block` the

@@ -102,7 +102,7 @@ class LinearKfPlugin : public FilterPlugin {
     if (outcome == LinearKf::Outcome::initialised) context.log().info("initialised from the first fix");
     if (outcome == LinearKf::Outcome::reset)
       context.log().warn("fixes rejected repeatedly: position restarted from the fix");
-    if (outcome == LinearKf::Outcome::ignored) return;
+    if (outcome == LinearKf::Outcome::ignored || !context.wants_state(m.header.t_valid_ns)) return;
     if (auto state = kf_.state()) context.publish(with_heading(*state));
   }
 
