@@ -1,5 +1,6 @@
-// EKF timings (Google Benchmark): one propagation step, one GPS position update,
-// one heading update. `scripts/bench` builds in Release and runs it.
+// EKF timings (Google Benchmark): one propagation step (covariance at every
+// sample, and gathered over 20 ms as the filter runs by default), one GPS
+// position update, one heading update. `scripts/bench` builds in Release and runs it.
 
 #include <benchmark/benchmark.h>
 
@@ -34,6 +35,19 @@ void BM_Propagate(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Propagate);
+
+// What gps_ins_ekf does per IMU sample with its default covariance_interval_s
+// (0.02 s at 100 Hz: the mean every sample, the covariance every second one).
+void BM_PropagateGathered(benchmark::State& state) {
+  ErrorStateKf kf = settled_filter();
+  kf.set_covariance_interval(0.02);
+  const ImuNoise noise;
+  for (auto _ : state) {
+    kf.propagate(kInput, 0.01, noise);
+    benchmark::DoNotOptimize(kf.x().v_ned_mps(0));
+  }
+}
+BENCHMARK(BM_PropagateGathered);
 
 void BM_GpsPositionUpdate(benchmark::State& state) {
   ErrorStateKf kf = settled_filter();

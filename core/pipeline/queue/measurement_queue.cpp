@@ -29,7 +29,16 @@ MeasurementQueue::PushResult MeasurementQueue::push(SourceId source, Measurement
       ready_.notify_one();
       return PushResult::overflow;
     }
-    heap_.push_back(Item{std::move(measurement), source, next_order_++, Clock::now()});
+    std::uint32_t slot;
+    if (free_slots_.empty()) {
+      slot = static_cast<std::uint32_t>(slots_.size());
+      slots_.emplace_back();
+    } else {
+      slot = free_slots_.back();
+      free_slots_.pop_back();
+    }
+    slots_[slot] = Item{std::move(measurement), source, any_live_ ? Clock::now() : Clock::time_point{}};
+    heap_.push_back(Key{t, next_order_++, slot});
     std::push_heap(heap_.begin(), heap_.end(), Later{});
     ++stats_.pushed;
     stats_.max_size = std::max(stats_.max_size, heap_.size());
@@ -61,13 +70,12 @@ bool MeasurementQueue::releasable(std::optional<Clock::time_point>& wait_until) 
   wait_until.reset();
   if (heap_.empty()) return false;
   if (closed_ || heap_.size() >= options_.capacity) return true;
-  const Item& top = heap_.front();
-  const TimeNs t = top.measurement.header.t_valid_ns;
+  const TimeNs t = heap_.front().t_valid_ns;
   const bool all_past =
       std::all_of(sources_.begin(), sources_.end(), [t](const Source& s) { return s.finished || s.watermark >= t; });
   if (all_past) return true;
   if (any_live_) {
-    const auto deadline = top.arrived + options_.reorder_window;
+    const auto deadline = slots_[heap_.front().slot].arrived + options_.reorder_window;
     if (Clock::now() >= deadline) return true;
     wait_until = deadline;
   }
@@ -107,14 +115,16 @@ std::size_t MeasurementQueue::pop_batch(std::vector<Released>& out, std::size_t 
 MeasurementQueue::Released MeasurementQueue::release_top() {
   if (heap_.size() >= options_.capacity && !closed_) {
     // Count as forced only when the ordering rule alone would not have allowed it.
-    const TimeNs t = heap_.front().measurement.header.t_valid_ns;
+    const TimeNs t = heap_.front().t_valid_ns;
     const bool by_rule =
         std::all_of(sources_.begin(), sources_.end(), [t](const Source& s) { return s.finished || s.watermark >= t; });
     if (!by_rule) ++stats_.forced;
   }
   std::pop_heap(heap_.begin(), heap_.end(), Later{});
-  Released out{heap_.back().source, std::move(heap_.back().measurement)};
+  const std::uint32_t slot = heap_.back().slot;
   heap_.pop_back();
+  Released out{slots_[slot].source, std::move(slots_[slot].measurement)};
+  free_slots_.push_back(slot);
   last_released_ns_ = std::max(last_released_ns_, out.measurement.header.t_valid_ns);
   ++stats_.released;
   return out;

@@ -89,16 +89,21 @@ class MeasurementQueue {
   Stats stats() const;
 
  private:
+  // The heap orders small keys; the measurements stay in their slots, so that
+  // a push or a pop moves a measurement once rather than at every level of the heap.
   struct Item {
     Measurement measurement;
     SourceId source;
+    Clock::time_point arrived;  ///< for the reorder window (live sources only)
+  };
+  struct Key {
+    TimeNs t_valid_ns;
     std::uint64_t order;  // push order: ties in time release in arrival order
-    Clock::time_point arrived;
+    std::uint32_t slot;   // in slots_
   };
   struct Later {
-    bool operator()(const Item& a, const Item& b) const {
-      if (a.measurement.header.t_valid_ns != b.measurement.header.t_valid_ns)
-        return a.measurement.header.t_valid_ns > b.measurement.header.t_valid_ns;
+    bool operator()(const Key& a, const Key& b) const {
+      if (a.t_valid_ns != b.t_valid_ns) return a.t_valid_ns > b.t_valid_ns;
       return a.order > b.order;
     }
   };
@@ -119,7 +124,9 @@ class MeasurementQueue {
   mutable std::mutex mutex_;
   std::condition_variable ready_;
   std::condition_variable space_;
-  std::vector<Item> heap_;  // a binary heap under Later: the earliest item at front()
+  std::vector<Key> heap_;  // a binary heap under Later: the earliest item at front()
+  std::vector<Item> slots_;
+  std::vector<std::uint32_t> free_slots_;
   std::vector<Source> sources_;
   bool any_live_ = false;
   bool closed_ = false;

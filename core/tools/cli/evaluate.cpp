@@ -142,12 +142,20 @@ class Scoring : public FusionConsumer {
   // Scores at each truth instant after the last one scored while `due` says so.
   template <typename Due>
   void score_until(Due due) {
-    TruthTrajectory& truth = evaluator_.truth();
     while (true) {
-      const std::optional<TimeNs> t = next_ ? truth.sample_after(*next_ - 1) : truth.first_ns();
-      if (!t || !due(*t)) return;
-      score_at(*t);
-      next_ = *t + 1;
+      if (!next_instant_) {
+        if (truth_ended_) return;
+        TruthTrajectory& truth = evaluator_.truth();
+        next_instant_ = last_instant_ ? truth.sample_after(*last_instant_) : truth.first_ns();
+        if (!next_instant_) {
+          truth_ended_ = true;
+          return;
+        }
+      }
+      if (!due(*next_instant_)) return;
+      last_instant_ = next_instant_;
+      next_instant_.reset();
+      score_at(*last_instant_);
     }
   }
 
@@ -169,7 +177,9 @@ class Scoring : public FusionConsumer {
   const Pipeline& pipeline_;
   std::vector<bool> scored_filters_;
   std::vector<std::unique_ptr<CsvStateOutput>> trajectories_;
-  std::optional<TimeNs> next_;  ///< the earliest truth instant not yet scored
+  std::optional<TimeNs> next_instant_;  ///< the earliest truth instant not yet scored, once looked up
+  std::optional<TimeNs> last_instant_;  ///< the latest scored
+  bool truth_ended_ = false;
   TimeNs last_t_ns_ = std::numeric_limits<TimeNs>::min();
 };
 

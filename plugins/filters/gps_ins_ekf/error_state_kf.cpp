@@ -25,17 +25,33 @@ void propagate_covariance(ErrorMatrix& P, const NavState& x, const ImuInput& u, 
 
   // Φ − I = F dt + ½ (F dt)²: only the attitude, position and velocity rows are
   // non-zero (bias and scale rows of F are zero), so Φ P Φᵀ = P + E P + (E P)ᵀ + E P Eᵀ
-  // with E the top 9 rows of Φ − I.
-  // Coefficient-based (lazy) products: at these fixed sizes a little quicker than
-  // Eigen's blocked GEMM and its packing (bench/ekf_bench: 2.09 vs 2.17 µs per
-  // step). These three products are ~70 % of a step.
+  // with E the top 9 rows of Φ − I, E = (I + ½ A) F₉ dt where A is the first nine
+  // columns of F₉ dt. F₉'s other columns are mostly zero (error_dynamics): the
+  // attitude rows see the gyro bias and scale factor through diagonals, the
+  // position rows nothing past the velocity, the velocity rows the accelerometer's
+  // through full 3×3 blocks. The products below skip those zeros, a quarter of
+  // the arithmetic of the dense E P (bench/ekf_bench measures the step).
   const Eigen::Matrix<double, 9, kErrorStates> Fdt = F.topRows<9>() * dt;
-  Eigen::Matrix<double, 9, kErrorStates> E = Fdt;
-  E.noalias() += (0.5 * Fdt.leftCols<9>()).lazyProduct(Fdt);
-  Eigen::Matrix<double, 9, kErrorStates> EP;
-  EP.noalias() = E.lazyProduct(P);
-  Eigen::Matrix<double, 9, 9> EPEt;
-  EPEt.noalias() = EP.lazyProduct(E.transpose());
+  const Eigen::Matrix<double, 9, 9> A = Fdt.leftCols<9>();
+  Eigen::Matrix<double, 9, kErrorStates> FdtP;
+  FdtP.middleRows<3>(kAtt).noalias() = A.middleRows<3>(kAtt).lazyProduct(P.topRows<9>());
+  FdtP.middleRows<3>(kAtt).noalias() += Fdt.block<3, 3>(kAtt, kBg).diagonal().asDiagonal() * P.middleRows<3>(kBg);
+  FdtP.middleRows<3>(kAtt).noalias() += Fdt.block<3, 3>(kAtt, kKg).diagonal().asDiagonal() * P.middleRows<3>(kKg);
+  FdtP.middleRows<3>(kPos).noalias() = Fdt.block<3, 6>(kPos, kPos).lazyProduct(P.middleRows<6>(kPos));
+  FdtP.middleRows<3>(kVel).noalias() = A.middleRows<3>(kVel).lazyProduct(P.topRows<9>());
+  FdtP.middleRows<3>(kVel).noalias() += Fdt.block<3, 3>(kVel, kBa).lazyProduct(P.middleRows<3>(kBa));
+  FdtP.middleRows<3>(kVel).noalias() += Fdt.block<3, 3>(kVel, kKa).lazyProduct(P.middleRows<3>(kKa));
+  Eigen::Matrix<double, 9, kErrorStates> EP = FdtP;
+  EP.noalias() += (0.5 * A).lazyProduct(FdtP);
+  // E P Eᵀ = (E P F₉ᵀ dt)(I + ½ A)ᵀ, F₉ᵀ's zeros skipped as above.
+  Eigen::Matrix<double, 9, 9> EPFt;
+  EPFt.noalias() = EP.leftCols<9>().lazyProduct(A.transpose());
+  EPFt.middleCols<3>(kAtt).noalias() += EP.middleCols<3>(kBg) * Fdt.block<3, 3>(kAtt, kBg).diagonal().asDiagonal();
+  EPFt.middleCols<3>(kAtt).noalias() += EP.middleCols<3>(kKg) * Fdt.block<3, 3>(kAtt, kKg).diagonal().asDiagonal();
+  EPFt.middleCols<3>(kVel).noalias() += EP.middleCols<3>(kBa).lazyProduct(Fdt.block<3, 3>(kVel, kBa).transpose());
+  EPFt.middleCols<3>(kVel).noalias() += EP.middleCols<3>(kKa).lazyProduct(Fdt.block<3, 3>(kVel, kKa).transpose());
+  Eigen::Matrix<double, 9, 9> EPEt = EPFt;
+  EPEt.noalias() += EPFt.lazyProduct(0.5 * A.transpose());
   P.topRows<9>() += EP;
   P.leftCols<9>() += EP.transpose();
   P.topLeftCorner<9, 9>() += EPEt;
@@ -50,7 +66,9 @@ void propagate_covariance(ErrorMatrix& P, const NavState& x, const ImuInput& u, 
   P.block<3, 3>(kVel, kVel) += qav * dt * Gv * Gv.transpose();
   P.block<3, 3>(kBg, kBg).diagonal().array() += qgu * dt;
   P.block<3, 3>(kBa, kBa).diagonal().array() += qau * dt;
-  P = 0.5 * (P + P.transpose()).eval();
+  // Only the top-left block can have lost its symmetry (two sums added in
+  // either order, and E P Eᵀ): the rest was changed by a block and its transpose.
+  P.topLeftCorner<9, 9>() = 0.5 * (P.topLeftCorner<9, 9>() + P.topLeftCorner<9, 9>().transpose()).eval();
 }
 
 bool ErrorStateKf::propagate(const ImuInput& u, double dt, const ImuNoise& noise) {
@@ -94,7 +112,8 @@ UpdateResult ErrorStateKf::update(const Eigen::Matrix<double, M, 1>& nu,
   UpdateResult result;
   result.dof = M;
   bring_covariance_up_to_date();
-  const Eigen::Matrix<double, kErrorStates, M> PHt = P_ * H.transpose();
+  Eigen::Matrix<double, kErrorStates, M> PHt;
+  PHt.noalias() = P_.lazyProduct(H.transpose());
   const Eigen::Matrix<double, M, M> HPHt = H * PHt;
   const Eigen::Matrix<double, M, M> R = noise_scale * R_stated;
   const Eigen::Matrix<double, M, M> S = HPHt + R;
@@ -107,12 +126,14 @@ UpdateResult ErrorStateKf::update(const Eigen::Matrix<double, M, 1>& nu,
   if (gate > 0 && result.nis > gate) return result;
 
   const Eigen::Matrix<double, kErrorStates, M> K = llt.solve(PHt.transpose()).transpose();
-  // Joseph form, expanded without approximation: with A = I − KH and H P = (P Hᵀ)ᵀ,
-  // A P Aᵀ + K R Kᵀ = P − K (PHᵀ)ᵀ − (PHᵀ − K (S − R)) Kᵀ + K R Kᵀ.
-  const Eigen::Matrix<double, kErrorStates, M> APHt = PHt - K * (S - R);
-  P_ -= K * PHt.transpose();
-  P_ -= APHt * K.transpose();
-  P_ += K * R * K.transpose();
+  // Joseph form, expanded without approximation and valid for any gain: with
+  // A = I − KH and H P = (P Hᵀ)ᵀ, A P Aᵀ + K R Kᵀ = P − X − Xᵀ + K S Kᵀ, X = K (PHᵀ)ᵀ.
+  // Two 21×21 products of inner size M, coefficient-based (lazy) at these sizes.
+  ErrorMatrix X, KSKt;
+  X.noalias() = K.lazyProduct(PHt.transpose());
+  const Eigen::Matrix<double, kErrorStates, M> KS = K * S;
+  KSKt.noalias() = KS.lazyProduct(K.transpose());
+  P_ += KSKt - X - X.transpose();
   P_ = 0.5 * (P_ + P_.transpose()).eval();
 
   x_ = apply_error(x_, K * nu);

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "error_state_kf.hpp"
+#include "measurement_models.hpp"
 #include "sf/geodesy.hpp"
 
 namespace sf::ins {
@@ -52,6 +55,78 @@ TEST(GpsInsPropagation, CovarianceGrowsAsTheNoiseDensitiesSay) {
   EXPECT_NEAR(kf.P()(kVel + 2, kVel + 2), velocity_var, 1e-3 * velocity_var);
   const double heading_var = sq(noise.gyro_noise_rps_rthz) * t + sq(noise.gyro_bias_walk_rps2_rthz) * t * t * t / 3;
   EXPECT_NEAR(kf.P()(kAtt + 2, kAtt + 2), heading_var, 1e-3 * heading_var);
+}
+
+// The covariance gathered over an interval (ErrorStateKf::set_covariance_interval)
+// against the same filter propagating it at every sample. Over an interval T the
+// gathered step linearises once, at the interval's first state and mean input,
+// where the per-sample steps linearise at each sample: their Φ differ to first
+// order by Σ (F_i − F̄) dt, which is F's change across the interval, ω T / 2 of
+// its attitude-dependent blocks (0.15 % at 0.3 rad/s and 20 ms), and Q_d not at
+// all to first order (G Q Gᵀ turns with the attitude but the densities are the
+// same on every axis). The GPS updates then contract what difference there is.
+// So the two agree to within a few tenths of a percent of each σ (2e-4 observed);
+// the stated tolerance for "accuracy unchanged" is 1 % of each σ, asserted here.
+// A gathering that lost samples (an interval's dt not summed, its mean input
+// wrong) moves the σ by tens of percent.
+TEST(GpsInsPropagation, CovarianceGatheredOver20MsAgreesWithEverySampleToAPercentOfEachSigma) {
+  NavState x;
+  x.p_llh = {deg_to_rad(46.5), deg_to_rad(6.6), 420.0};
+  x.v_ned_mps = {2.0, 0.0, 0.0};
+  // A boat turning at 0.3 rad/s at 2 m/s, rolling ±3° every 4 s.
+  auto imu_at = [](double t) {
+    const double roll_rate = deg_to_rad(3.0) * (2 * kPi / 4.0) * std::cos(2 * kPi * t / 4.0);
+    return ImuInput{Vector3(roll_rate, 0.0, 0.3), Vector3(0.0, 0.6, -9.806)};
+  };
+  ErrorMatrix P = ErrorMatrix::Zero();
+  const Matrix3 to_llh = metres_to_llh(x.p_llh);
+  P.block<3, 3>(kPos, kPos) = to_llh * Matrix3::Identity() * 4.0 * to_llh;
+  P.block<3, 3>(kVel, kVel).diagonal().setConstant(0.01);
+  P.block<3, 3>(kAtt, kAtt).diagonal() << 1e-4, 1e-4, 1e-3;
+  P.block<3, 3>(kBg, kBg).diagonal().setConstant(1e-6);
+  P.block<3, 3>(kBa, kBa).diagonal().setConstant(1e-4);
+  P.block<3, 3>(kKg, kKg).diagonal().setConstant(1e-5);
+  P.block<3, 3>(kKa, kKa).diagonal().setConstant(1e-5);
+  ErrorStateKf every, gathered;
+  every.initialise(x, P);
+  gathered.initialise(x, P);
+  gathered.set_covariance_interval(0.02);
+  const ImuNoise noise;
+  const Matrix3 R = to_llh * Matrix3::Identity() * 2.25 * to_llh;  // 1.5 m fixes at 5 Hz
+  int covariance_steps = 0;
+  for (int i = 1; i <= 6000; ++i) {  // 60 s at 100 Hz
+    const ImuInput u = imu_at(0.01 * i);
+    every.propagate(u, 0.01, noise);
+    covariance_steps += gathered.propagate(u, 0.01, noise) ? 1 : 0;
+    if (i % 20 != 0) continue;
+    for (ErrorStateKf* kf : {&every, &gathered}) {
+      const Linearised<3> h = gps_position(kf->x(), Vector3::Zero());
+      kf->update<3>(Vector3::Zero(), h.H, R, 0.0);
+    }
+  }
+  EXPECT_EQ(covariance_steps, 3000);  // every second sample: the gathering is real
+  const Eigen::Matrix<double, kErrorStates, 1> sigma_every = every.P().diagonal().cwiseSqrt();
+  const Eigen::Matrix<double, kErrorStates, 1> sigma_gathered = gathered.P().diagonal().cwiseSqrt();
+  const double worst = (sigma_gathered.cwiseQuotient(sigma_every).array() - 1.0).abs().maxCoeff();
+  std::printf("largest relative difference of a σ after 60 s: %.2e (tolerance 1e-2)\n", worst);
+  EXPECT_LT(worst, 0.01);
+}
+
+TEST(GpsInsPropagation, ReadingTheCovarianceMidIntervalBringsItUpToTheMeansTime) {
+  NavState x;
+  x.p_llh = {deg_to_rad(46.5), deg_to_rad(6.6), 420.0};
+  ErrorStateKf every, gathered;
+  every.initialise(x, ErrorMatrix::Identity() * 1e-6);
+  gathered.initialise(x, ErrorMatrix::Identity() * 1e-6);
+  gathered.set_covariance_interval(0.05);
+  const ImuInput u{Vector3(0.01, -0.02, 0.2), Vector3(0.1, 0.3, -9.79)};
+  // One sample into a 50 ms interval: nothing propagated yet, but what is read
+  // is the covariance at the sample's time, the same step as the per-sample filter's.
+  EXPECT_TRUE(every.propagate(u, 0.01, ImuNoise{}));
+  EXPECT_FALSE(gathered.propagate(u, 0.01, ImuNoise{}));
+  const double scale = every.P().cwiseAbs().maxCoeff();
+  EXPECT_LT((gathered.P() - every.P()).cwiseAbs().maxCoeff(), 1e-12 * scale);
+  EXPECT_GT((gathered.P() - ErrorMatrix::Identity() * 1e-6).cwiseAbs().maxCoeff(), 1e-9);  // it did move
 }
 
 }  // namespace
