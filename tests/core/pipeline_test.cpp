@@ -5,7 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <mutex>
 #include <thread>
+
+#include "output/decimator.hpp"
+#include "output/output_set.hpp"
 
 namespace sf {
 namespace {
@@ -123,6 +127,140 @@ TEST(Pipeline, ASourceFedFromAnotherThreadIsFusedCompletelyUnderBackPressure) {
   for (int i = 0; i < kCount; ++i) ASSERT_EQ(fused[i], i);
   EXPECT_LE(q.stats().max_size, MeasurementQueue::kReplayAhead);
   EXPECT_EQ(q.stats().late, 0u);
+}
+
+// A filter that builds a state only when one is wanted, and counts what it built.
+class AskingFilter : public FilterPlugin {
+ public:
+  explicit AskingFilter(std::vector<TimeNs>& built) : built_(built) {}
+  void process(const Measurement& m, FilterContext& context) override {
+    if (!context.wants_state(m.header.t_valid_ns)) return;
+    built_.push_back(m.header.t_valid_ns);
+    FusedState s;
+    s.t_ns = m.header.t_valid_ns;
+    context.publish(s);
+  }
+  std::optional<FusedState> predict(TimeNs) const override { return std::nullopt; }
+
+ private:
+  std::vector<TimeNs>& built_;
+};
+
+// Takes the states at multiples of `every_ns` (none when 0), and records all it gets.
+class Picky : public FusionConsumer {
+ public:
+  explicit Picky(TimeNs every_ns) : every_ns_(every_ns) {}
+  bool wants_state(std::string_view filter, TimeNs t) const override {
+    return filter == "asker" && every_ns_ > 0 && t % every_ns_ == 0;
+  }
+  void on_state(const FusedState& s) override { got.push_back(s.t_ns); }
+  std::vector<TimeNs> got;
+
+ private:
+  TimeNs every_ns_;
+};
+
+void fuse_fixes(Pipeline& pipeline, int count) {
+  MeasurementQueue& q = pipeline.queue();
+  const SourceId source = q.add_source("replay", false);
+  for (int i = 1; i <= count; ++i) q.push(source, fix("gps", 10 * i));
+  q.finish_source(source);
+  pipeline.fuse();
+}
+
+TEST(Pipeline, AStateIsBuiltOnlyWhenSomeConsumerTakesIt) {
+  // Given a filter that asks before building, and consumers that take every
+  // second state, every third, or none,
+  Pipeline pipeline(MeasurementQueue::Options{});
+  std::vector<TimeNs> built;
+  pipeline.add_filter(std::make_unique<FilterChannel>("asker", nullptr, std::make_unique<AskingFilter>(built),
+                                                      pipeline.state_handler()),
+                      {"gps"});
+  Picky second(20), third(30), none(0);
+  pipeline.add_consumer(second);
+  pipeline.add_consumer(third);
+  pipeline.add_consumer(none);
+  // when six fixes are fused,
+  fuse_fixes(pipeline, 6);
+  // then only the states one of them takes were built, and each consumer got
+  // those (a consumer may get more than it asked for).
+  const std::vector<TimeNs> wanted{20, 30, 40, 60};
+  EXPECT_EQ(built, wanted);
+  EXPECT_EQ(second.got, wanted);
+  EXPECT_EQ(none.got, wanted);
+  EXPECT_EQ(pipeline.stats().states_out, 4u);
+}
+
+TEST(Pipeline, WithNoConsumerTakingStatesNoneIsBuilt) {
+  Pipeline pipeline(MeasurementQueue::Options{});
+  std::vector<TimeNs> built;
+  pipeline.add_filter(std::make_unique<FilterChannel>("asker", nullptr, std::make_unique<AskingFilter>(built),
+                                                      pipeline.state_handler()),
+                      {"gps"});
+  Picky none(0);
+  pipeline.add_consumer(none);
+  fuse_fixes(pipeline, 6);
+  EXPECT_TRUE(built.empty());
+}
+
+// An output that decimates its states itself, as the DDS topics do, and records them.
+class DecimatingOutput : public Output {
+ public:
+  DecimatingOutput(StateDemand demand, std::vector<TimeNs>& written)
+      : demand_(std::move(demand)), decimator_(demand_.rate_hz), written_(written) {}
+  StateDemand state_demand() const override { return demand_; }
+  void on_state(const FusedState& s) override {
+    if (!demand_.filter.empty() && s.filter != demand_.filter) return;
+    if (decimator_.admit(s.filter, s.t_ns)) written_.push_back(s.t_ns);
+  }
+  std::string describe() const override { return "decimating"; }
+
+ private:
+  StateDemand demand_;
+  Decimator decimator_;
+  std::vector<TimeNs>& written_;
+};
+
+TEST(OutputSet, AskedForStatesAtItsOutputsRatesWritesWhatEachWouldHaveWrittenOfThemAll) {
+  // Given a 10 Hz output of the EKF's states and a 4 Hz one of the KF's, and 100 Hz
+  // states of both with some jitter,
+  std::vector<TimeNs> ekf_10hz, kf_4hz;
+  OutputSet outputs(/*replay=*/true);
+  outputs.add(std::make_unique<DecimatingOutput>(StateDemand{true, "ekf", 10.0}, ekf_10hz));
+  outputs.add(std::make_unique<DecimatingOutput>(StateDemand{true, "kf", 4.0}, kf_4hz));
+  Decimator all_ekf(10.0), all_kf(4.0);
+  std::vector<TimeNs> expected_ekf, expected_kf;
+  std::size_t built = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const TimeNs t = i * 10'000'000LL + (i % 7) * 300'000LL;
+    for (const char* filter : {"ekf", "kf", "other"}) {
+      // what each output would have written had it been handed every state
+      if (std::string_view(filter) == "ekf" && all_ekf.admit(filter, t)) expected_ekf.push_back(t);
+      if (std::string_view(filter) == "kf" && all_kf.admit(filter, t)) expected_kf.push_back(t);
+      // when the states are built only where the set wants one,
+      if (!outputs.wants_state(filter, t)) continue;
+      ++built;
+      FusedState s;
+      s.t_ns = t;
+      s.filter = filter;
+      outputs.on_state(s);
+    }
+  }
+  outputs.close();
+  // then each output wrote the same states, and only those were built: at most
+  // 10 + 4 a second over the 10 s, plus each decimator's first, of 3000.
+  EXPECT_EQ(ekf_10hz, expected_ekf);
+  EXPECT_EQ(kf_4hz, expected_kf);
+  EXPECT_EQ(built, expected_ekf.size() + expected_kf.size());
+  EXPECT_LE(built, 10u * (10 + 4) + 2);
+}
+
+TEST(OutputSet, AnOutputOfMeasurementsOnlyWantsNoState) {
+  std::vector<TimeNs> written;
+  OutputSet outputs(/*replay=*/true);
+  outputs.add(std::make_unique<DecimatingOutput>(StateDemand{false, "", 0}, written));
+  EXPECT_FALSE(outputs.wants_state("ekf", 0));
+  outputs.close();
 }
 
 }  // namespace
