@@ -146,6 +146,14 @@ TEST_F(DatasetStreams, ARowThatBreaksTheSdkContractStopsTheReadAtItsLine) {
   EXPECT_NE(e.find("lat"), std::string::npos) << e;
 }
 
+TEST_F(DatasetStreams, ATimeBeyondTheLayoutsRangeStopsTheReadAtItsLine) {
+  // ±4e9 s keeps every difference of two times inside a 64-bit nanosecond count.
+  write(dir.path() / "mag.csv", "t_s,mx,my,mz\n10.00,20,1,-40\n5e9,20,1,-40\n");
+  const std::string e = error_of([&] { read_all(); });
+  EXPECT_EQ(e.rfind((dir.path() / "mag.csv").string() + ":3: column 't_s' (1): ", 0), 0u) << e;
+  EXPECT_NE(e.find("outside ±4e9 s"), std::string::npos) << e;
+}
+
 // A truth file at 10 Hz for `seconds`, moving north at 1 m/s.
 void write_truth(const std::filesystem::path& file, int seconds) {
   std::ofstream out(file);

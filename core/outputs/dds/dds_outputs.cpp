@@ -83,11 +83,12 @@ class Ros2Odometry : public Output {
   }
   StateDemand state_demand() const override { return {true, config_.filter, config_.rate_hz}; }
   void on_state(const FusedState& s) override {
-    if (s.filter != config_.filter || !s.has(kPositionValid)) return;
+    // Decimated before the position check, as OutputSet's gate for it is
+    // (state_demand), so the two take the same states.
+    if (s.filter != config_.filter || !decimator_.admit(s.filter, s.t_ns) || !s.has(kPositionValid)) return;
     // Without a configured origin, the world frame starts at the first position.
     if (!plane_) plane_.emplace(s.lat_deg, s.lon_deg, s.height_m);
-    if (decimator_.admit(s.filter, s.t_ns))
-      writer_.write(ros2::to_odometry(s, *plane_, config_.frame_id, config_.child_frame_id));
+    writer_.write(ros2::to_odometry(s, *plane_, config_.frame_id, config_.child_frame_id));
   }
   std::string describe() const override { return sf::describe(config_); }
 

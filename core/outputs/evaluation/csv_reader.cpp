@@ -95,6 +95,15 @@ std::string CsvReader::where(int line, int column) const {
   return out;
 }
 
+double CsvReader::time_s(int column) const {
+  constexpr double kLimit_s = 4e9;
+  const double t = at(column);
+  if (!(std::abs(t) <= kLimit_s))
+    throw std::runtime_error(where(column) + ": " + std::to_string(t) +
+                             " s is outside ±4e9 s, the times of the dataset layout (seconds since 1970)");
+  return t;
+}
+
 void CsvReader::require(std::span<const int> columns, std::string_view why) const {
   for (int c : columns)
     if (c >= 0 && empty(at(c))) throw std::runtime_error(where(c) + " is empty: " + std::string(why));

@@ -44,6 +44,10 @@ class CsvReader {
   /// messages (the column 1-based; without it for column −1).
   std::string where(int column) const { return where(line_, column); }
   std::string where(int line, int column) const;
+  /// The current row's time (seconds since 1970, UTC) in `column`: throws
+  /// "file:line: column 'name' (n): … outside …" beyond ±4e9 s (the years 1843 to
+  /// 2096), so that every difference of two times stays a valid nanosecond count.
+  double time_s(int column) const;
   /// Throws "file:line: column 'name' (n) is empty: <why>" if any of `columns` is.
   void require(std::span<const int> columns, std::string_view why) const;
   void require(std::initializer_list<int> columns, std::string_view why) const {

@@ -46,7 +46,7 @@ struct TruthTrajectory::Summary {
 TruthSample TruthTrajectory::read_sample(const CsvReader& r, const Columns& c) {
   r.require({c.t, c.position[0], c.position[1], c.position[2]}, "a truth row needs t_s, lat_deg, lon_deg and h_m");
   TruthSample s;
-  s.t_ns = seconds_to_ns(r.at(c.t));
+  s.t_ns = seconds_to_ns(r.time_s(c.t));
   s.lat_deg = r.at(c.position[0]);
   s.lon_deg = r.at(c.position[1]);
   s.height_m = r.at(c.position[2]);

@@ -5,7 +5,7 @@
 namespace sf {
 
 SurveyOutput::SurveyOutput(SurveyOutputConfig config)
-    : config_(std::move(config)), db_(config_.geopackage, config_.overwrite) {}
+    : config_(std::move(config)), db_(config_.geopackage, config_.overwrite), track_rate_(config_.track_rate_hz) {}
 
 SurveyOutput::~SurveyOutput() {
   try {
@@ -21,9 +21,8 @@ SurveyOutput::~SurveyOutput() {
 }
 
 void SurveyOutput::on_state(const FusedState& s) {
-  if (s.filter != config_.filter || !s.has(kPositionValid) || s.t_ns < next_track_ns_) return;
+  if (s.filter != config_.filter || !track_rate_.admit(s.filter, s.t_ns) || !s.has(kPositionValid)) return;
   db_.add_track_point(s.t_ns, s.lat_deg, s.lon_deg);
-  next_track_ns_ = s.t_ns + static_cast<TimeNs>(1e9 / config_.track_rate_hz);
 }
 
 }  // namespace sf

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "config/survey_config.hpp"
+#include "output/decimator.hpp"
 #include "output/output.hpp"
 #include "survey/survey_database.hpp"
 
@@ -26,7 +27,7 @@ class SurveyOutput : public Output {
  private:
   SurveyOutputConfig config_;
   SurveyDatabase db_;
-  TimeNs next_track_ns_ = 0;
+  Decimator track_rate_;  ///< the same rule as OutputSet's gate for state_demand()
 };
 
 }  // namespace sf

@@ -50,7 +50,7 @@ class DatasetStream {
 
   /// The current row's t_s, which may not go back from the row above's.
   double row_time(int column) {
-    const double t_s = csv_.at(column);
+    const double t_s = csv_.time_s(column);
     if (t_s < last_row_t_s_)
       throw std::runtime_error(
           fmt::format("{}: {} s is before the row above ({} s): the rows of a dataset "
