@@ -38,31 +38,32 @@ constexpr const char* kValid[] = {
     "t_s,lat_deg,lon_deg,h_m,vn,ve,vd,roll_deg,pitch_deg,yaw_deg\n100.0,46.5,6.6,400,1,0,0,0,0,10\n"
     "100.05,46.50000045,6.6,400,1,0,0,0,0,10\n100.1,46.5000009,6.6,400,1,0,0,0,0,10\n"};
 
-class ScratchFolder {
+// One dataset folder per file the input may replace, the other files valid and
+// written once: an input costs one file write.
+class ScratchFolders {
  public:
-  ScratchFolder() {
+  ScratchFolders() {
     std::string pattern = (fs::temp_directory_path() / "seafuse-fuzz-XXXXXX").string();
     if (!mkdtemp(pattern.data())) sf::fuzz::fail("cannot create a scratch folder");
-    dir_ = pattern;
-  }
-  ~ScratchFolder() {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
-  // Every file valid but the one the input replaces.
-  void write(std::size_t replaced, const std::uint8_t* data, std::size_t size) const {
-    for (std::size_t f = 0; f < 5; ++f) {
-      std::ofstream out(dir_ / kFiles[f], std::ios::binary | std::ios::trunc);
-      if (f == replaced)
-        out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-      else
-        out << kValid[f];
+    root_ = pattern;
+    for (std::size_t replaced = 0; replaced < 5; ++replaced) {
+      fs::create_directory(path(replaced));
+      for (std::size_t f = 0; f < 5; ++f)
+        if (f != replaced) std::ofstream(path(replaced) / kFiles[f], std::ios::binary) << kValid[f];
     }
   }
-  const fs::path& path() const { return dir_; }
+  ~ScratchFolders() {
+    std::error_code ignored;
+    fs::remove_all(root_, ignored);
+  }
+  void write(std::size_t replaced, const std::uint8_t* data, std::size_t size) const {
+    std::ofstream out(path(replaced) / kFiles[replaced], std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  fs::path path(std::size_t replaced) const { return root_ / std::to_string(replaced); }
 
  private:
-  fs::path dir_;
+  fs::path root_;
 };
 
 // A malformed file is reported naming one of the dataset's files.
@@ -109,13 +110,13 @@ void read_truth(const fs::path& folder) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const ScratchFolder scratch;
+  static const ScratchFolders scratch;
   if (size == 0) return 0;
   const std::size_t replaced = data[0] % 5;
   scratch.write(replaced, data + 1, size - 1);
   if (replaced == 4)
-    read_truth(scratch.path());
+    read_truth(scratch.path(replaced));
   else
-    read_streams(scratch.path());
+    read_streams(scratch.path(replaced));
   return 0;
 }
