@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <mutex>
 #include <thread>
 
@@ -127,6 +129,44 @@ TEST(Pipeline, ASourceFedFromAnotherThreadIsFusedCompletelyUnderBackPressure) {
   for (int i = 0; i < kCount; ++i) ASSERT_EQ(fused[i], i);
   EXPECT_LE(q.stats().max_size, MeasurementQueue::kReplayAhead);
   EXPECT_EQ(q.stats().late, 0u);
+}
+
+TEST(Pipeline, AReplaySourceFarAheadOfAnotherDoesNotStallFusion) {
+  // Given one replay thread that pushes more of source a than the queue lets a
+  // replay hold ahead of fusion before source b has pushed anything (so nothing
+  // of a may go yet: b's watermark holds it back),
+  Pipeline pipeline(MeasurementQueue::Options{});
+  std::vector<TimeNs> fused;
+  pipeline.add_filter(recording_channel(pipeline, fused), {"gps"});
+  MeasurementQueue& q = pipeline.queue();
+  const SourceId a = q.add_source("a", false), b = q.add_source("b", false);
+  constexpr int kAhead = 2 * static_cast<int>(MeasurementQueue::kReplayAhead);
+  std::atomic<bool> done{false};
+  std::thread feeder([&] {
+    for (int i = 0; i < kAhead; ++i) {
+      if (!q.wait_for_space()) return;
+      q.push(a, fix("gps", 2 * i));
+    }
+    for (int i = 0; i < kAhead; ++i) {
+      if (!q.wait_for_space()) return;
+      q.push(b, fix("gps", 2 * i + 1));
+    }
+    q.finish_source(a);
+    q.finish_source(b);
+  });
+  // A stall would hang: after 20 s the queue is closed, and the count says so.
+  std::thread watchdog([&] {
+    for (int i = 0; i < 200 && !done; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (!done) q.close();
+  });
+  // when it fuses,
+  pipeline.fuse();
+  done = true;
+  feeder.join();
+  watchdog.join();
+  // then everything was fused, in time order.
+  ASSERT_EQ(fused.size(), static_cast<std::size_t>(2 * kAhead));
+  for (int i = 0; i < 2 * kAhead; ++i) ASSERT_EQ(fused[i], i);
 }
 
 // A filter that builds a state only when one is wanted, and counts what it built.

@@ -96,6 +96,9 @@ std::size_t MeasurementQueue::pop_batch(std::vector<Released>& out, std::size_t 
     const bool all_finished = std::all_of(sources_.begin(), sources_.end(), [](const Source& s) { return s.finished; });
     if (heap_.empty() && (closed_ || all_finished)) return 0;
     consumer_waiting_ = true;
+    // Nothing may go until some source moves on: a replay waiting for space must
+    // push now, however full the queue (else neither side could go on).
+    if (producers_waiting_ > 0) space_.notify_all();
     if (wait_until) {
       ready_.wait_until(lock, *wait_until);
     } else {
@@ -142,10 +145,17 @@ bool MeasurementQueue::wait_for_space() {
   // Headroom for what one chunk may hold.
   const std::size_t headroom = std::max<std::size_t>(1, replay_limit() / 8);
   if (closed_ || heap_.size() + headroom <= replay_limit()) return !closed_;
-  // Once full, wait until fusion has taken half: one wake-up per half a queue,
-  // not one per measurement.
+  // Once full, wait until fusion has taken half (one wake-up per half a queue,
+  // not one per measurement), or until fusion waits for data: what it holds
+  // cannot go before some source's watermark moves (a chunk of one file far
+  // ahead of another's), so the replay must push whatever the queue holds.
   ++producers_waiting_;
-  space_.wait(lock, [&] { return closed_ || heap_.size() <= replay_low_mark(); });
+  // (Fusion's flag alone is not enough: it stays set until fusion runs again,
+  // after a push has given it something to take.)
+  std::optional<Clock::time_point> ignored;
+  space_.wait(lock, [&] {
+    return closed_ || heap_.size() <= replay_low_mark() || (consumer_waiting_ && !releasable(ignored));
+  });
   --producers_waiting_;
   return !closed_;
 }

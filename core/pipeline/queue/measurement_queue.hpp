@@ -81,7 +81,8 @@ class MeasurementQueue {
   /// Replay back-pressure: returns at once while the queue holds less than a
   /// replay needs ahead of fusion (kReplayAhead, or the capacity if smaller,
   /// less headroom for one chunk's measurements); past that, blocks until fusion
-  /// has drained it to half. False after close().
+  /// has drained it to half, or until fusion waits for data (what is queued
+  /// cannot go before some source moves on). False after close().
   bool wait_for_space();
 
   TimeNs watermark(SourceId source) const;
