@@ -280,4 +280,8 @@ outputs:                      # optional
     geojson: out/survey.geojson    # exports written at exit
     csv: out/samples.csv
     track_rate_hz: 1
+    # While the file cannot be written (a full disk), records wait in memory and
+    # are written once it can; beyond this many the oldest are given up and
+    # counted (diagnostics' outputs topic, the log). ~28 h of a 1 Hz sonde.
+    hold_records: 100000
   # truth: {file: sim/truth.csv}  # a simulator's true trajectory: prints RMS errors at exit

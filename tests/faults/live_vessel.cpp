@@ -51,6 +51,12 @@ LiveVessel::LiveVessel(LiveVesselOptions options) : options_(std::move(options))
   }
   wires["imu"] = std::make_unique<PtyWire>(dir / "imu");
   wires["compass"] = std::make_unique<PtyWire>(dir / "compass");
+  std::string sonde;
+  if (options_.sonde) {
+    wires["sonde"] = std::make_unique<PtyWire>(dir / "sonde");
+    sonde = "  - {name: sonde, plugin: ysi_sonde, transport: " + serial(dir / "sonde") +
+            ", mounting: {lever_arm_m: [0.5, 0, 0.6]}, params: {latency_ms: 100}}\n";
+  }
 
   const auto yaml = dir.write("boat.yaml", R"(vessel: fault-boat
 log: {level: info, stats_interval_s: 3600}
@@ -64,7 +70,7 @@ sensors:
     plugin: nmea_compass
     transport: )" + serial(dir / "compass") + R"(
     params: {declination_deg: 2.5, sigma_heading_deg: 0.55, latency_ms: 20}
-filters:
+)" + sonde + R"(filters:
   - {name: ekf, plugin: gps_ins_ekf, inputs: [imu, gps, compass], params: {heading_source: compass}}
 outputs:
   files:

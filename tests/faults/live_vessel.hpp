@@ -25,6 +25,8 @@ struct LiveVesselOptions {
   std::function<void(sim::SurveyConfig&)> scenario;
   /// Extra YAML under `outputs:` (indented two spaces).
   std::string outputs;
+  /// A YSI sonde on a pseudo-terminal (sensor "sonde"), for outputs.survey.
+  bool sonde = false;
   /// Extra YAML under `queue:` (e.g. "capacity: 512").
   std::string queue = "reorder_window_ms: 100";
 };

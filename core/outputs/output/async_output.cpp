@@ -40,6 +40,46 @@ void AsyncOutput::enqueue(Entry entry) {
   wake_.notify_one();
 }
 
+void AsyncOutput::deliver(const Entry& e) {
+  try {
+    if (const auto* s = std::get_if<FusedState>(&e)) {
+      output_->on_state(*s);
+    } else if (const auto* m = std::get_if<Measurement>(&e)) {
+      output_->on_measurement(*m);
+    } else {
+      output_->on_sample(std::get<GeoreferencedSample>(e));
+    }
+  } catch (const std::exception& ex) {
+    last_error_ = ex.what();
+    std::uint64_t errors = 0;
+    {
+      std::lock_guard lock(mutex_);
+      errors = ++errors_;
+    }
+    // A disk or link that fails fails for every record: the first and every
+    // thousandth are enough for the log; diagnostics carry the count.
+    if (errors % 1000 == 1) spdlog::error("{}: {} ({} errors so far)", output_->describe(), ex.what(), errors);
+  }
+}
+
+void AsyncOutput::flush_and_assess() {
+  try {
+    output_->flush();
+  } catch (const std::exception& ex) {
+    last_error_ = ex.what();
+    std::lock_guard lock(mutex_);
+    if (errors_++ % 1000 == 0) spdlog::error("{}: {}", output_->describe(), ex.what());
+  }
+  OutputHealth health = output_->health();
+  std::lock_guard lock(mutex_);
+  if (errors_ != errors_before_flush_ && health.state == "ok") {
+    health.state = "failing";
+    health.last_error = last_error_;
+  }
+  errors_before_flush_ = errors_;
+  health_ = std::move(health);
+}
+
 void AsyncOutput::run() {
   using namespace std::chrono_literals;
   auto last_flush = std::chrono::steady_clock::now();
@@ -51,22 +91,10 @@ void AsyncOutput::run() {
     const bool closing = closing_;
     lock.unlock();
     space_.notify_all();
-    for (const Entry& e : batch) {
-      try {
-        if (const auto* s = std::get_if<FusedState>(&e)) {
-          output_->on_state(*s);
-        } else if (const auto* m = std::get_if<Measurement>(&e)) {
-          output_->on_measurement(*m);
-        } else {
-          output_->on_sample(std::get<GeoreferencedSample>(e));
-        }
-      } catch (const std::exception& ex) {
-        spdlog::error("{}: {}", output_->describe(), ex.what());
-      }
-    }
+    for (const Entry& e : batch) deliver(e);
     // Flush about once a second, so a power cut loses at most that much.
     if (closing || std::chrono::steady_clock::now() - last_flush >= 1s) {
-      output_->flush();
+      flush_and_assess();
       last_flush = std::chrono::steady_clock::now();
     }
     lock.lock();
@@ -94,6 +122,16 @@ std::uint64_t AsyncOutput::dropped() const {
 std::uint64_t AsyncOutput::written() const {
   std::lock_guard lock(mutex_);
   return written_;
+}
+
+OutputHealth AsyncOutput::health() const {
+  std::lock_guard lock(mutex_);
+  return health_;
+}
+
+std::uint64_t AsyncOutput::errors() const {
+  std::lock_guard lock(mutex_);
+  return errors_;
 }
 
 }  // namespace sf

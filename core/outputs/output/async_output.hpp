@@ -28,6 +28,11 @@ class AsyncOutput {
 
   std::uint64_t dropped() const;
   std::uint64_t written() const;
+  /// The output's health as of its last flush; an output that threw since its
+  /// previous flush is "failing" with the exception's message.
+  OutputHealth health() const;
+  /// Exceptions the output threw (each logged, the first of a run of them at once).
+  std::uint64_t errors() const;
   std::string describe() const { return output_->describe(); }
   StateDemand state_demand() const { return output_->state_demand(); }
 
@@ -35,6 +40,8 @@ class AsyncOutput {
   using Entry = std::variant<FusedState, Measurement, GeoreferencedSample>;
   void enqueue(Entry entry);
   void run();
+  void deliver(const Entry& entry);
+  void flush_and_assess();
 
   std::unique_ptr<Output> output_;
   bool wants_measurements_, wants_samples_;
@@ -47,6 +54,10 @@ class AsyncOutput {
   bool closing_ = false;
   std::uint64_t dropped_ = 0;
   std::uint64_t written_ = 0;
+  std::uint64_t errors_ = 0;
+  std::uint64_t errors_before_flush_ = 0;  ///< run()'s thread only
+  std::string last_error_;                 ///< run()'s thread only
+  OutputHealth health_;
   std::thread thread_;
 };
 

@@ -3,6 +3,7 @@
 // Output directly: it goes through AsyncOutput, so a slow disk or network never
 // stalls fusion.
 
+#include <cstdint>
 #include <string>
 
 #include "output/georeferenced_sample.hpp"
@@ -19,6 +20,14 @@ struct StateDemand {
   double rate_hz = 0;  ///< by data time, per filter (Decimator); 0: every state
 };
 
+/// How an output fares, as its own thread sees it (Output::health()).
+struct OutputHealth {
+  std::string state = "ok";  ///< ok | failing (cannot write: holding what it has)
+  std::uint64_t held = 0;    ///< records kept in memory, not yet durable
+  std::uint64_t lost = 0;    ///< records given up: more to hold than the bound
+  std::string last_error;    ///< the latest failure, naming the file ("" when none)
+};
+
 class Output {
  public:
   virtual ~Output() = default;
@@ -33,6 +42,8 @@ class Output {
   virtual bool wants_samples() const { return false; }
   /// Makes everything written so far durable (called at shutdown and periodically).
   virtual void flush() {}
+  /// Called on the output's thread after each flush (AsyncOutput keeps a copy).
+  virtual OutputHealth health() const { return {}; }
   virtual std::string describe() const = 0;
 };
 

@@ -24,6 +24,12 @@ std::vector<OutputSet::Tally> OutputSet::tallies() const {
   return out;
 }
 
+std::vector<OutputSet::Report> OutputSet::reports() const {
+  std::vector<Report> out;
+  for (const auto& o : outputs_) out.push_back({o->describe(), o->health(), o->written(), o->dropped(), o->errors()});
+  return out;
+}
+
 bool OutputSet::wants_state(std::string_view filter, TimeNs t_ns) const {
   return std::any_of(gates_.begin(), gates_.end(), [&](const StateGate& g) { return g.would_take(filter, t_ns); });
 }

@@ -34,6 +34,13 @@ class OutputSet : public FusionConsumer {
   }
   /// Per output, what it wrote and dropped (after close()).
   std::vector<Tally> tallies() const;
+  /// Per output, how it fares now (any thread).
+  struct Report {
+    std::string output;
+    OutputHealth health;
+    std::uint64_t written = 0, dropped = 0, errors = 0;
+  };
+  std::vector<Report> reports() const;
   bool empty() const { return outputs_.empty(); }
 
   bool wants_state(std::string_view filter, TimeNs t_ns) const override;

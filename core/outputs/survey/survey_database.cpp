@@ -7,6 +7,7 @@
 #include <gdal_priv.h>
 #include <gdal_utils.h>
 #include <ogrsf_frmts.h>
+#include <spdlog/spdlog.h>
 
 namespace sf {
 
@@ -14,7 +15,13 @@ namespace {
 
 void register_drivers() {
   static std::once_flag once;
-  std::call_once(once, [] { GDALAllRegister(); });
+  std::call_once(once, [] {
+    GDALAllRegister();
+    // GDAL prints its errors on stderr; ours name the file and carry GDAL's
+    // message (CPLGetLastErrorMsg), so GDAL's own go to the debug log.
+    CPLSetErrorHandler(
+        [](CPLErr, CPLErrorNum number, const char* message) { spdlog::debug("GDAL error {}: {}", number, message); });
+  });
 }
 
 [[noreturn]] void fail(const std::filesystem::path& file, const std::string& what) {
@@ -167,6 +174,12 @@ void SurveyDatabase::commit() {
     segment_.erase(segment_.begin(), segment_.end() - 1);
   }
   if (in_transaction_ && dataset_->CommitTransaction() != OGRERR_NONE) fail(file_, "commit failed");
+  in_transaction_ = dataset_->StartTransaction() == OGRERR_NONE;
+}
+
+void SurveyDatabase::rollback() {
+  segment_.clear();
+  if (in_transaction_) dataset_->RollbackTransaction();
   in_transaction_ = dataset_->StartTransaction() == OGRERR_NONE;
 }
 

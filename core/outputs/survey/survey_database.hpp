@@ -36,8 +36,12 @@ class SurveyDatabase {
   void add_sample(const GeoreferencedSample& sample);
   /// A point of the track; points between commits become one segment.
   void add_track_point(TimeNs t_ns, double lat_deg, double lon_deg);
-  /// Ends the current transaction (and starts the next one).
+  /// Ends the current transaction (and starts the next one). Throws
+  /// std::runtime_error naming the file when it fails (a full disk): call
+  /// rollback() then, and nothing of the transaction is in the file.
   void commit();
+  /// Gives up the current transaction and the track points not yet written.
+  void rollback();
 
   /// Writes the samples layer to GeoJSON and CSV (longitude/latitude columns).
   void export_to(const std::filesystem::path& geojson, const std::filesystem::path& csv);

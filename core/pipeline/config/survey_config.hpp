@@ -2,6 +2,7 @@
 // outputs.survey of a vessel file: where the survey
 // database goes and which filter places its records.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -15,6 +16,10 @@ struct SurveyOutputConfig {
   bool overwrite = false;              ///< replace an existing file (else append to it)
   std::filesystem::path geojson, csv;  ///< exports written at the end; may be empty
   double track_rate_hz = 1.0;
+  /// Records (samples, soundings, quantities) held in memory while the file
+  /// cannot be written (a full disk), the oldest given up beyond: ~28 h of a
+  /// 1 Hz sonde, ~3 h of a 10 Hz sounder, at most ~60 MB.
+  int hold_records = 100000;
 };
 
 }  // namespace sf

@@ -268,6 +268,8 @@ VesselConfig load_vessel_config(const std::filesystem::path& file, VesselUse use
       if (auto g = sp.optional<std::string>("geojson")) c.geojson = resolve(base_dir, *g);
       if (auto csv = sp.optional<std::string>("csv")) c.csv = resolve(base_dir, *csv);
       c.track_rate_hz = sp.get("track_rate_hz", c.track_rate_hz, positive);
+      c.hold_records = sp.get<int>("hold_records", c.hold_records,
+                                   [](const int& n) { return n >= 1 ? std::string() : "must be at least 1"; });
       sp.finish();
       v.survey = c;
     }

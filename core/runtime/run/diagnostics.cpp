@@ -37,9 +37,12 @@ SensorHealth assess_sensor(const std::string& sensor, const SensorCounters& now,
 struct DiagnosticsWriter::Writers {
   Writers(eprosima::fastdds::dds::DomainParticipant& p, const DdsTopicConfig& t)
       // Keyed by sensor and by filter: "keep last 1" keeps the latest of each.
-      : sensors(p, t.name + "/sensors", t.qos), filters(p, t.name + "/filters", t.qos) {}
+      : sensors(p, t.name + "/sensors", t.qos),
+        filters(p, t.name + "/filters", t.qos),
+        outputs(p, t.name + "/outputs", t.qos) {}
   TopicWriter<msg::SensorDiagnostics, msg::SensorDiagnosticsPubSubType> sensors;
   TopicWriter<msg::FilterDiagnostics, msg::FilterDiagnosticsPubSubType> filters;
+  TopicWriter<msg::OutputDiagnostics, msg::OutputDiagnosticsPubSubType> outputs;
 };
 
 DiagnosticsWriter::DiagnosticsWriter(eprosima::fastdds::dds::DomainParticipant& participant,
@@ -49,7 +52,7 @@ DiagnosticsWriter::DiagnosticsWriter(eprosima::fastdds::dds::DomainParticipant& 
 DiagnosticsWriter::~DiagnosticsWriter() = default;
 
 void DiagnosticsWriter::write(const std::vector<SensorHealth>& sensors, const std::vector<FilterStatus>& filters,
-                              TimeNs now_ns) {
+                              const std::vector<OutputSet::Report>& outputs, TimeNs now_ns) {
   for (const auto& s : sensors) {
     msg::SensorDiagnostics m;
     m.vessel(vessel_);
@@ -97,6 +100,20 @@ void DiagnosticsWriter::write(const std::vector<SensorHealth>& sensors, const st
     m.since_reset_s(f.health.resets == 0 || !f.latest ? -1.0 : ns_to_seconds(f.latest->t_ns - f.health.last_reset_ns));
     m.last_reset_reason(f.health.last_reset_reason);
     writers_->filters.write(m);
+  }
+  for (const auto& o : outputs) {
+    msg::OutputDiagnostics m;
+    m.vessel(vessel_);
+    m.output(o.output);
+    m.t_ns(now_ns);
+    m.state(o.health.state);
+    m.written(o.written);
+    m.held(o.health.held);
+    m.lost(o.health.lost);
+    m.dropped(o.dropped);
+    m.errors(o.errors);
+    m.last_error(o.health.last_error);
+    writers_->outputs.write(m);
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include "config/dds_config.hpp"
 #include "fusion/sensor_channel.hpp"
+#include "output/output_set.hpp"
 #include "sf/filter_health.hpp"
 #include "sf/fused_state.hpp"
 
@@ -43,7 +44,8 @@ class DiagnosticsWriter {
   DiagnosticsWriter(eprosima::fastdds::dds::DomainParticipant& participant, const DdsTopicConfig& topic,
                     std::string vessel);
   ~DiagnosticsWriter();
-  void write(const std::vector<SensorHealth>& sensors, const std::vector<FilterStatus>& filters, TimeNs now_ns);
+  void write(const std::vector<SensorHealth>& sensors, const std::vector<FilterStatus>& filters,
+             const std::vector<OutputSet::Report>& outputs, TimeNs now_ns);
   const DdsTopicConfig& topic() const { return topic_; }
 
  private:

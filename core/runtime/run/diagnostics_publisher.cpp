@@ -93,7 +93,7 @@ void DiagnosticsPublisher::publish(std::size_t d) {
                                     !sensors_[s]->transport().connected()));
     before_[d][s] = c;
   }
-  writer.write(sensors, filters, now);
+  writer.write(sensors, filters, outputs_ ? outputs_->reports() : std::vector<OutputSet::Report>{}, now);
   health_wanted_ = true;  // fresh filter health for the next period
 }
 

@@ -30,6 +30,8 @@ class DiagnosticsPublisher : public FusionConsumer {
   ~DiagnosticsPublisher() override;
 
   void add_writer(std::unique_ptr<DiagnosticsWriter> writer) { writers_.push_back(std::move(writer)); }
+  /// The run's outputs, whose health goes on ".../outputs" (they outlive the timers).
+  void set_outputs(const OutputSet& outputs) { outputs_ = &outputs; }
   bool empty() const { return writers_.empty(); }
   /// Starts one timer per topic on `io`; cancel() on the Asio thread stops them.
   void start(boost::asio::io_context& io);
@@ -54,6 +56,7 @@ class DiagnosticsPublisher : public FusionConsumer {
   const Pipeline& pipeline_;
   const std::vector<FilterConfig>& filter_configs_;
   std::vector<std::unique_ptr<DiagnosticsWriter>> writers_;
+  const OutputSet* outputs_ = nullptr;
   std::vector<std::unique_ptr<boost::asio::steady_timer>> timers_;
   std::vector<std::vector<SensorCounters>> before_;  // by topic, by sensor
 

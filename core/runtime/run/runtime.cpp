@@ -146,7 +146,7 @@ void Runtime::Impl::open_dds_links(const VesselConfig& config) {
     for (const auto& topic : link.topics) {
       if (topic.type != DdsTopicType::diagnostics) continue;
       diagnostics.add_writer(std::make_unique<DiagnosticsWriter>(*participant, topic, config.vessel));
-      spdlog::info("publishing diagnostics on '{}/sensors' and '{}/filters' every {} s", topic.name, topic.name,
+      spdlog::info("publishing diagnostics on '{0}/sensors', '{0}/filters' and '{0}/outputs' every {1} s", topic.name,
                    topic.period_s);
     }
     for (auto& output : make_dds_outputs(link, *participant, config.vessel)) {
@@ -203,6 +203,7 @@ Runtime::Impl::Sources Runtime::Impl::attach_sources(const VesselConfig& config,
 }
 
 void Runtime::Impl::connect_consumers() {
+  diagnostics.set_outputs(outputs);
   if (!diagnostics.empty()) pipeline.add_consumer(diagnostics);
   if (truth) pipeline.add_consumer(*truth);
   if (survey) pipeline.add_consumer(*survey);

@@ -115,6 +115,19 @@ json to_json_message(const msg::SensorDiagnostics& m) {
           {"dropped", m.dropped()},   {"reconnects", m.reconnects()}};
 }
 
+json to_json_message(const msg::OutputDiagnostics& m) {
+  return {{"vessel", m.vessel()},
+          {"output", m.output()},
+          {"t", format_iso8601(m.t_ns())},
+          {"state", m.state()},
+          {"written", m.written()},
+          {"held", m.held()},
+          {"lost", m.lost()},
+          {"dropped", m.dropped()},
+          {"errors", m.errors()},
+          {"last_error", m.last_error()}};
+}
+
 json to_json_message(const msg::FilterDiagnostics& m) {
   json aiding = json::array();
   for (const auto& a : m.aiding())
@@ -220,6 +233,7 @@ const std::map<std::string, Factory>& factories() {
       entry<msg::Quantity, msg::QuantityPubSubType>(),
       entry<msg::SensorDiagnostics, msg::SensorDiagnosticsPubSubType>(),
       entry<msg::FilterDiagnostics, msg::FilterDiagnosticsPubSubType>(),
+      entry<msg::OutputDiagnostics, msg::OutputDiagnosticsPubSubType>(),
       entry<ros2::OdometryMsg, nav_msgs::msg::dds_::Odometry_PubSubType>(),
       entry<ros2::NavSatFixMsg, sensor_msgs::msg::dds_::NavSatFix_PubSubType>(),
       entry<ros2::ImuMsg, sensor_msgs::msg::dds_::Imu_PubSubType>(),
