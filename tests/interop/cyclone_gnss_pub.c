@@ -3,7 +3,12 @@
  * as a sensor input. Prints each published fix (seq, t_valid_ns, lat, lon, h) so
  * the test can compare what the runtime received.
  *
- *   cyclone_gnss_pub <domain> <topic> <count> <rate_hz> <timeout_s>
+ *   cyclone_gnss_pub <domain> <topic> <count> <rate_hz> <timeout_s> [malformed]
+ *
+ * With "malformed", every other sample is a good fix and the ones between are
+ * each broken in one way (the cases of malformed_case() in turn): what a buggy
+ * or hostile writer can put on the topic. Each line then starts with the case's
+ * name ("good" for the good ones).
  *
  * Loopback only, as cyclone_echo. Waits for a reader before the first sample
  * and for every sample to be acknowledged before it exits. */
@@ -22,6 +27,35 @@ static const char* kLoopback =
     "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>50</MaxAutoParticipantIndex>"
     "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>";
 
+/* The ways a sample can be wrong, each applied to an otherwise good fix. */
+static const char* const kCases[] = {"nan_latitude", "infinite_covariance", "negative_variance",
+                                     "asymmetric_covariance", "latitude_100",   "fix_type_200",
+                                     "geoid_source_9",        "huge_sensor_name", "other_sensor",
+                                     "an_hour_ahead",         "before_1970"};
+enum { kCaseCount = sizeof kCases / sizeof kCases[0] };
+
+static char* huge_name(void) {
+  static char name[200001];
+  memset(name, 'g', sizeof name - 1);
+  name[sizeof name - 1] = 0;
+  return name;
+}
+
+static void break_fix(sf_msg_GnssFix* f, int which) {
+  const char* c = kCases[which];
+  if (!strcmp(c, "nan_latitude")) f->lat_deg = 0.0 / 0.0;
+  if (!strcmp(c, "infinite_covariance")) f->cov_ned_m2[4] = 1.0 / 0.0;
+  if (!strcmp(c, "negative_variance")) f->cov_ned_m2[0] = -1.0;
+  if (!strcmp(c, "asymmetric_covariance")) f->cov_ned_m2[1] = 0.5;
+  if (!strcmp(c, "latitude_100")) f->lat_deg = 100.0;
+  if (!strcmp(c, "fix_type_200")) f->fix = 200;
+  if (!strcmp(c, "geoid_source_9")) f->geoid = 9;
+  if (!strcmp(c, "huge_sensor_name")) f->header.sensor = huge_name();
+  if (!strcmp(c, "other_sensor")) f->header.sensor = "not_the_gps";
+  if (!strcmp(c, "an_hour_ahead")) f->header.t_valid_ns += 3600LL * 1000000000LL;
+  if (!strcmp(c, "before_1970")) f->header.t_valid_ns = -5;
+}
+
 static long long utc_now_ns(void) {
   struct timespec ts;
   clock_gettime(CLOCK_REALTIME, &ts);
@@ -29,10 +63,11 @@ static long long utc_now_ns(void) {
 }
 
 int main(int argc, char** argv) {
-  if (argc != 6) {
-    fprintf(stderr, "usage: %s <domain> <topic> <count> <rate_hz> <timeout_s>\n", argv[0]);
+  if (argc != 6 && !(argc == 7 && !strcmp(argv[6], "malformed"))) {
+    fprintf(stderr, "usage: %s <domain> <topic> <count> <rate_hz> <timeout_s> [malformed]\n", argv[0]);
     return 2;
   }
+  const int malformed = argc == 7;
   const dds_domainid_t domain = (dds_domainid_t)atoi(argv[1]);
   const int count = atoi(argv[3]);
   const double rate_hz = atof(argv[4]);
@@ -79,6 +114,9 @@ int main(int argc, char** argv) {
     f.cov_from_receiver = true;
     f.has_height = true;
     f.geoid = 0; /* the receiver's own separation */
+    const int broken = malformed && i % 2 == 1 ? (i / 2) % kCaseCount : -1;
+    if (broken >= 0) break_fix(&f, broken);
+    if (malformed) printf("%s ", broken >= 0 ? kCases[broken] : "good");
     if (dds_write(writer, &f) < 0) {
       fprintf(stderr, "cyclone_gnss_pub: write failed\n");
       return 1;

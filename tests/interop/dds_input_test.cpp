@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -77,6 +78,82 @@ outputs:
   // and the filter made a state from each fix.
   ASSERT_EQ(summary.filters.size(), 1u);
   EXPECT_EQ(summary.filters[0].states_out, static_cast<std::uint64_t>(n));
+}
+
+TEST(DdsInput, MalformedSamplesFromACycloneWriterAreCountedAndNeverFused) {
+  const int domain = test::test_domain(34);
+  test::TempDir dir;
+  const auto file =
+      dir.write("boat.yaml", R"(vessel: x-boat
+sensors:
+  - name: remote_gps
+    transport: {type: dds, topic: seafuse/other_boat/gnss_fix, kind: gnss_fix, sensor: gps}
+filters:
+  - {name: kf, plugin: linear_kf, inputs: [remote_gps]}
+outputs:
+  dds:
+    - {domain: )" + std::to_string(domain) +
+                                 R"(, interfaces: [127.0.0.1], peers: [127.0.0.1], topics: [{type: diagnostics}]}
+  files:
+    - {type: jsonl, content: measurements, path: measurements.jsonl}
+)");
+  // Given a vessel whose GNSS sensor is the DDS topic of sensor "gps",
+  Runtime runtime(load_vessel_config(file));
+  RunSummary summary;
+  std::thread run([&] { summary = runtime.run(); });
+  // when a Cyclone writer sends good fixes with a broken one between each two
+  // (NaN, an infinite or negative or asymmetric covariance, latitude 100°, an
+  // unknown fix type or geoid source, a 200 kB sensor name, another sensor's
+  // name, a time an hour ahead, a time before 1970),
+  const int n = 23;
+  Child publisher(std::string(SF_CYCLONE_GNSS_PUB) + " " + std::to_string(domain) + " seafuse/other_boat/gnss_fix " +
+                  std::to_string(n) + " 20 30 malformed");
+  const auto sent = publisher.lines();
+  const int publisher_status = pclose(publisher.pipe.release());
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the last sample through the reorder window
+  runtime.stop();
+  run.join();
+  ASSERT_EQ(publisher_status, 0) << "the Cyclone publisher found no reader or could not publish";
+  ASSERT_EQ(sent.size(), static_cast<std::size_t>(n));
+  std::vector<long long> good;  // their times of validity
+  int broken = 0, not_ours = 0;
+  for (const std::string& line : sent) {
+    std::stringstream fields(line);
+    std::string name;
+    int seq;
+    long long t;
+    fields >> name >> seq >> t;
+    if (name == "good") {
+      good.push_back(t);
+    } else if (name == "huge_sensor_name" || name == "other_sensor") {
+      ++not_ours;  // another sensor's samples on the topic: not this one's, not an error
+    } else {
+      ++broken;
+    }
+  }
+  ASSERT_EQ(good.size(), 12u);
+  ASSERT_EQ(broken, 9);
+  ASSERT_EQ(not_ours, 2);
+
+  // then each broken sample is counted as a parse error of the sensor, with the
+  // good ones all received (nothing after a broken one was held up),
+  ASSERT_EQ(summary.sensors.size(), 1u);
+  const SensorCounters& c = summary.sensors[0].counters;
+  EXPECT_EQ(c.parse_errors, static_cast<std::uint64_t>(broken));
+  EXPECT_EQ(c.messages, good.size());
+  EXPECT_EQ(c.dropped_late + c.dropped_overflow, 0u);
+  // the measurements are exactly the good ones,
+  std::ifstream in(dir / "measurements.jsonl");
+  std::vector<long long> got;
+  for (std::string line; std::getline(in, line);) {
+    const auto m = nlohmann::json::parse(line);
+    got.push_back(m["t_valid_ns"].get<long long>());
+    EXPECT_TRUE(std::isfinite(m["lat_deg"].get<double>()));
+  }
+  EXPECT_EQ(got, good);
+  // and the filter fused only those.
+  ASSERT_EQ(summary.filters.size(), 1u);
+  EXPECT_EQ(summary.filters[0].states_out, good.size());
 }
 
 }  // namespace
