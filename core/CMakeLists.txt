@@ -115,6 +115,7 @@ add_library(seafuse_runtime STATIC
   runtime/run/diagnostics_publisher.cpp
   runtime/run/runtime.cpp
   runtime/run/sensor_rate_log.cpp
+  runtime/run/host_clock_watch.cpp
 )
 target_include_directories(seafuse_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/runtime)
 target_link_libraries(seafuse_runtime PUBLIC seafuse_pipeline seafuse_dds seafuse_survey seafuse_evaluation)

@@ -4,6 +4,11 @@
 #include <fstream>
 #include <thread>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "config/vessel_config.hpp"
 #include "transport/transport.hpp"
 
@@ -78,10 +83,15 @@ outputs:
     - {type: jsonl, content: measurements, path: measurements.jsonl}
   truth: {file: truth.csv}
 )" + options_.outputs);
-  runtime_ = std::make_unique<Runtime>(load_vessel_config(yaml));
+  vessel_file_ = yaml;
+  if (!options_.in_child_process) runtime_ = std::make_unique<Runtime>(load_vessel_config(yaml));
 }
 
 RunSummary LiveVessel::run(WirePlayer::Edit edit) {
+  if (options_.in_child_process) {
+    run_child(std::move(edit));
+    return {};
+  }
   RunSummary summary;
   std::thread running([&] { summary = runtime_->run(); });
   std::map<std::string, Wire*> targets;
@@ -92,6 +102,45 @@ RunSummary LiveVessel::run(WirePlayer::Edit edit) {
   runtime_->stop();
   running.join();
   return summary;
+}
+
+void LiveVessel::run_child(WirePlayer::Edit edit) {
+  // Everything exec needs is built before fork: after it, in a threaded
+  // process, the child may only make async-signal-safe calls.
+  const std::string program = SF_SEAFUSE, log = (dir / "run.log").string(), file = vessel_file_.string();
+  std::vector<std::string> environment = options_.child_environment;
+  for (char** e = environ; *e; ++e) environment.emplace_back(*e);
+  std::vector<char*> envp,
+      argv{const_cast<char*>(program.c_str()), const_cast<char*>("run"), const_cast<char*>(file.c_str()), nullptr};
+  for (auto& e : environment) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(out, 1);
+    dup2(out, 2);
+    execve(program.c_str(), argv.data(), envp.data());
+    _exit(127);
+  }
+  std::map<std::string, Wire*> targets;
+  for (auto& [name, w] : wires) targets[name] = w.get();
+  player_ = std::make_unique<WirePlayer>(wire_events(files, start_ns), targets, std::move(edit));
+  player_->join();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  kill(pid, SIGTERM);
+  // SIGTERM flushes and closes every output; 20 s is far beyond what that takes.
+  for (int i = 0; i < 200; ++i) {
+    if (waitpid(pid, &child_status, WNOHANG) == pid) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &child_status, 0);
+}
+
+std::string LiveVessel::child_log() const {
+  std::ifstream in(dir / "run.log");
+  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 std::vector<nlohmann::json> LiveVessel::states() const { return read_json_lines(dir / "states.jsonl"); }

@@ -27,6 +27,11 @@ struct LiveVesselOptions {
   std::string outputs;
   /// A YSI sonde on a pseudo-terminal (sensor "sonde"), for outputs.survey.
   bool sonde = false;
+  /// Run the vessel as its own process (`seafuse run`, its log in run.log)
+  /// with these extra environment variables ("NAME=value"), instead of in this
+  /// one: for what must change the runtime's process only (libfaketime).
+  std::vector<std::string> child_environment;
+  bool in_child_process = false;
   /// Extra YAML under `queue:` (e.g. "capacity: 512").
   std::string queue = "reorder_window_ms: 100";
 };
@@ -44,8 +49,12 @@ class LiveVessel {
 
   /// Plays the whole survey (with `edit` injecting faults; it also runs at each
   /// event's time, so it can act on the wires), stops the runtime 0.5 s after
-  /// the last byte, and returns its summary.
+  /// the last byte, and returns its summary (empty for a child process: read
+  /// its files and child_log()).
   RunSummary run(WirePlayer::Edit edit = {});
+  /// A child process's log and exit status (after run()).
+  std::string child_log() const;
+  int child_status = -1;
 
   /// Host time (= the survey's UTC time) at `s` seconds into the survey.
   TimeNs at(double s) const { return start_ns + static_cast<TimeNs>(s * 1e9); }
@@ -71,6 +80,8 @@ class LiveVessel {
 
  private:
   LiveVesselOptions options_;
+  void run_child(WirePlayer::Edit edit);
+  std::filesystem::path vessel_file_;
   std::unique_ptr<Runtime> runtime_;
   std::unique_ptr<WirePlayer> player_;
 };

@@ -32,7 +32,16 @@ class Transport {
   virtual bool connected() const { return true; }
 };
 
-/// Host clock, UTC nanoseconds.
+/// Host clock, UTC nanoseconds, without steps: the system clock's reading at the
+/// first call, carried forward by the monotonic clock. NTP slews both alike, so
+/// the two agree until someone steps the system clock (set by hand, a first NTP
+/// sync, a virtual machine resumed). Stepped, host-stamped measurements would
+/// jump an hour ahead of the GPS's, or go back an hour and be refused as going
+/// back for that hour; this clock keeps going instead (docs/architecture.md,
+/// "Time").
 TimeNs host_now_ns();
+/// How far the system clock is now from host_now_ns(): 0 but for steps (and
+/// the few microseconds between the two readings).
+TimeNs host_clock_step_ns();
 
 }  // namespace sf

@@ -25,6 +25,7 @@
 #include "output/state_selection.hpp"
 #include "run/dds_input.hpp"
 #include "run/diagnostics_publisher.hpp"
+#include "run/host_clock_watch.hpp"
 #include "run/sensor_rate_log.hpp"
 #include "survey/survey_output.hpp"
 #include "transport/replay_transport.hpp"
@@ -321,6 +322,8 @@ RunSummary Runtime::run(bool handle_signals) {
   }
   SensorRateLog rate_log(io, impl.sensors, config_.stats_interval_s);
   rate_log.start();
+  HostClockWatch clock_watch(io);
+  clock_watch.start();
   impl.diagnostics.start(io);
 
   impl.wait_until_done(sources.any_live);
@@ -330,6 +333,7 @@ RunSummary Runtime::run(bool handle_signals) {
   replay_driver.join();
   impl.stop_live_sensors(io, [&] {
     rate_log.cancel();
+    clock_watch.cancel();
     impl.diagnostics.cancel();
     signals.cancel();
   });
