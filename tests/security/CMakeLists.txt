@@ -6,4 +6,6 @@ sf_test(test_security
         check_security_files_test.cpp
         dds_security_config_test.cpp
         secure_delivery_test.cpp
+        secure_input_test.cpp
         LINK seafuse_runtime)
+add_dependencies(test_security linear_kf)

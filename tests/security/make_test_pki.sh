@@ -6,12 +6,17 @@
 #   publisher.pem     CN=seafuse-publisher, signed by ca.pem
 #   subscriber.pem    CN=seafuse-subscriber, signed by ca.pem
 #   intruder.pem      CN=seafuse-subscriber too, but signed by other-ca.pem
+#   feeder-intruder.pem  CN=seafuse-intruder, signed by ca.pem: a valid identity
+#                     whose grant lets it publish only seafuse/intruder_boat/*
 #   expired.pem       CN=seafuse-publisher, signed by ca.pem, valid in 2020 only
 #   sha384-publisher.pem  CN=seafuse-publisher, signed by ca.pem with SHA-384
 #   no-digsig-ca.pem  a CA whose keyUsage lacks digitalSignature (the trap), with
 #                     no-digsig-publisher.pem, no-digsig-subscriber.pem and its
 #                     own signed documents
 #   governance.p7s, permissions.p7s                 signed by ca.pem
+#   open-governance.p7s  signed by ca.pem: governance.p7s without read and write
+#                     access control, so that a participant holding it skips its
+#                     own checks, as a tampered stack would; protections the same
 #   other-governance.p7s, other-permissions.p7s     signed by other-ca.pem
 #   no-digsig-governance.p7s, no-digsig-permissions.p7s  signed by no-digsig-ca.pem
 # Keys (<name>.key) are P-256: Fast DDS 2.9 accepts ecdsa-with-SHA256 and
@@ -54,6 +59,7 @@ ca no-digsig-ca "No digitalSignature CA" "keyCertSign,cRLSign"
 identity publisher seafuse-publisher ca
 identity subscriber seafuse-subscriber ca
 identity intruder seafuse-subscriber other-ca
+identity feeder-intruder seafuse-intruder ca
 identity sha384-publisher seafuse-publisher ca sha384
 identity no-digsig-publisher seafuse-publisher no-digsig-ca
 identity no-digsig-subscriber seafuse-subscriber no-digsig-ca
@@ -111,8 +117,13 @@ cat > governance.xml <<'XML'
 </dds>
 XML
 
+# The same rules with read and write access control off.
+sed -e 's|<enable_read_access_control>true|<enable_read_access_control>false|' \
+    -e 's|<enable_write_access_control>true|<enable_write_access_control>false|' governance.xml > open-governance.xml
+
 # Permissions: both subjects may publish and subscribe to every topic, from
-# yesterday for two days.
+# yesterday for two days; seafuse-intruder may subscribe to every topic and
+# publish only its own boat's.
 grant() {
   cat <<XML
     <grant name="$1">
@@ -123,7 +134,7 @@ grant() {
       </validity>
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
-        <publish><topics><topic>*</topic></topics></publish>
+        <publish><topics><topic>${2:-*}</topic></topics></publish>
         <subscribe><topics><topic>*</topic></topics></subscribe>
       </allow_rule>
       <default>DENY</default>
@@ -137,6 +148,7 @@ XML
   echo '  <permissions>'
   grant seafuse-publisher
   grant seafuse-subscriber
+  grant seafuse-intruder 'seafuse/intruder_boat/*'
   echo '  </permissions>'
   echo '</dds>'
 } > permissions.xml
@@ -146,4 +158,5 @@ for signer in ca other-ca no-digsig-ca; do
   sign governance.xml "$signer" "${prefix}governance.p7s"
   sign permissions.xml "$signer" "${prefix}permissions.p7s"
 done
+sign open-governance.xml ca open-governance.p7s
 rm -f ./*.srl
