@@ -1,6 +1,7 @@
 #include "transport/capture_file.hpp"
 
 #include <cstring>
+#include <sstream>
 #include <stdexcept>
 
 namespace sf {
@@ -16,7 +17,7 @@ void put_le(std::ofstream& out, T value) {
 }
 
 template <class T>
-bool get_le(std::ifstream& in, T& value) {
+bool get_le(std::istream& in, T& value) {
   unsigned char b[sizeof(T)];
   if (!in.read(reinterpret_cast<char*>(b), sizeof b)) return false;
   std::uint64_t v = 0;
@@ -44,20 +45,50 @@ void CaptureWriter::write(TimeNs t_receive_ns, std::span<const std::uint8_t> byt
   out_.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
 }
 
-CaptureReader::CaptureReader(const std::filesystem::path& file) : file_(file), in_(file, std::ios::binary) {
-  char magic[sizeof kCaptureMagic];
-  if (!in_.read(magic, sizeof magic) || std::memcmp(magic, kCaptureMagic, sizeof magic) != 0)
-    throw std::runtime_error(file.string() + ": not a seafuse capture file");
+CaptureReader::CaptureReader(const std::filesystem::path& file)
+    : name_(file.string()), in_(std::make_unique<std::ifstream>(file, std::ios::binary)) {
+  std::error_code ec;
+  size_ = std::filesystem::file_size(file, ec);
+  check_magic();
 }
 
-std::optional<CaptureReader::Record> CaptureReader::next() {
-  Record r;
+CaptureReader::CaptureReader(std::string bytes, std::string name)
+    : name_(std::move(name)), size_(bytes.size()), in_(std::make_unique<std::istringstream>(std::move(bytes))) {
+  check_magic();
+}
+
+void CaptureReader::check_magic() {
+  char magic[sizeof kCaptureMagic];
+  if (!in_->read(magic, sizeof magic) || std::memcmp(magic, kCaptureMagic, sizeof magic) != 0)
+    throw std::runtime_error(name_ + ": not a seafuse capture file");
+  offset_ = sizeof kCaptureMagic;
+}
+
+bool CaptureReader::next(Record& r) {
+  constexpr std::uint64_t kHeaderBytes = 12;
+  if (!error_.empty() || offset_ >= size_) return false;
   std::uint32_t length = 0;
-  if (!get_le(in_, r.t_receive_ns) || !get_le(in_, length)) return std::nullopt;
+  if (size_ - offset_ < kHeaderBytes || !get_le(*in_, r.t_receive_ns) || !get_le(*in_, length)) {
+    error_ = name_ + ": byte " + std::to_string(offset_) + ": a record header cut short (" +
+             std::to_string(size_ - offset_) + " bytes left): the recorder stopped mid-write?";
+    return false;
+  }
+  // The length is checked against what the file holds before anything is
+  // allocated: a corrupt header must not ask for 4 GiB.
+  if (length > size_ - offset_ - kHeaderBytes) {
+    error_ = name_ + ": byte " + std::to_string(offset_) + ": a record of " + std::to_string(length) +
+             " bytes, but only " + std::to_string(size_ - offset_ - kHeaderBytes) +
+             " follow: cut short, or a corrupt header";
+    return false;
+  }
   r.bytes.resize(length);
-  if (!in_.read(reinterpret_cast<char*>(r.bytes.data()), length)) return std::nullopt;
+  if (length > 0 && !in_->read(reinterpret_cast<char*>(r.bytes.data()), length)) {
+    error_ = name_ + ": byte " + std::to_string(offset_) + ": cannot read the record";
+    return false;
+  }
+  offset_ += kHeaderBytes + length;
   bytes_read_ += length;
-  return r;
+  return true;
 }
 
 }  // namespace sf

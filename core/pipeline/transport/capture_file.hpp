@@ -11,8 +11,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <istream>
+#include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "sf/time.hpp"
@@ -37,20 +40,37 @@ class CaptureWriter {
 class CaptureReader {
  public:
   struct Record {
-    TimeNs t_receive_ns;
+    TimeNs t_receive_ns = 0;
     std::vector<std::uint8_t> bytes;
   };
-  /// Throws std::runtime_error when the file is not a capture.
+  /// Throws std::runtime_error naming the file when it is not a capture.
   explicit CaptureReader(const std::filesystem::path& file);
-  /// The next record; nullopt at the end. A record cut short (the recorder was
-  /// killed mid-write) ends the file: what came before it is all kept.
-  std::optional<Record> next();
+  /// A capture already in memory, named `name` in errors (the fuzz target's).
+  CaptureReader(std::string bytes, std::string name);
+
+  /// The next record into `out` (its buffer reused); false at the end. A record
+  /// cut short (the recorder was killed mid-write) or whose length runs past
+  /// the end (a corrupt header) ends the file: what came before it is all kept,
+  /// and error() says where.
+  bool next(Record& out);
+  std::optional<Record> next() {
+    Record r;
+    if (!next(r)) return std::nullopt;
+    return r;
+  }
   std::uint64_t bytes_read() const { return bytes_read_; }
+  /// Why the file ended before its last byte ("" when it ended cleanly):
+  /// "<file>: byte <offset>: …".
+  const std::string& error() const { return error_; }
 
  private:
-  std::filesystem::path file_;
-  std::ifstream in_;
+  void check_magic();
+  std::string name_;
+  std::uint64_t size_ = 0;  ///< of the whole file (before in_: the in-memory constructor reads it first)
+  std::unique_ptr<std::istream> in_;
+  std::uint64_t offset_ = 0;  ///< of the next record
   std::uint64_t bytes_read_ = 0;
+  std::string error_;
 };
 
 }  // namespace sf

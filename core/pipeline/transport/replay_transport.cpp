@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <spdlog/spdlog.h>
+
 namespace sf {
 
 ReplayTransport::ReplayTransport(std::filesystem::path file, double speed, std::size_t chunk_bytes)
@@ -22,10 +24,12 @@ void ReplayTransport::start(BytesHandler on_bytes, LinkHandler on_link) {
 bool ReplayTransport::deliver_next_chunk() {
   if (stopped_) return false;
   if (capture_) {
-    auto record = capture_->next();
-    if (!record) return false;
-    bytes_read_ += record->bytes.size();
-    on_bytes_(record->bytes, record->t_receive_ns);
+    if (!capture_->next(record_)) {
+      if (!capture_->error().empty()) spdlog::warn("{}; the replay ends there", capture_->error());
+      return false;
+    }
+    bytes_read_ += record_.bytes.size();
+    on_bytes_(record_.bytes, record_.t_receive_ns);
     return true;
   }
   if (!in_) return false;

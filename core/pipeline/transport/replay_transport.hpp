@@ -32,6 +32,7 @@ class ReplayTransport : public Transport {
   double speed_;
   std::ifstream in_;
   std::optional<CaptureReader> capture_;
+  CaptureReader::Record record_;  ///< reused: no allocation per record
   std::vector<std::uint8_t> buffer_;
   BytesHandler on_bytes_;
   std::uint64_t bytes_read_ = 0;
