@@ -78,11 +78,14 @@ sensors:
 )" + sonde + R"(filters:
   - {name: ekf, plugin: gps_ins_ekf, inputs: [imu, gps, compass], params: {heading_source: compass}}
 outputs:
-  files:
+)" +
+                                               std::string(options_.json_files ? R"(  files:
     - {type: jsonl, content: states, path: states.jsonl}
     - {type: jsonl, content: measurements, path: measurements.jsonl}
-  truth: {file: truth.csv}
-)" + options_.outputs);
+)"
+                                                                               : "") +
+                                               (options_.truth ? "  truth: {file: truth.csv}\n" : "") +
+                                               options_.outputs);
   vessel_file_ = yaml;
   if (!options_.in_child_process) runtime_ = std::make_unique<Runtime>(load_vessel_config(yaml));
 }
@@ -116,10 +119,14 @@ void LiveVessel::run_child(WirePlayer::Edit edit) {
   envp.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid > 0) child_pid = pid;
   if (pid == 0) {
     const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(out, 1);
     dup2(out, 2);
+    // Nothing of this process's: a pseudo-terminal's master held open here
+    // would keep its device alive when the test unplugs it.
+    close_range(3, ~0u, 0);
     execve(program.c_str(), argv.data(), envp.data());
     _exit(127);
   }
@@ -131,11 +138,12 @@ void LiveVessel::run_child(WirePlayer::Edit edit) {
   kill(pid, SIGTERM);
   // SIGTERM flushes and closes every output; 20 s is far beyond what that takes.
   for (int i = 0; i < 200; ++i) {
-    if (waitpid(pid, &child_status, WNOHANG) == pid) return;
+    if (waitpid(pid, &child_status, WNOHANG) == pid) return void(child_pid = 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   kill(pid, SIGKILL);
   waitpid(pid, &child_status, 0);
+  child_pid = 0;
 }
 
 std::string LiveVessel::child_log() const {

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <functional>
 #include <map>
 #include <memory>
@@ -32,6 +33,11 @@ struct LiveVesselOptions {
   /// one: for what must change the runtime's process only (libfaketime).
   std::vector<std::string> child_environment;
   bool in_child_process = false;
+  /// The states and measurements as JSON lines (states(), measurements()):
+  /// about 300 MB an hour, too much for a soak.
+  bool json_files = true;
+  /// outputs.truth on the simulator's truth.csv (accuracy in the summary).
+  bool truth = true;
   /// Extra YAML under `queue:` (e.g. "capacity: 512").
   std::string queue = "reorder_window_ms: 100";
 };
@@ -55,6 +61,7 @@ class LiveVessel {
   /// A child process's log and exit status (after run()).
   std::string child_log() const;
   int child_status = -1;
+  std::atomic<int> child_pid{0};  ///< while run() runs a child process
 
   /// Host time (= the survey's UTC time) at `s` seconds into the survey.
   TimeNs at(double s) const { return start_ns + static_cast<TimeNs>(s * 1e9); }

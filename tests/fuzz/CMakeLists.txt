@@ -27,6 +27,7 @@ endif()
 add_custom_target(fuzz_targets)
 if(NOT SEAFUSE_FUZZ)
   add_library(sf_fuzz_replay_main OBJECT replay_main.cpp)
+  target_link_libraries(sf_fuzz_replay_main PRIVATE seafuse::sdk)  # fuzz_harness.hpp
 endif()
 
 # sf_fuzz_target(<name> LINK <target>...): fuzz_<name> from fuzz_<name>.cpp.

@@ -1,10 +1,13 @@
 #pragma once
 // What every parser fuzz target shares: a SensorContext that counts what a parser
 // hands over and checks each measurement's contract, and a driver that feeds one
-// input three times — whole, cut into pseudo-random chunks at the same receive
-// time, and cut the same way with receive times advancing like a serial line's —
-// and requires the first two to give the same counts (sensor_plugin.hpp: "chunks
-// split sentences and frames anywhere"). The third is not compared: a parser may
+// input whole and, for one input in kChunkedSampleEvery (chosen by the input's
+// hash, so a crash replays exactly), twice more — cut into pseudo-random chunks
+// at the same receive time, and cut the same way with receive times advancing
+// like a serial line's — and requires the whole and the chunked feeds to give
+// the same counts (sensor_plugin.hpp: "chunks split sentences and frames
+// anywhere"). Sampling keeps the chunk checks on tens of thousands of inputs a
+// minute while every input gets the whole feed's checks at 2–3 times the rate. The third is not compared: a parser may
 // rightly decide by receive time (a sentence source silent for 5 s gives way), so
 // its counts may differ from the all-at-once feed; it still has every measurement
 // checked. A broken check prints what it saw and aborts, which libFuzzer and the
@@ -82,6 +85,9 @@ class CountingContext : public SensorContext, public PluginLog {
   }
 };
 
+/// One input in this many also goes through the two chunked passes.
+inline constexpr std::uint64_t kChunkedSampleEvery = 4;
+
 /// 2026-06-15T09:00:00Z: any realistic receive time.
 inline constexpr TimeNs kStartNs = 1'781'514'000'000'000'000;
 
@@ -91,6 +97,10 @@ inline constexpr TimeNs kStartNs = 1'781'514'000'000'000'000;
 /// start, like a serial line; each pass to a fresh parser from `make()`.
 /// `feed(parser, bytes, t_receive_ns, context)` hands a chunk over;
 /// `finish(parser, context)` ends the input (a plugin's stop()).
+/// Set by the regression runner (replay_main.cpp): every input is also fed chunked.
+inline bool chunk_every_input = false;
+inline bool every_input_chunked() { return chunk_every_input; }
+
 template <class Make, class Feed, class Finish>
 void feed_both_ways(std::span<const std::uint8_t> data, TimeNs ns_per_byte, Make make, Feed feed, Finish finish) {
   const TimeNs end_ns = kStartNs + static_cast<TimeNs>(data.size()) * ns_per_byte;
@@ -100,11 +110,18 @@ void feed_both_ways(std::span<const std::uint8_t> data, TimeNs ns_per_byte, Make
     feed(parser, data, end_ns, whole);
     finish(parser, whole);
   }
+  std::uint64_t hash = 0xcbf29ce484222325ull;  // FNV-1a of the input
+  for (std::uint8_t b : data) hash = (hash ^ b) * 0x100000001b3ull;
+  static const bool verbose = std::getenv("SEAFUSE_FUZZ_VERBOSE") != nullptr;
+  // The regression runner (replay_main.cpp) checks every input chunked.
+  if (!every_input_chunked() && (hash >> 32) % kChunkedSampleEvery != 0) {
+    if (verbose) std::fprintf(stderr, "  %s (not chunked)\n", describe(whole.tally).c_str());
+    return;
+  }
   // The chunked passes: `timed` false, every chunk at end_ns; true, at its arrival.
   auto chunked_pass = [&](CountingContext& context, bool timed) {
     auto parser = make(context);
-    std::uint64_t state = 0xcbf29ce484222325ull;  // FNV-1a of the input
-    for (std::uint8_t b : data) state = (state ^ b) * 0x100000001b3ull;
+    std::uint64_t state = hash;
     std::size_t at = 0;
     while (at < data.size()) {
       state = state * 6364136223846793005ull + 1442695040888963407ull;
@@ -119,7 +136,6 @@ void feed_both_ways(std::span<const std::uint8_t> data, TimeNs ns_per_byte, Make
   chunked_pass(chunked, false);
   chunked_pass(timed, true);
   // SEAFUSE_FUZZ_VERBOSE=1: what each input gave, to check that a seed parses.
-  static const bool verbose = std::getenv("SEAFUSE_FUZZ_VERBOSE") != nullptr;
   if (verbose) std::fprintf(stderr, "  %s\n", describe(whole.tally).c_str());
   if (!(whole.tally == chunked.tally)) {
     fail("chunking changed the result: whole: " + describe(whole.tally) + " / chunked: " + describe(chunked.tally));

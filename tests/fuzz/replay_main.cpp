@@ -2,7 +2,8 @@
 // on every file of the folders (or files) given, in name order, so the seed corpus
 // and every reproducer ever found run as a regression test without libFuzzer.
 // A failing input aborts (the sanitizers or the target's checks), naming itself
-// first. Hidden files (.gitkeep) are skipped; finding no input at all is an error.
+// first. Every input is also fed in chunks (fuzz_harness.hpp samples them
+// under libFuzzer). Hidden files (.gitkeep) are skipped; finding no input at all is an error.
 
 #include <algorithm>
 #include <cstdint>
@@ -11,6 +12,8 @@
 #include <fstream>
 #include <iterator>
 #include <vector>
+
+#include "fuzz_harness.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
@@ -34,6 +37,8 @@ void collect(const fs::path& path, std::vector<fs::path>& inputs) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A regression test has a few hundred inputs: each is checked chunked too.
+  sf::fuzz::chunk_every_input = true;
   std::vector<fs::path> inputs;
   for (int i = 1; i < argc; ++i) {
     const std::size_t before = inputs.size();
