@@ -5,14 +5,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "MeasurementsPubSubTypes.h"
 #include "child_process.hpp"
 #include "config/vessel_config.hpp"
+#include "dds/participant.hpp"
+#include "dds/topic.hpp"
 #include "run/runtime.hpp"
 #include "temp_dir.hpp"
 
@@ -154,6 +158,86 @@ outputs:
   // and the filter fused only those.
   ASSERT_EQ(summary.filters.size(), 1u);
   EXPECT_EQ(summary.filters[0].states_out, good.size());
+}
+
+// A GnssFix type support that writes whatever bytes it is given as the
+// serialized sample: a writer that puts garbage on the wire, which no conforming
+// DDS library would (Fast DDS takes the type's bytes as they are).
+class RawGnssFixType : public msg::GnssFixPubSubType {
+ public:
+  explicit RawGnssFixType(std::string bytes) : bytes_(std::move(bytes)) {}
+  bool serialize(void*, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    std::memcpy(payload->data, bytes_.data(), bytes_.size());
+    payload->length = static_cast<std::uint32_t>(bytes_.size());
+    return true;
+  }
+
+ private:
+  std::string bytes_;
+};
+
+TEST(DdsInput, AnUndecodableSampleDoesNotStopTheVessel) {
+  namespace dds = eprosima::fastdds::dds;
+  const int domain = test::test_domain(35);
+  test::TempDir dir;
+  const auto file =
+      dir.write("boat.yaml", R"(vessel: x-boat
+sensors:
+  - name: remote_gps
+    transport: {type: dds, topic: seafuse/other_boat/gnss_fix, kind: gnss_fix, sensor: gps}
+filters:
+  - {name: kf, plugin: linear_kf, inputs: [remote_gps]}
+outputs:
+  dds:
+    - {domain: )" + std::to_string(domain) +
+                                 R"(, interfaces: [127.0.0.1], peers: [127.0.0.1], topics: [{type: diagnostics}]}
+)");
+  // Given a vessel whose GNSS sensor is a DDS topic,
+  Runtime runtime(load_vessel_config(file));
+  RunSummary summary;
+  std::thread run([&] { summary = runtime.run(); });
+  // when a writer sends samples whose bytes cannot be decoded (an encapsulation
+  // kind that does not exist, then a payload cut after its header),
+  auto raw_participant = make_participant(DdsParticipantOptions::loopback(domain));
+  for (const std::string bytes : {std::string("\x2c\x01\x00\x00\x0b\x00\x00\x00other_boat", 18),
+                                  std::string("\x00\x01\x00\x00\xff\xff\xff\x7f", 8)}) {
+    dds::TypeSupport type(new RawGnssFixType(bytes));
+    type.register_type(raw_participant.get());
+    auto* topic =
+        raw_participant->create_topic("seafuse/other_boat/gnss_fix", type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+    ASSERT_NE(topic, nullptr);
+    auto* publisher = raw_participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+    dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
+    qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+    auto* writer = publisher->create_datawriter(topic, qos);
+    ASSERT_NE(writer, nullptr);
+    dds::PublicationMatchedStatus matched;
+    for (int i = 0; i < 500; ++i) {
+      writer->get_publication_matched_status(matched);
+      if (matched.current_count > 0) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_GT(matched.current_count, 0);
+    msg::GnssFix unused;
+    for (int i = 0; i < 3; ++i) writer->write(&unused);
+    writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+    raw_participant->delete_contained_entities();
+    type.reset();
+  }
+  // and then a Cyclone program publishes 10 good fixes,
+  Child publisher(std::string(SF_CYCLONE_GNSS_PUB) + " " + std::to_string(domain) +
+                  " seafuse/other_boat/gnss_fix 10 20 20");
+  const auto sent = publisher.lines();
+  const int publisher_status = pclose(publisher.pipe.release());
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  runtime.stop();
+  run.join();
+  // then the vessel ran on (the undecodable samples were never handed to it)
+  // and fused every good fix.
+  ASSERT_EQ(publisher_status, 0);
+  ASSERT_EQ(sent.size(), 10u);
+  EXPECT_EQ(summary.sensors.at(0).counters.messages, 10u);
+  EXPECT_GT(summary.filters.at(0).states_out, 0u);
 }
 
 }  // namespace

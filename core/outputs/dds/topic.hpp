@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include <fastcdr/exceptions/Exception.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -34,6 +35,25 @@ void apply(eprosima::fastdds::dds::DataReaderQos& q, const TopicQos& qos);
 
 }  // namespace dds_detail
 
+/// A generated type support that never throws into Fast DDS. fastddsgen's
+/// deserialize() catches only NotEnoughMemoryException: a payload with a bad
+/// encapsulation, or a sequence longer than its bound, throws BadParamException
+/// out of it, and on Fast DDS's thread that ends the process (found by the
+/// dds_input fuzz target). Here any exception is a sample that cannot be read.
+template <class PubSubType>
+class GuardedType : public PubSubType {
+ public:
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    try {
+      return PubSubType::deserialize(payload, data);
+    } catch (const eprosima::fastcdr::exception::Exception&) {
+      return false;
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+};
+
 /// Writes samples of one type to one topic. Not thread-safe: one thread owns it.
 template <class Message, class PubSubType>
 class TopicWriter {
@@ -41,7 +61,7 @@ class TopicWriter {
   TopicWriter(eprosima::fastdds::dds::DomainParticipant& participant, const std::string& topic, const TopicQos& qos)
       : participant_(participant), listener_(matched_) {
     namespace dds = eprosima::fastdds::dds;
-    topic_ = dds_detail::find_or_create_topic(participant, topic, new PubSubType());
+    topic_ = dds_detail::find_or_create_topic(participant, topic, new GuardedType<PubSubType>());
     publisher_ = participant.create_publisher(dds::PUBLISHER_QOS_DEFAULT);
     dds::DataWriterQos wqos = dds::DATAWRITER_QOS_DEFAULT;
     dds_detail::apply(wqos, qos);
@@ -87,7 +107,7 @@ class TopicReader {
               Callback callback)
       : participant_(participant), listener_(matched_, std::move(callback)) {
     namespace dds = eprosima::fastdds::dds;
-    topic_ = dds_detail::find_or_create_topic(participant, topic, new PubSubType());
+    topic_ = dds_detail::find_or_create_topic(participant, topic, new GuardedType<PubSubType>());
     subscriber_ = participant.create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
     dds::DataReaderQos rqos = dds::DATAREADER_QOS_DEFAULT;
     dds_detail::apply(rqos, qos);
