@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 
 #include "live_vessel.hpp"
@@ -21,9 +22,13 @@ void the_clock_steps_and_nothing_fused_notices(const std::string& step, double s
   const auto offset_file = clock_dir.write("offset", "+0\n");
   auto options = live_options(16);
   options.in_child_process = true;
-  options.child_environment = {std::string("LD_PRELOAD=") + kLibFaketime,
-                               "FAKETIME_TIMESTAMP_FILE=" + offset_file.string(), "FAKETIME_NO_CACHE=1",
-                               "FAKETIME_DONT_FAKE_MONOTONIC=1"};
+  // Under AddressSanitizer (scripts/test) the preloaded library would come
+  // before ASan's runtime, which ASan refuses unless told that is fine.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  options.child_environment = {
+      std::string("LD_PRELOAD=") + kLibFaketime, "FAKETIME_TIMESTAMP_FILE=" + offset_file.string(),
+      "FAKETIME_NO_CACHE=1", "FAKETIME_DONT_FAKE_MONOTONIC=1",
+      "ASAN_OPTIONS=" + std::string(asan ? asan + std::string(":") : "") + "verify_asan_link_order=0"};
   LiveVessel v(options);
   // when 8 s into the survey (the filter starts at 5 s) the host's clock steps by an hour,
   const TimeNs step_at = v.at(8);

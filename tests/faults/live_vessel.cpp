@@ -1,5 +1,6 @@
 #include "live_vessel.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <thread>
@@ -112,7 +113,13 @@ void LiveVessel::run_child(WirePlayer::Edit edit) {
   // process, the child may only make async-signal-safe calls.
   const std::string program = SF_SEAFUSE, log = (dir / "run.log").string(), file = vessel_file_.string();
   std::vector<std::string> environment = options_.child_environment;
-  for (char** e = environ; *e; ++e) environment.emplace_back(*e);
+  const auto overridden = [&](std::string_view entry) {
+    const auto name = entry.substr(0, entry.find('=') + 1);
+    return std::any_of(options_.child_environment.begin(), options_.child_environment.end(),
+                       [&](const std::string& mine) { return mine.starts_with(name); });
+  };
+  for (char** e = environ; *e; ++e)
+    if (!overridden(*e)) environment.emplace_back(*e);
   std::vector<char*> envp,
       argv{const_cast<char*>(program.c_str()), const_cast<char*>("run"), const_cast<char*>(file.c_str()), nullptr};
   for (auto& e : environment) envp.push_back(e.data());
