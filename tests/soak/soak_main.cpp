@@ -68,6 +68,7 @@ struct Options {
   /// The runtime in this process: its heap in use is then read exactly
   /// (allocated and not freed), which pages touched late do not inflate.
   bool in_process = false;
+  bool faults = true;  ///< false: the same vessel with nothing injected (a baseline)
 };
 
 /// What the subscriber side sees: state ages since the last sample, the latest
@@ -120,9 +121,11 @@ class Observer {
 /// The faults of one cycle, applied to the wire as events come due.
 class FaultSchedule {
  public:
-  FaultSchedule(test::LiveVessel& v, double cycle_s) : v_(v), cycle_ns_(static_cast<TimeNs>(cycle_s * 1e9)) {}
+  FaultSchedule(test::LiveVessel& v, double cycle_s, bool enabled)
+      : v_(v), cycle_ns_(static_cast<TimeNs>(cycle_s * 1e9)), enabled_(enabled) {}
 
   bool edit(test::WireEvent& e) {
+    if (!enabled_) return true;
     const TimeNs into = (e.t_ns - v_.start_ns) % cycle_ns_;
     const std::int64_t cycle = (e.t_ns - v_.start_ns) / cycle_ns_;
     const auto in = [&](double from, TimeNs length_ns) {
@@ -150,6 +153,7 @@ class FaultSchedule {
  private:
   test::LiveVessel& v_;
   TimeNs cycle_ns_;
+  bool enabled_;
   std::int64_t unplugged_cycle_ = -1;
   bool plugged_ = true;
   int unplugs_ = 0;
@@ -172,7 +176,7 @@ int run(const Options& o) {
   test::LiveVessel v(options);
   auto participant = make_participant(DdsParticipantOptions::loopback(domain));
   Observer observer(*participant);
-  FaultSchedule faults(v, o.cycle_s);
+  FaultSchedule faults(v, o.cycle_s, o.faults);
 
   std::vector<Sample> samples;
   std::atomic<bool> done{false};
@@ -185,7 +189,7 @@ int run(const Options& o) {
       while (!done && std::chrono::steady_clock::now() < due) {
         const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const auto cycle = static_cast<std::int64_t>(t / o.cycle_s);
-        if (t - static_cast<double>(cycle) * o.cycle_s > 0.8 * o.cycle_s && churned != cycle) {
+        if (o.faults && t - static_cast<double>(cycle) * o.cycle_s > 0.8 * o.cycle_s && churned != cycle) {
           StateReader joiner(*participant, "seafuse/fault_boat/state", kStateQos, [](const msg::FusedState&) {});
           std::this_thread::sleep_for(std::chrono::seconds(1));
           churned = cycle;
@@ -269,6 +273,7 @@ int main(int argc, char** argv) {
   app.add_option("--warmup-s", o.warmup_s, "samples before this are not fitted (default: 10 % of the run)");
   app.add_option("--aim", o.aim_mib_per_h, "RSS slope aim, MiB/h")->capture_default_str();
   app.add_flag("--in-process", o.in_process, "the runtime in this process, its heap in use fitted instead of RSS");
+  app.add_flag("!--no-faults", o.faults, "nothing injected: the baseline the faults are judged against");
   app.add_flag("!--no-survey", o.survey, "without the sonde and the survey GeoPackage");
   app.add_option("--out", o.out, "folder for soak.csv, soak.svg and seafuse's log")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
