@@ -1,5 +1,6 @@
 #include "sf/nmea.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -30,6 +31,10 @@ std::uint8_t checksum(std::string_view body) {
   std::uint8_t sum = 0;
   for (const char c : body) sum ^= static_cast<std::uint8_t>(c);
   return sum;
+}
+
+bool printable_ascii(std::string_view line) {
+  return std::all_of(line.begin(), line.end(), [](char c) { return c >= 0x20 && c <= 0x7e; });
 }
 
 std::string with_checksum(std::string_view body) {

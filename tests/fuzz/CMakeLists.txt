@@ -55,6 +55,7 @@ endfunction()
 
 sf_fuzz_target(nmea_framing LINK seafuse::sdk)
 sf_fuzz_target(nmea_gps LINK sf_nmea_gps_parser)
+sf_fuzz_target(nmea_epochs LINK sf_nmea_gps_parser)
 sf_fuzz_target(nmea_compass LINK sf_compass_parser)
 sf_fuzz_target(gx2 LINK sf_gx2_parser)
 sf_fuzz_target(ysi_six_series LINK sf_ysi_parser)

@@ -32,14 +32,18 @@ void run(std::span<const std::uint8_t> data, const sf::Gx2Config& config) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  // Built once; each input goes to one of the two (fuzz_harness.hpp: runs_configuration).
+  static const sf::Gx2Config kDefault{};
+  static const sf::Gx2Config kMounted = [] {
+    sf::Gx2Config c;
+    c.declination_deg = 14.2;
+    c.latency_ms = 3.0;
+    c.mounting.rpy_deg = {180.0, 0.0, 90.0};
+    c.mounting.lever_arm_b_m = {0.5, 0.0, -1.2};
+    return c;
+  }();
   const std::span<const std::uint8_t> input(data, size);
-  run(input, sf::Gx2Config{});
-
-  sf::Gx2Config mounted;
-  mounted.declination_deg = 14.2;
-  mounted.latency_ms = 3.0;
-  mounted.mounting.rpy_deg = {180.0, 0.0, 90.0};
-  mounted.mounting.lever_arm_b_m = {0.5, 0.0, -1.2};
-  run(input, mounted);
+  if (sf::fuzz::runs_configuration(input, 0, 2)) run(input, kDefault);
+  if (sf::fuzz::runs_configuration(input, 1, 2)) run(input, kMounted);
   return 0;
 }

@@ -41,7 +41,7 @@ inline void require(bool ok, const std::string& what) {
 /// What one pass over an input produced.
 struct Tally {
   std::array<int, kMeasurementKindCount> emits{};  ///< per MeasurementKind
-  std::map<std::string, int> errors;               ///< parse_error() per reason
+  std::map<std::string, int, std::less<>> errors;  ///< parse_error() per reason
   std::size_t written_bytes = 0;
   friend bool operator==(const Tally&, const Tally&) = default;
 };
@@ -65,7 +65,12 @@ class CountingContext : public SensorContext, public PluginLog {
   void parse_error(std::string_view what, std::string_view detail) override {
     require(!what.empty(), "parse_error() without a reason");
     touch(detail);  // a view into freed or unowned memory shows up under ASan here
-    ++tally.errors[std::string(what)];
+    const auto seen = tally.errors.find(what);
+    if (seen != tally.errors.end()) {
+      ++seen->second;
+    } else {
+      tally.errors.emplace(std::string(what), 1);
+    }
   }
   PluginLog& log() override { return *this; }
   void log(LogLevel, std::string_view message) override { touch(message); }
@@ -85,24 +90,41 @@ class CountingContext : public SensorContext, public PluginLog {
   }
 };
 
+/// FNV-1a of the input: what the sampling below draws from, so a crash replays exactly.
+/// (Not coverage-traced: coverage-ignorelist.txt.)
+inline std::uint64_t input_hash(std::span<const std::uint8_t> data) {
+  std::uint64_t hash = 0xcbf29ce484222325ull;
+  for (std::size_t i = 0; i < data.size(); ++i) hash = (hash ^ data[i]) * 0x100000001b3ull;
+  return hash;
+}
+
 /// One input in this many also goes through the two chunked passes.
 inline constexpr std::uint64_t kChunkedSampleEvery = 4;
 
 /// 2026-06-15T09:00:00Z: any realistic receive time.
 inline constexpr TimeNs kStartNs = 1'781'514'000'000'000'000;
 
+/// Set by the regression runner (replay_main.cpp): every input is also fed chunked,
+/// and to every configuration.
+inline bool feed_every_way = false;
+
+/// For a target with `count` parser configurations: whether this input goes to
+/// configuration `index`. Under libFuzzer each input goes to one, drawn from its hash
+/// (a mutation moves it between them, so all are fuzzed, at the cost of one);
+/// the regression runner feeds every input to every configuration.
+inline bool runs_configuration(std::span<const std::uint8_t> data, std::uint64_t index, std::uint64_t count) {
+  return feed_every_way || (input_hash(data) >> 8) % count == index;
+}
+
 /// Feeds `data` whole at one receive time, then in chunks of 1–64 bytes (sizes drawn
 /// from a generator seeded by the input, so a crash replays exactly) at that same
 /// time, then in the same chunks each arriving `ns_per_byte` per byte after the
 /// start, like a serial line; each pass to a fresh parser from `make()`.
 /// `feed(parser, bytes, t_receive_ns, context)` hands a chunk over;
-/// `finish(parser, context)` ends the input (a plugin's stop()).
-/// Set by the regression runner (replay_main.cpp): every input is also fed chunked.
-inline bool chunk_every_input = false;
-inline bool every_input_chunked() { return chunk_every_input; }
-
+/// `finish(parser, context)` ends the input (a plugin's stop()). Returns what the
+/// whole feed produced.
 template <class Make, class Feed, class Finish>
-void feed_both_ways(std::span<const std::uint8_t> data, TimeNs ns_per_byte, Make make, Feed feed, Finish finish) {
+Tally feed_both_ways(std::span<const std::uint8_t> data, TimeNs ns_per_byte, Make make, Feed feed, Finish finish) {
   const TimeNs end_ns = kStartNs + static_cast<TimeNs>(data.size()) * ns_per_byte;
   CountingContext whole;
   {
@@ -110,13 +132,12 @@ void feed_both_ways(std::span<const std::uint8_t> data, TimeNs ns_per_byte, Make
     feed(parser, data, end_ns, whole);
     finish(parser, whole);
   }
-  std::uint64_t hash = 0xcbf29ce484222325ull;  // FNV-1a of the input
-  for (std::uint8_t b : data) hash = (hash ^ b) * 0x100000001b3ull;
+  const std::uint64_t hash = input_hash(data);
   static const bool verbose = std::getenv("SEAFUSE_FUZZ_VERBOSE") != nullptr;
   // The regression runner (replay_main.cpp) checks every input chunked.
-  if (!every_input_chunked() && (hash >> 32) % kChunkedSampleEvery != 0) {
+  if (!feed_every_way && (hash >> 32) % kChunkedSampleEvery != 0) {
     if (verbose) std::fprintf(stderr, "  %s (not chunked)\n", describe(whole.tally).c_str());
-    return;
+    return whole.tally;
   }
   // The chunked passes: `timed` false, every chunk at end_ns; true, at its arrival.
   auto chunked_pass = [&](CountingContext& context, bool timed) {
@@ -140,6 +161,7 @@ void feed_both_ways(std::span<const std::uint8_t> data, TimeNs ns_per_byte, Make
   if (!(whole.tally == chunked.tally)) {
     fail("chunking changed the result: whole: " + describe(whole.tally) + " / chunked: " + describe(chunked.tally));
   }
+  return whole.tally;
 }
 
 }  // namespace sf::fuzz

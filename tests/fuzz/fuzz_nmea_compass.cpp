@@ -29,15 +29,19 @@ void run(std::span<const std::uint8_t> data, const sf::CompassConfig& config) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  // Built once; each input goes to one of the two (fuzz_harness.hpp: runs_configuration).
+  static const sf::CompassConfig kDefault{};
+  static const sf::CompassConfig kSwung = [] {
+    sf::CompassConfig c;
+    c.heading_from = sf::HeadingSource::hdg;
+    c.declination_deg = -12.5;
+    c.deviation_table = sf::DeviationTable({{0.0, 1.5}, {90.0, -2.0}, {200.0, 0.5}, {359.5, 1.0}});
+    c.latency_ns = 40'000'000;
+    c.require_checksum = false;
+    return c;
+  }();
   const std::span<const std::uint8_t> input(data, size);
-  run(input, sf::CompassConfig{});
-
-  sf::CompassConfig swung;
-  swung.heading_from = sf::HeadingSource::hdg;
-  swung.declination_deg = -12.5;
-  swung.deviation_table = sf::DeviationTable({{0.0, 1.5}, {90.0, -2.0}, {200.0, 0.5}, {359.5, 1.0}});
-  swung.latency_ns = 40'000'000;
-  swung.require_checksum = false;
-  run(input, swung);
+  if (sf::fuzz::runs_configuration(input, 0, 2)) run(input, kDefault);
+  if (sf::fuzz::runs_configuration(input, 1, 2)) run(input, kSwung);
   return 0;
 }

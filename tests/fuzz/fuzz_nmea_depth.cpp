@@ -28,13 +28,18 @@ void run(std::span<const std::uint8_t> data, const sf::DepthConfig& config) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  // Built once; each input goes to one of the two (fuzz_harness.hpp: runs_configuration).
+  static const sf::DepthConfig kDefault{};
+  static const sf::DepthConfig kDbs = [] {
+    sf::DepthConfig c;
+    c.source = sf::DepthSource::dbs;
+    c.draft_m = 0.6;
+    c.latency_ns = 30'000'000;
+    c.require_checksum = false;
+    return c;
+  }();
   const std::span<const std::uint8_t> input(data, size);
-  run(input, sf::DepthConfig{});
-  sf::DepthConfig dbs;
-  dbs.source = sf::DepthSource::dbs;
-  dbs.draft_m = 0.6;
-  dbs.latency_ns = 30'000'000;
-  dbs.require_checksum = false;
-  run(input, dbs);
+  if (sf::fuzz::runs_configuration(input, 0, 2)) run(input, kDefault);
+  if (sf::fuzz::runs_configuration(input, 1, 2)) run(input, kDbs);
   return 0;
 }

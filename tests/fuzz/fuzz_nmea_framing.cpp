@@ -1,8 +1,11 @@
 // libFuzzer target: the SDK's NMEA 0183 framing and field parsers (sf/nmea.hpp),
 // which every NMEA plugin uses. Checks, for each sentence the framer accepts, that
 // it survives a round trip through with_checksum() unchanged, and that the field
-// parsers' results stay in their documented ranges.
+// parsers' results stay in their documented ranges; and that the same bytes cut into
+// chunks of 1–64 (drawn from the input's hash), one byte at a time at the worst, give
+// the same sentences and errors in the same order as fed whole.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -70,10 +73,40 @@ void run(std::span<const std::uint8_t> data, bool require_checksum) {
       });
 }
 
+/// What the framer reported, in order: each sentence's body, or an error and its line.
+std::vector<std::string> events_of(std::span<const std::uint8_t> data, bool require_checksum, bool chunked) {
+  sf::nmea::Framer framer(require_checksum);
+  std::vector<std::string> events;
+  auto on_sentence = [&](const sf::nmea::Sentence& s) { events.emplace_back(s.body); };
+  auto on_error = [&](sf::nmea::FrameError e, std::string_view raw) {
+    events.push_back(std::string(sf::nmea::to_string(e)) + ": " + std::string(raw));
+  };
+  if (!chunked) {
+    framer.feed(data, on_sentence, on_error);
+    return events;
+  }
+  std::uint64_t state = sf::fuzz::input_hash(data);
+  for (std::size_t at = 0; at < data.size();) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    const std::size_t size = std::min<std::size_t>(1 + (state >> 58), data.size() - at);
+    framer.feed(data.subspan(at, size), on_sentence, on_error);
+    at += size;
+  }
+  return events;
+}
+
+void require_chunking_changes_nothing(std::span<const std::uint8_t> data, bool require_checksum) {
+  const auto whole = events_of(data, require_checksum, false);
+  const auto chunked = events_of(data, require_checksum, true);
+  require(whole == chunked, "chunking changed what the framer reported (" + std::to_string(whole.size()) + " vs " +
+                                std::to_string(chunked.size()) + " events)");
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   run({data, size}, true);
   run({data, size}, false);
+  require_chunking_changes_nothing({data, size}, true);
   return 0;
 }

@@ -30,14 +30,18 @@ void run(std::span<const std::uint8_t> data, const sf::NmeaGpsConfig& config) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  // Built once; each input goes to one of the two (fuzz_harness.hpp: runs_configuration).
+  static const sf::NmeaGpsConfig kDefault{};
+  static const sf::NmeaGpsConfig kPermissive = [] {
+    sf::NmeaGpsConfig c;
+    c.require_checksum = false;
+    c.velocity_from = "VTG";
+    c.max_undated_fixes = 2;
+    c.geoid_separation_m = -21.3;
+    return c;
+  }();
   const std::span<const std::uint8_t> input(data, size);
-  run(input, sf::NmeaGpsConfig{});
-
-  sf::NmeaGpsConfig permissive;
-  permissive.require_checksum = false;
-  permissive.velocity_from = "VTG";
-  permissive.max_undated_fixes = 2;
-  permissive.geoid_separation_m = -21.3;
-  run(input, permissive);
+  if (sf::fuzz::runs_configuration(input, 0, 2)) run(input, kDefault);
+  if (sf::fuzz::runs_configuration(input, 1, 2)) run(input, kPermissive);
   return 0;
 }

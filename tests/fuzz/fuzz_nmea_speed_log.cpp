@@ -28,12 +28,17 @@ void run(std::span<const std::uint8_t> data, const sf::SpeedLogConfig& config) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  // Built once; each input goes to one of the two (fuzz_harness.hpp: runs_configuration).
+  static const sf::SpeedLogConfig kDefault{};
+  static const sf::SpeedLogConfig kVhw = [] {
+    sf::SpeedLogConfig c;
+    c.source = sf::WaterSpeedSource::vhw;
+    c.calibration_factor = 1.03;
+    c.require_checksum = false;
+    return c;
+  }();
   const std::span<const std::uint8_t> input(data, size);
-  run(input, sf::SpeedLogConfig{});
-  sf::SpeedLogConfig vhw;
-  vhw.source = sf::WaterSpeedSource::vhw;
-  vhw.calibration_factor = 1.03;
-  vhw.require_checksum = false;
-  run(input, vhw);
+  if (sf::fuzz::runs_configuration(input, 0, 2)) run(input, kDefault);
+  if (sf::fuzz::runs_configuration(input, 1, 2)) run(input, kVhw);
   return 0;
 }

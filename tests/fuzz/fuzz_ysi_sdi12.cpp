@@ -32,24 +32,29 @@ void run(std::span<const std::uint8_t> data, const sf::YsiConfig& config) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::span<const std::uint8_t> input(data, size);
-
+  // Built once; each input goes to one of the two (fuzz_harness.hpp: runs_configuration).
   // docs/ysi-sonde.md §3: Temp, SpCond, DO%, DO mg/L, pH, ORP, Depth.
-  sf::YsiConfig six_series;
-  six_series.format = sf::YsiFormat::sdi12;
-  six_series.address = '1';
-  six_series.columns = {{"Temp", "C"}, {"SpCond", "mS/cm"}, {"DOsat", "%"},     {"DO", "mg/L"},
-                        {"pH", ""},    {"Orp", "mV"},       {"Depth", "meters"}};
-  run(input, six_series);
-
+  static const sf::YsiConfig kSixSeries = [] {
+    sf::YsiConfig c;
+    c.format = sf::YsiFormat::sdi12;
+    c.address = '1';
+    c.columns = {{"Temp", "C"}, {"SpCond", "mS/cm"}, {"DOsat", "%"},     {"DO", "mg/L"},
+                 {"pH", ""},    {"Orp", "mV"},       {"Depth", "meters"}};
+    return c;
+  }();
   // docs/ysi-sonde.md §3: the EXO's 0D0!…0D2! order.
-  sf::YsiConfig exo;
-  exo.format = sf::YsiFormat::sdi12;
-  exo.address = '0';
-  exo.columns = {{"Temp", "C"},   {"SpCond", "uS/cm"},  {"pH", ""},     {"pH", "mV"},  {"ODO", "%"},
+  static const sf::YsiConfig kExo = [] {
+    sf::YsiConfig c;
+    c.format = sf::YsiFormat::sdi12;
+    c.address = '0';
+    c.columns = {{"Temp", "C"},   {"SpCond", "uS/cm"},  {"pH", ""},     {"pH", "mV"},  {"ODO", "%"},
                  {"ODO", "mg/L"}, {"Turbidity", "FNU"}, {"Wiper", "V"}, {"Depth", "m"}};
-  exo.latency_ns = 250'000'000;
-  exo.lag_ns = {{"do_concentration", 8 * sf::kNsPerSecond}};
-  run(input, exo);
+    c.latency_ns = 250'000'000;
+    c.lag_ns = {{"do_concentration", 8 * sf::kNsPerSecond}};
+    return c;
+  }();
+  const std::span<const std::uint8_t> input(data, size);
+  if (sf::fuzz::runs_configuration(input, 0, 2)) run(input, kSixSeries);
+  if (sf::fuzz::runs_configuration(input, 1, 2)) run(input, kExo);
   return 0;
 }

@@ -32,15 +32,19 @@ void run(std::span<const std::uint8_t> data, const sf::YsiConfig& config) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  // Built once; each input goes to one of the two (fuzz_harness.hpp: runs_configuration).
+  static const sf::YsiConfig kDefault{};
+  static const sf::YsiConfig kConfigured = [] {
+    sf::YsiConfig c;
+    c.columns = {{"Date", "m/d/y"}, {"Time", "hh:mm:ss"}, {"Temp", "C"},       {"SpCond", "mS/cm"},
+                 {"Sal", "ppt"},    {"DO", "mg/L"},       {"Depth", "meters"}, {"Battery", "volts"}};
+    c.time_source = sf::TimeSource::sonde;
+    c.utc_offset_ns = -5 * 3600 * sf::kNsPerSecond;
+    c.lag_ns = {{"do_concentration", 8 * sf::kNsPerSecond}, {"specific_conductance", sf::kNsPerSecond / 2}};
+    return c;
+  }();
   const std::span<const std::uint8_t> input(data, size);
-  run(input, sf::YsiConfig{});
-
-  sf::YsiConfig configured;
-  configured.columns = {{"Date", "m/d/y"}, {"Time", "hh:mm:ss"}, {"Temp", "C"},       {"SpCond", "mS/cm"},
-                        {"Sal", "ppt"},    {"DO", "mg/L"},       {"Depth", "meters"}, {"Battery", "volts"}};
-  configured.time_source = sf::TimeSource::sonde;
-  configured.utc_offset_ns = -5 * 3600 * sf::kNsPerSecond;
-  configured.lag_ns = {{"do_concentration", 8 * sf::kNsPerSecond}, {"specific_conductance", sf::kNsPerSecond / 2}};
-  run(input, configured);
+  if (sf::fuzz::runs_configuration(input, 0, 2)) run(input, kDefault);
+  if (sf::fuzz::runs_configuration(input, 1, 2)) run(input, kConfigured);
   return 0;
 }

@@ -2,7 +2,7 @@
 // on every file of the folders (or files) given, in name order, so the seed corpus
 // and every reproducer ever found run as a regression test without libFuzzer.
 // A failing input aborts (the sanitizers or the target's checks), naming itself
-// first. Every input is also fed in chunks (fuzz_harness.hpp samples them
+// first. Every input is also fed in chunks and to every configuration (fuzz_harness.hpp samples both
 // under libFuzzer). Hidden files (.gitkeep) are skipped; finding no input at all is an error.
 
 #include <algorithm>
@@ -37,8 +37,8 @@ void collect(const fs::path& path, std::vector<fs::path>& inputs) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // A regression test has a few hundred inputs: each is checked chunked too.
-  sf::fuzz::chunk_every_input = true;
+  // A regression test has a few hundred inputs: each is checked every way.
+  sf::fuzz::feed_every_way = true;
   std::vector<fs::path> inputs;
   for (int i = 1; i < argc; ++i) {
     const std::size_t before = inputs.size();

@@ -9,7 +9,9 @@
 /// spliced in); a line longer than kMaxSentence, or one holding a control or
 /// non-ASCII byte, is rejected; `\r\r\n` and bare `\n` both end a line.
 
+#include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <span>
 #include <string>
@@ -65,20 +67,50 @@ class Framer {
     length_ = 0;
     in_sentence_ = false;
     overflow_ = false;
-    bad_char_ = false;
   }
 
  private:
   template <class OnSentence, class OnError>
   void finish_line(OnSentence& on_sentence, OnError& on_error);
+  void begin_sentence() {
+    in_sentence_ = true;
+    overflow_ = false;
+    length_ = 0;
+  }
+  /// Keeps what fits of [from, to) and notes when a line outgrows kMaxSentence.
+  void append(const char* from, const char* to) {
+    const auto size = static_cast<std::size_t>(to - from);
+    const std::size_t kept = std::min(size, kMaxSentence - length_);
+    std::memcpy(line_ + length_, from, kept);
+    length_ += kept;
+    if (kept < size) overflow_ = true;
+  }
 
   bool require_checksum_;
   char line_[kMaxSentence];
   std::size_t length_ = 0;
   bool in_sentence_ = false;
   bool overflow_ = false;
-  bool bad_char_ = false;
 };
+
+/// True when every character of `line` is printable ASCII (0x20–0x7e).
+bool printable_ascii(std::string_view line);
+
+namespace detail {
+/// The next position of one byte in a buffer, remembered until the scan passes it, so
+/// that looking for several delimiters costs one pass over the buffer per delimiter.
+struct NextByte {
+  char byte;
+  const char* found = nullptr;  ///< nullptr: not searched yet
+  const char* at_or_after(const char* from, const char* end) {
+    if (found == nullptr || found < from) {
+      const void* hit = std::memchr(from, byte, static_cast<std::size_t>(end - from));
+      found = hit != nullptr ? static_cast<const char*>(hit) : end;
+    }
+    return found;
+  }
+};
+}  // namespace detail
 
 /// Splits a sentence body on commas: fields[0] is the tag. Reuses `out`'s storage.
 void split_fields(std::string_view body, std::vector<std::string_view>& out);
@@ -98,29 +130,30 @@ std::optional<std::int64_t> parse_date_ddmmyy(std::string_view field);
 
 template <class OnSentence, class OnError>
 void Framer::feed(std::span<const std::uint8_t> bytes, OnSentence&& on_sentence, OnError&& on_error) {
-  for (const std::uint8_t byte : bytes) {
-    const char c = static_cast<char>(byte);
-    if (c == '$' || c == '!') {
-      if (in_sentence_ && length_ > 0) {
-        on_error(FrameError::truncated, std::string_view(line_, length_));
-      }
-      in_sentence_ = true;
-      overflow_ = false;
-      bad_char_ = false;
-      length_ = 0;
+  // The delimiters are found with memchr and the text between them copied whole,
+  // rather than deciding byte by byte: a few calls per sentence instead of several
+  // comparisons per byte (the cost that dominated the fuzz targets' executions).
+  const char* p = reinterpret_cast<const char*>(bytes.data());
+  const char* const end = p + bytes.size();
+  detail::NextByte dollar{'$'}, bang{'!'}, cr{'\r'}, lf{'\n'};
+  while (p != end) {
+    const char* start = std::min(dollar.at_or_after(p, end), bang.at_or_after(p, end));
+    if (!in_sentence_) {  // noise between sentences: skipped silently
+      if (start == end) return;
+      begin_sentence();
+      p = start + 1;
       continue;
     }
-    if (!in_sentence_) continue;  // noise between sentences: skipped silently
-    if (c == '\r' || c == '\n') {
-      finish_line(on_sentence, on_error);
-      continue;
-    }
-    if (byte < 0x20 || byte > 0x7e) bad_char_ = true;
-    if (length_ < kMaxSentence) {
-      line_[length_++] = c;
+    const char* stop = std::min(start, std::min(cr.at_or_after(p, end), lf.at_or_after(p, end)));
+    append(p, stop);
+    if (stop == end) return;
+    if (stop == start) {  // a `$` or `!` before the line ended abandons the partial sentence
+      if (length_ > 0) on_error(FrameError::truncated, std::string_view(line_, length_));
+      begin_sentence();
     } else {
-      overflow_ = true;
+      finish_line(on_sentence, on_error);
     }
+    p = stop + 1;
   }
 }
 
@@ -129,7 +162,7 @@ void Framer::finish_line(OnSentence& on_sentence, OnError& on_error) {
   in_sentence_ = false;
   const std::string_view line(line_, length_);
   if (overflow_) return on_error(FrameError::too_long, line);
-  if (bad_char_) return on_error(FrameError::bad_character, line);
+  if (!printable_ascii(line)) return on_error(FrameError::bad_character, line);
   std::string_view body = line;
   const std::size_t star = line.rfind('*');
   if (star == std::string_view::npos) {
