@@ -199,8 +199,8 @@ outputs:
   // when a writer sends samples whose bytes cannot be decoded (an encapsulation
   // kind that does not exist, then a payload cut after its header),
   auto raw_participant = make_participant(DdsParticipantOptions::loopback(domain));
-  for (const std::string bytes : {std::string("\x2c\x01\x00\x00\x0b\x00\x00\x00other_boat", 18),
-                                  std::string("\x00\x01\x00\x00\xff\xff\xff\x7f", 8)}) {
+  for (const std::string& bytes : {std::string("\x2c\x01\x00\x00\x0b\x00\x00\x00other_boat", 18),
+                                   std::string("\x00\x01\x00\x00\xff\xff\xff\x7f", 8)}) {
     dds::TypeSupport type(new RawGnssFixType(bytes));
     type.register_type(raw_participant.get());
     auto* topic =
@@ -232,11 +232,12 @@ outputs:
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   runtime.stop();
   run.join();
-  // then the vessel ran on (the undecodable samples were never handed to it)
-  // and fused every good fix.
+  // then the vessel ran on (the undecodable samples were never handed to it,
+  // each counted as a parse error of the sensor) and fused every good fix.
   ASSERT_EQ(publisher_status, 0);
   ASSERT_EQ(sent.size(), 10u);
   EXPECT_EQ(summary.sensors.at(0).counters.messages, 10u);
+  EXPECT_EQ(summary.sensors.at(0).counters.parse_errors, 6u);
   EXPECT_GT(summary.filters.at(0).states_out, 0u);
 }
 

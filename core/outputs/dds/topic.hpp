@@ -2,6 +2,7 @@
 // A typed DDS writer and reader for one topic, over any fastddsgen-generated type.
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -40,17 +41,25 @@ void apply(eprosima::fastdds::dds::DataReaderQos& q, const TopicQos& qos);
 /// encapsulation, or a sequence longer than its bound, throws BadParamException
 /// out of it, and on Fast DDS's thread that ends the process (found by the
 /// dds_input fuzz target). Here any exception is a sample that cannot be read.
+namespace dds_detail {
+/// Samples GuardedType refused on this thread. Fast DDS decodes a sample inside
+/// take_next_sample(), on the thread of the reader's listener, so a reader that
+/// reads this before and after its take loop counts exactly its own.
+inline thread_local std::uint64_t refused_on_this_thread = 0;
+}  // namespace dds_detail
+
 template <class PubSubType>
 class GuardedType : public PubSubType {
  public:
   bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    bool decoded = false;
     try {
-      return PubSubType::deserialize(payload, data);
+      decoded = PubSubType::deserialize(payload, data);
     } catch (const eprosima::fastcdr::exception::Exception&) {
-      return false;
     } catch (const std::exception&) {
-      return false;
     }
+    if (!decoded) ++dds_detail::refused_on_this_thread;
+    return decoded;
   }
 };
 
@@ -98,14 +107,16 @@ class TopicWriter {
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
 
-/// Calls back, on a DDS thread, for every sample received on a topic.
+/// Calls back, on a DDS thread, for every sample received on a topic, and with the
+/// number refused when samples arrive that cannot be decoded (GuardedType).
 template <class Message, class PubSubType>
 class TopicReader {
  public:
   using Callback = std::function<void(const Message&)>;
+  using RefusedCallback = std::function<void(std::uint64_t refused)>;
   TopicReader(eprosima::fastdds::dds::DomainParticipant& participant, const std::string& topic, const TopicQos& qos,
-              Callback callback)
-      : participant_(participant), listener_(matched_, std::move(callback)) {
+              Callback callback, RefusedCallback on_refused = {})
+      : participant_(participant), listener_(matched_, std::move(callback), std::move(on_refused)) {
     namespace dds = eprosima::fastdds::dds;
     topic_ = dds_detail::find_or_create_topic(participant, topic, new GuardedType<PubSubType>());
     subscriber_ = participant.create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -127,7 +138,8 @@ class TopicReader {
 
  private:
   struct Listener : eprosima::fastdds::dds::DataReaderListener {
-    Listener(std::atomic<int>& m, Callback c) : matched(m), callback(std::move(c)) {}
+    Listener(std::atomic<int>& m, Callback c, RefusedCallback r)
+        : matched(m), callback(std::move(c)), on_refused(std::move(r)) {}
     void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
                                  const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
       matched = s.current_count;
@@ -135,11 +147,15 @@ class TopicReader {
     void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
       Message sample;
       eprosima::fastdds::dds::SampleInfo info;
+      const std::uint64_t refused_before = dds_detail::refused_on_this_thread;
       while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK)
         if (info.valid_data) callback(sample);
+      const std::uint64_t refused = dds_detail::refused_on_this_thread - refused_before;
+      if (refused > 0 && on_refused) on_refused(refused);
     }
     std::atomic<int>& matched;
     Callback callback;
+    RefusedCallback on_refused;
   };
   eprosima::fastdds::dds::DomainParticipant& participant_;
   std::atomic<int> matched_{0};

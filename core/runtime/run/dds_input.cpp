@@ -16,8 +16,12 @@ class DdsInput : public SensorPlugin {
       : config_(std::move(t)), participants_(std::move(participants)) {}
 
   void start(SensorContext& context) override {
-    reader_ = std::make_unique<Reader>(participants_(config_.dds_link), config_.dds_topic, kInputQos,
-                                       [this, &context](const Message& message) { on_message(message, context); });
+    reader_ = std::make_unique<Reader>(
+        participants_(config_.dds_link), config_.dds_topic, kInputQos,
+        [this, &context](const Message& message) { on_message(message, context); },
+        [this, &context](std::uint64_t refused) {
+          for (std::uint64_t i = 0; i < refused; ++i) context.parse_error("undecodable DDS sample", config_.dds_topic);
+        });
   }
   void on_bytes(std::span<const std::uint8_t>, TimeNs, SensorContext&) override {}
   void stop(SensorContext&) override { reader_.reset(); }
