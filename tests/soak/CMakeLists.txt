@@ -10,7 +10,16 @@ add_dependencies(seafuse_soak seafuse topcon_gps microstrain_gx2 nmea_compass ys
 
 sf_test(test_soak soak_report_test.cpp LINK sf_soak_report)
 
-# No soak runs in scripts/test yet: three minutes are still the runtime's
-# warm-up (its heap in use grows 10 MiB/h at 1 min, 2.4 MiB/h at 3 min while
-# its buffers fill; which ones is not traced yet), so a 3-minute run cannot
-# hold a 0.5 MiB/h aim honestly.
+# The 3-minute soak of scripts/test: the runtime in the test's process, whose heap in
+# use is exact (allocated and not freed; under AddressSanitizer too), without the
+# survey and the truth scoring (SQLite's page cache and the 120 s truth window fill
+# for minutes: warm-ups, not leaks), with every fault of the schedule once a minute.
+# The bound is the fitted slope's own 3 standard errors above 1 MiB/h, not the long
+# soak's 0.5: after a 60 s warm-up, the few KiB a subscriber leaves on each join
+# (measured: 3–7 KiB) alone make 0.3–0.4 MiB/h over two minutes. A leak of 3 bytes per
+# state (100 Hz) is 1 MiB/h; the run also fails on a descriptor leak, an unplug not
+# reconnected, or a sensor not ok at the end.
+add_test(NAME soak_3min
+         COMMAND seafuse_soak --in-process --minutes 3 --sample-s 5 --cycle-s 60 --warmup-s 60 --no-survey
+                 --no-truth --aim 1.0 --out ${CMAKE_CURRENT_BINARY_DIR}/soak-3min)
+set_tests_properties(soak_3min PROPERTIES TIMEOUT 420 LABELS soak)

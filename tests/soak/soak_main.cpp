@@ -63,8 +63,12 @@ double quantile(std::vector<double> v, double q) {
 struct Options {
   double minutes = 120, sample_s = 60, cycle_s = 300, warmup_s = -1;
   double aim_mib_per_h = 0.5;
+  /// Outside the tests' 100–229 (test_domain()), so a soak running beside them
+  /// never shares their topics; two soaks at once need two domains.
+  int domain = 230;
   std::string out = "soak-out";
   bool survey = true;  ///< a sonde and outputs.survey (the GeoPackage)
+  bool truth = true;   ///< outputs.truth: the filter scored against the simulator's truth
   /// The runtime in this process: its heap in use is then read exactly
   /// (allocated and not freed), which pages touched late do not inflate.
   bool in_process = false;
@@ -162,13 +166,14 @@ class FaultSchedule {
 
 int run(const Options& o) {
   const double warmup_s = o.warmup_s >= 0 ? o.warmup_s : std::max(2 * o.sample_s, 0.1 * o.minutes * 60);
-  const int domain = test::test_domain(40);
+  const int domain = o.domain;
   auto options = test::live_options(o.minutes * 60);
   options.in_child_process = !o.in_process;
   options.json_files = false;
-  options.sonde = true;
+  options.sonde = o.survey;
+  options.truth = o.truth;
   options.outputs =
-      "  survey: {filter: ekf, geopackage: survey.gpkg}\n"
+      std::string(o.survey ? "  survey: {filter: ekf, geopackage: survey.gpkg}\n" : "") +
       "  dds:\n    - {domain: " +
       std::to_string(domain) +
       ", interfaces: [127.0.0.1], peers: [127.0.0.1], topics: [{type: state, reliability: reliable, "
@@ -275,6 +280,8 @@ int main(int argc, char** argv) {
   app.add_flag("--in-process", o.in_process, "the runtime in this process, its heap in use fitted instead of RSS");
   app.add_flag("!--no-faults", o.faults, "nothing injected: the baseline the faults are judged against");
   app.add_flag("!--no-survey", o.survey, "without the sonde and the survey GeoPackage");
+  app.add_flag("!--no-truth", o.truth, "without outputs.truth (which holds the last 120 s of truth: a warm-up)");
+  app.add_option("--domain", o.domain, "DDS domain of the vessel and the subscriber")->capture_default_str();
   app.add_option("--out", o.out, "folder for soak.csv, soak.svg and seafuse's log")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {

@@ -77,6 +77,11 @@ SurveyDatabase::SurveyDatabase(const std::filesystem::path& file, bool overwrite
     dataset_ = driver->Create(file.c_str(), 0, 0, 0, GDT_Unknown, nullptr);
     if (!dataset_) fail(file, "cannot create the survey database");
   }
+  // SQLite caches up to 2 MiB of pages per connection by default, filled as the file
+  // grows: over a survey's first hour and more that is the runtime's heap growing by
+  // ~1.5 MiB/h (measured by the soak). Appending touches few pages; 256 KiB is plenty.
+  if (OGRLayer* result = dataset_->ExecuteSQL("PRAGMA cache_size = -256", nullptr, nullptr))
+    dataset_->ReleaseResultSet(result);
   point_layer(SurveyRecord::water_quality);  // always there, for QGIS and the exports
   track_layer_ = layer("track", wkbLineString);
   if (dataset_->StartTransaction() != OGRERR_NONE) fail(file, "cannot start a transaction");
