@@ -65,5 +65,6 @@ sf_fuzz_target(nmea_speed_log LINK sf_speed_log_parser)
 sf_fuzz_target(dataset_csv LINK seafuse_tools)
 sf_fuzz_target(sfcap LINK seafuse_pipeline)
 sf_fuzz_target(dds_input LINK seafuse_dds)
+sf_fuzz_target(survey_report LINK seafuse_tools)
 sf_fuzz_target(vessel_config LINK seafuse_pipeline sf_compass_parser sf_gx2_parser
                sf_ysi_parser)

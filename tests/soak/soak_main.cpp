@@ -172,12 +172,10 @@ int run(const Options& o) {
   options.json_files = false;
   options.sonde = o.survey;
   options.truth = o.truth;
-  options.outputs =
-      std::string(o.survey ? "  survey: {filter: ekf, geopackage: survey.gpkg}\n" : "") +
-      "  dds:\n    - {domain: " +
-      std::to_string(domain) +
-      ", interfaces: [127.0.0.1], peers: [127.0.0.1], topics: [{type: state, reliability: reliable, "
-      "history_depth: 1000}, {type: diagnostics, period_s: 1}]}\n";
+  options.outputs = std::string(o.survey ? "  survey: {filter: ekf, geopackage: survey.gpkg}\n" : "") +
+                    "  dds:\n    - {domain: " + std::to_string(domain) +
+                    ", interfaces: [127.0.0.1], peers: [127.0.0.1], topics: [{type: state, reliability: reliable, "
+                    "history_depth: 1000}, {type: diagnostics, period_s: 1}]}\n";
   test::LiveVessel v(options);
   auto participant = make_participant(DdsParticipantOptions::loopback(domain));
   Observer observer(*participant);

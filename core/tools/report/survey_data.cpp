@@ -17,8 +17,13 @@ const std::set<std::string> kFixedColumns{"time_utc",     "t_ns",    "sensor",  
                                           "lat_deg",      "lon_deg", "height_m", "sigma_north_m", "sigma_east_m",
                                           "sigma_down_m", "h95_m",   "v95_m",    "flags",         "flags_text"};
 
-// A point layer's features: times, positions, flags and every value column.
-void read_points(OGRLayer* layer, std::vector<SurveyData::Sample>& out, std::vector<std::string>& columns) {
+// A point layer's features: times, positions, flags and every value column. A file
+// another tool wrote (or a user edited) may lack columns: without a time the layer
+// cannot be reported; without a position a sample has no fix; a missing flags or
+// h95 column reads as 0. (GDAL does not check a field index of -1: it reads before
+// the feature's fields.)
+void read_points(const std::filesystem::path& gpkg, OGRLayer* layer, std::vector<SurveyData::Sample>& out,
+                 std::vector<std::string>& columns) {
   OGRFeatureDefn* defn = layer->GetLayerDefn();
   std::vector<int> value_fields;
   for (int i = 0; i < defn->GetFieldCount(); ++i) {
@@ -31,16 +36,18 @@ void read_points(OGRLayer* layer, std::vector<SurveyData::Sample>& out, std::vec
   const int t_field = defn->GetFieldIndex("t_ns"), flags_field = defn->GetFieldIndex("flags");
   const int lat_field = defn->GetFieldIndex("lat_deg"), lon_field = defn->GetFieldIndex("lon_deg");
   const int h95_field = defn->GetFieldIndex("h95_m");
+  if (t_field < 0) throw std::runtime_error(gpkg.string() + ": layer '" + layer->GetName() + "' has no 't_ns' column");
+  auto is_set = [](OGRFeature& f, int field) { return field >= 0 && f.IsFieldSetAndNotNull(field); };
   layer->ResetReading();
   for (auto& f : *layer) {
     SurveyData::Sample s;
     s.t_s = ns_to_seconds(f->GetFieldAsInteger64(t_field));
-    s.flags = static_cast<std::uint32_t>(f->GetFieldAsInteger(flags_field));
-    s.has_fix = f->IsFieldSetAndNotNull(lat_field);
+    if (is_set(*f, flags_field)) s.flags = static_cast<std::uint32_t>(f->GetFieldAsInteger(flags_field));
+    s.has_fix = is_set(*f, lat_field) && is_set(*f, lon_field);
     if (s.has_fix) {
       s.lat_deg = f->GetFieldAsDouble(lat_field);
       s.lon_deg = f->GetFieldAsDouble(lon_field);
-      s.h95_m = f->GetFieldAsDouble(h95_field);
+      if (is_set(*f, h95_field)) s.h95_m = f->GetFieldAsDouble(h95_field);
     }
     for (std::size_t k = 0; k < value_fields.size(); ++k)
       if (f->IsFieldSetAndNotNull(value_fields[k])) s.values[columns[k]] = f->GetFieldAsDouble(value_fields[k]);
@@ -58,9 +65,9 @@ SurveyData read_survey(const std::filesystem::path& gpkg) {
   OGRLayer* samples = ds->GetLayerByName("samples");
   if (!samples) throw std::runtime_error(gpkg.string() + ": no 'samples' layer (not a seafuse survey?)");
   SurveyData data;
-  read_points(samples, data.samples, data.parameters);
+  read_points(gpkg, samples, data.samples, data.parameters);
   if (OGRLayer* soundings = ds->GetLayerByName("soundings"))
-    read_points(soundings, data.soundings, data.sounding_columns);
+    read_points(gpkg, soundings, data.soundings, data.sounding_columns);
   if (OGRLayer* track = ds->GetLayerByName("track")) {
     track->ResetReading();
     for (auto& f : *track) {
