@@ -158,7 +158,9 @@ TEST(DeviceFaults, AGpsAtTheWrongBaudRateIsReportedGarbledWithinSecondsAndOkOnce
   std::lock_guard lock(mutex);
   int garbled = 0;
   for (const auto& [t, state] : gps_states) {
-    if (t > wrong_from + 2'600'000'000 && t < wrong_to) EXPECT_EQ(state, "garbled") << v.since_start(t) << " s";
+    if (t > wrong_from + 2'600'000'000 && t < wrong_to) {
+      EXPECT_EQ(state, "garbled") << v.since_start(t) << " s";
+    }
     garbled += state == "garbled";
   }
   EXPECT_GE(garbled, 4) << "about 2.4 s of it, every 0.5 s";

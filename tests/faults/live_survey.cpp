@@ -122,10 +122,15 @@ void PtyWire::write(const std::vector<std::uint8_t>& bytes) {
 void PtyWire::unplug() {
   std::lock_guard lock(mutex_);
   // Closing both ends destroys the pseudo-terminal: the reader sees EIO, as
-  // from a USB adapter pulled out.
+  // from a USB adapter pulled out, and the device's name goes with it (as
+  // /dev/ttyUSB0 does). Left in place, the link would name /dev/pts/N, which the
+  // next pseudo-terminal opened on the machine (another test's) takes: the reader
+  // would "reconnect" to it at once, and miss the next unplug.
   if (master_ >= 0) close(master_);
   if (slave_ >= 0) close(slave_);
   master_ = slave_ = -1;
+  std::error_code ec;
+  std::filesystem::remove(link_, ec);
 }
 
 void PtyWire::plug() {
