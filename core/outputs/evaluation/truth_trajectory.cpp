@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -10,6 +11,13 @@
 namespace sf {
 
 namespace {
+
+/// b − a for a < b, saturated at the largest TimeNs (times far apart overflow a difference).
+TimeNs interval_ns(TimeNs a, TimeNs b) {
+  const std::uint64_t d = static_cast<std::uint64_t>(b) - static_cast<std::uint64_t>(a);
+  return d > static_cast<std::uint64_t>(std::numeric_limits<TimeNs>::max()) ? std::numeric_limits<TimeNs>::max()
+                                                                            : static_cast<TimeNs>(d);
+}
 
 const std::vector<std::string> kRequiredColumns{"t_s", "lat_deg", "lon_deg", "h_m"};
 
@@ -69,14 +77,17 @@ TruthTrajectory::Summary TruthTrajectory::summarise(const std::filesystem::path&
       if (s.t_ns <= summary.last_ns)
         throw std::runtime_error(reader.where(columns.t) +
                                  ": not after the previous row (truth rows go forward in time)");
-      if (intervals.size() < 10'000) intervals.push_back(s.t_ns - summary.last_ns);
+      if (intervals.size() < 10'000) intervals.push_back(interval_ns(summary.last_ns, s.t_ns));
     }
     summary.last_ns = s.t_ns;
     ++rows;
   }
   if (rows < 2) throw std::runtime_error(file.string() + ": fewer than 2 truth rows");
   std::nth_element(intervals.begin(), intervals.begin() + intervals.size() / 2, intervals.end());
-  summary.max_gap_ns = intervals[intervals.size() / 2] * 5 / 2;
+  // 2.5 median intervals, saturated: a file whose rows are centuries apart must not overflow.
+  const TimeNs median = intervals[intervals.size() / 2];
+  constexpr TimeNs kMax = std::numeric_limits<TimeNs>::max();
+  summary.max_gap_ns = median > kMax / 5 ? kMax : median * 5 / 2;
   return summary;
 }
 
@@ -120,12 +131,13 @@ std::optional<TruthTrajectory::Pose> TruthTrajectory::at(TimeNs t_ns) {
   if (t_ns < first_ns_ || t_ns > last_ns_ || !read_until(t_ns)) return std::nullopt;
   if (t_ns > latest_lookup_ns_) {
     latest_lookup_ns_ = t_ns;
-    forget_before(t_ns - keep_ns_);
+    constexpr TimeNs kMin = std::numeric_limits<TimeNs>::min();
+    forget_before(t_ns < kMin + keep_ns_ ? kMin : t_ns - keep_ns_);
   }
   if (t_ns < window_.front().sample.t_ns) {
     if (forgotten_lookups_++ == 0)
       spdlog::warn("truth: a lookup {:.1f} s before the latest one, more than the {:.0f} s held: not scored",
-                   ns_to_seconds(latest_lookup_ns_ - t_ns), ns_to_seconds(keep_ns_));
+                   ns_to_seconds(interval_ns(t_ns, latest_lookup_ns_)), ns_to_seconds(keep_ns_));
     return std::nullopt;
   }
   const auto it =
@@ -138,8 +150,8 @@ std::optional<TruthTrajectory::Pose> TruthTrajectory::at(TimeNs t_ns) {
   }
   const Held& before = *(it - 1);
   const TruthSample& a = before.sample;
-  if (b.t_ns - a.t_ns > max_gap_ns_) return std::nullopt;
-  const double w = static_cast<double>(t_ns - a.t_ns) / static_cast<double>(b.t_ns - a.t_ns);
+  if (interval_ns(a.t_ns, b.t_ns) > max_gap_ns_) return std::nullopt;
+  const double w = static_cast<double>(interval_ns(a.t_ns, t_ns)) / static_cast<double>(interval_ns(a.t_ns, b.t_ns));
   Pose pose;
   pose.p_ned_m = before.ned_m + w * (it->ned_m - before.ned_m);
   if (a.v_ned_mps && b.v_ned_mps) pose.v_ned_mps = *a.v_ned_mps + w * (*b.v_ned_mps - *a.v_ned_mps);

@@ -1,5 +1,7 @@
 #include "report/survey_data.hpp"
 
+#include <cmath>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -43,14 +45,21 @@ void read_points(const std::filesystem::path& gpkg, OGRLayer* layer, std::vector
     SurveyData::Sample s;
     s.t_s = ns_to_seconds(f->GetFieldAsInteger64(t_field));
     if (is_set(*f, flags_field)) s.flags = static_cast<std::uint32_t>(f->GetFieldAsInteger(flags_field));
-    s.has_fix = is_set(*f, lat_field) && is_set(*f, lon_field);
+    // NaN or infinity in a column is no value; a position off the globe is no fix.
+    const auto finite = [&](int field) -> std::optional<double> {
+      if (!is_set(*f, field)) return std::nullopt;
+      const double v = f->GetFieldAsDouble(field);
+      return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+    };
+    const auto lat = finite(lat_field), lon = finite(lon_field);
+    s.has_fix = lat && lon && std::abs(*lat) <= 90.0 && std::abs(*lon) <= 180.0;
     if (s.has_fix) {
-      s.lat_deg = f->GetFieldAsDouble(lat_field);
-      s.lon_deg = f->GetFieldAsDouble(lon_field);
-      if (is_set(*f, h95_field)) s.h95_m = f->GetFieldAsDouble(h95_field);
+      s.lat_deg = *lat;
+      s.lon_deg = *lon;
+      s.h95_m = finite(h95_field).value_or(0.0);
     }
     for (std::size_t k = 0; k < value_fields.size(); ++k)
-      if (f->IsFieldSetAndNotNull(value_fields[k])) s.values[columns[k]] = f->GetFieldAsDouble(value_fields[k]);
+      if (const auto v = finite(value_fields[k])) s.values[columns[k]] = *v;
     out.push_back(std::move(s));
   }
 }

@@ -33,7 +33,7 @@ struct Range {
 std::string colour(double u) {
   static constexpr std::array<std::array<double, 3>, 5> kStops{
       {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}}};
-  u = std::clamp(u, 0.0, 1.0) * 4.0;
+  u = std::isfinite(u) ? std::clamp(u, 0.0, 1.0) * 4.0 : 0.0;  // values 1e308 apart: a span of inf
   const int i = std::min(3, static_cast<int>(u));
   const double w = u - i;
   auto c = [&](int k) { return static_cast<int>(std::lround(kStops[i][k] + w * (kStops[i + 1][k] - kStops[i][k]))); };

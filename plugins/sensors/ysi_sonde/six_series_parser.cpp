@@ -90,8 +90,8 @@ SixSeriesParser::SixSeriesParser(const YsiConfig& config)
       latency_ns_(config.latency_ns),
       date_order_override_(config.date_order),
       emitter_(config.lag_ns),
-      specs_(config.columns) {
-  for (const auto& c : specs_) columns_.push_back(map_column(c));
+      specs_(config.columns),
+      columns_(map_columns(specs_)) {
   warned_text_in_column_.assign(columns_.size(), false);
 }
 
@@ -182,8 +182,7 @@ void SixSeriesParser::set_columns(std::vector<ColumnSpec> specs, std::string_vie
   if (specs == specs_) return;  // the same header again (a run restarted): nothing new
   const bool replacing = !specs_.empty();
   specs_ = std::move(specs);
-  columns_.clear();
-  for (const auto& c : specs_) columns_.push_back(map_column(c));
+  columns_ = map_columns(specs_);
   warned_text_in_column_.assign(columns_.size(), false);
   sink.note(LogLevel::info, std::string(replacing ? "column map replaced by " : "columns from ") + std::string(origin) +
                                 ": " + describe(columns_, specs_));

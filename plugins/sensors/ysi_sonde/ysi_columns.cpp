@@ -299,6 +299,16 @@ ColumnMapping map_column(const ColumnSpec& column) {
   return m;
 }
 
+std::vector<ColumnMapping> map_columns(const std::vector<ColumnSpec>& columns) {
+  std::vector<ColumnMapping> out;
+  out.reserve(columns.size());
+  for (const auto& c : columns) {
+    out.push_back(map_column(c));
+    if (out.back().name.empty()) out.back().name = "column_" + std::to_string(out.size());
+  }
+  return out;
+}
+
 bool is_known_column_name(std::string_view name) {
   const std::string key = name_key(name);
   if (is_date_name(key) || is_time_name(key) || is_datetime_name(key) || is_text_name(key)) return true;

@@ -94,6 +94,9 @@ struct ColumnMapping {
 };
 
 ColumnMapping map_column(const ColumnSpec& column);
+/// map_column() for a whole header: a column whose name is empty (",," or only
+/// spaces) still holds values, and is named by its position ("column_3").
+std::vector<ColumnMapping> map_columns(const std::vector<ColumnSpec>& columns);
 
 /// True for a name the table above (or Date/Time) knows, whatever its unit: how a
 /// header's names line is told from other text.
