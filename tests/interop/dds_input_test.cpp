@@ -196,12 +196,15 @@ outputs:
   Runtime runtime(load_vessel_config(file));
   RunSummary summary;
   std::thread run([&] { summary = runtime.run(); });
-  // when a writer sends samples whose bytes cannot be decoded (an encapsulation
-  // kind that does not exist, then a payload cut after its header),
-  auto raw_participant = make_participant(DdsParticipantOptions::loopback(domain));
+  // when writers send samples whose bytes cannot be decoded (an encapsulation
+  // kind that does not exist, then a payload cut after its header); each has a
+  // participant of its own, kept to the end,
+  std::vector<decltype(make_participant(DdsParticipantOptions::loopback(domain)))> raw_participants;
+  std::vector<dds::TypeSupport> raw_types;
   for (const std::string& bytes : {std::string("\x2c\x01\x00\x00\x0b\x00\x00\x00other_boat", 18),
                                    std::string("\x00\x01\x00\x00\xff\xff\xff\x7f", 8)}) {
-    dds::TypeSupport type(new RawGnssFixType(bytes));
+    auto& raw_participant = raw_participants.emplace_back(make_participant(DdsParticipantOptions::loopback(domain)));
+    dds::TypeSupport& type = raw_types.emplace_back(new RawGnssFixType(bytes));
     type.register_type(raw_participant.get());
     auto* topic =
         raw_participant->create_topic("seafuse/other_boat/gnss_fix", type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
@@ -209,6 +212,9 @@ outputs:
     auto* publisher = raw_participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
     dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
     qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+    // Every sample kept until acknowledged: the default (keep the last 1) lets a
+    // write replace one not yet sent, and the count would vary.
+    qos.history().kind = dds::KEEP_ALL_HISTORY_QOS;
     auto* writer = publisher->create_datawriter(topic, qos);
     ASSERT_NE(writer, nullptr);
     dds::PublicationMatchedStatus matched;
@@ -221,8 +227,6 @@ outputs:
     msg::GnssFix unused;
     for (int i = 0; i < 3; ++i) writer->write(&unused);
     writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
-    raw_participant->delete_contained_entities();
-    type.reset();
   }
   // and then a Cyclone program publishes 10 good fixes,
   Child publisher(std::string(SF_CYCLONE_GNSS_PUB) + " " + std::to_string(domain) +
@@ -232,6 +236,7 @@ outputs:
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   runtime.stop();
   run.join();
+  for (auto& p : raw_participants) p->delete_contained_entities();
   // then the vessel ran on (the undecodable samples were never handed to it,
   // each counted as a parse error of the sensor) and fused every good fix.
   ASSERT_EQ(publisher_status, 0);

@@ -22,4 +22,5 @@ sf_test(test_soak soak_report_test.cpp LINK sf_soak_report)
 add_test(NAME soak_3min
          COMMAND seafuse_soak --in-process --minutes 3 --sample-s 5 --cycle-s 60 --warmup-s 60 --no-survey
                  --no-truth --aim 1.0 --out ${CMAKE_CURRENT_BINARY_DIR}/soak-3min)
-set_tests_properties(soak_3min PROPERTIES TIMEOUT 420 LABELS soak)
+# COST: started first, so its 3 minutes overlap the rest of the suite.
+set_tests_properties(soak_3min PROPERTIES TIMEOUT 420 LABELS soak COST 1000)
