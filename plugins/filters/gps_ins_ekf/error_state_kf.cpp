@@ -16,6 +16,28 @@ NavState advance(const NavState& x, const StateRates& r, double dt) {
   return out;
 }
 
+using Matrix9 = Eigen::Matrix<double, 9, 9>;
+
+// B X and X Bᵀ for a 9×9 B shaped as F₉ dt's first nine columns: its position rows
+// see neither the attitude (their block is zero) nor, through them, X's attitude
+// rows (columns).
+template <int C>
+Eigen::Matrix<double, 9, C> times_dynamics(const Matrix9& B, const Eigen::Matrix<double, 9, C>& X) {
+  Eigen::Matrix<double, 9, C> out;
+  out.template middleRows<3>(kAtt).noalias() = B.middleRows<3>(kAtt).lazyProduct(X);
+  out.template middleRows<3>(kPos).noalias() = B.block<3, 6>(kPos, kPos).lazyProduct(X.template middleRows<6>(kPos));
+  out.template middleRows<3>(kVel).noalias() = B.middleRows<3>(kVel).lazyProduct(X);
+  return out;
+}
+
+Matrix9 times_dynamics_transposed(const Matrix9& X, const Matrix9& B) {
+  Matrix9 out;
+  out.middleCols<3>(kAtt).noalias() = X.lazyProduct(B.middleRows<3>(kAtt).transpose());
+  out.middleCols<3>(kPos).noalias() = X.middleCols<6>(kPos).lazyProduct(B.block<3, 6>(kPos, kPos).transpose());
+  out.middleCols<3>(kVel).noalias() = X.lazyProduct(B.middleRows<3>(kVel).transpose());
+  return out;
+}
+
 }  // namespace
 
 void propagate_covariance(ErrorMatrix& P, const NavState& x, const ImuInput& u, double dt, const ImuNoise& noise) {
@@ -32,7 +54,8 @@ void propagate_covariance(ErrorMatrix& P, const NavState& x, const ImuInput& u, 
   // through full 3×3 blocks. The products below skip those zeros, a quarter of
   // the arithmetic of the dense E P (bench/ekf_bench measures the step).
   const Eigen::Matrix<double, 9, kErrorStates> Fdt = F.topRows<9>() * dt;
-  const Eigen::Matrix<double, 9, 9> A = Fdt.leftCols<9>();
+  const Matrix9 A = Fdt.leftCols<9>();
+  const Matrix9 half_A = 0.5 * A;
   Eigen::Matrix<double, 9, kErrorStates> FdtP;
   FdtP.middleRows<3>(kAtt).noalias() = A.middleRows<3>(kAtt).lazyProduct(P.topRows<9>());
   FdtP.middleRows<3>(kAtt).noalias() += Fdt.block<3, 3>(kAtt, kBg).diagonal().asDiagonal() * P.middleRows<3>(kBg);
@@ -42,16 +65,14 @@ void propagate_covariance(ErrorMatrix& P, const NavState& x, const ImuInput& u, 
   FdtP.middleRows<3>(kVel).noalias() += Fdt.block<3, 3>(kVel, kBa).lazyProduct(P.middleRows<3>(kBa));
   FdtP.middleRows<3>(kVel).noalias() += Fdt.block<3, 3>(kVel, kKa).lazyProduct(P.middleRows<3>(kKa));
   Eigen::Matrix<double, 9, kErrorStates> EP = FdtP;
-  EP.noalias() += (0.5 * A).lazyProduct(FdtP);
+  EP += times_dynamics(half_A, FdtP);
   // E P Eᵀ = (E P F₉ᵀ dt)(I + ½ A)ᵀ, F₉ᵀ's zeros skipped as above.
-  Eigen::Matrix<double, 9, 9> EPFt;
-  EPFt.noalias() = EP.leftCols<9>().lazyProduct(A.transpose());
+  Matrix9 EPFt = times_dynamics_transposed(EP.leftCols<9>(), A);
   EPFt.middleCols<3>(kAtt).noalias() += EP.middleCols<3>(kBg) * Fdt.block<3, 3>(kAtt, kBg).diagonal().asDiagonal();
   EPFt.middleCols<3>(kAtt).noalias() += EP.middleCols<3>(kKg) * Fdt.block<3, 3>(kAtt, kKg).diagonal().asDiagonal();
   EPFt.middleCols<3>(kVel).noalias() += EP.middleCols<3>(kBa).lazyProduct(Fdt.block<3, 3>(kVel, kBa).transpose());
   EPFt.middleCols<3>(kVel).noalias() += EP.middleCols<3>(kKa).lazyProduct(Fdt.block<3, 3>(kVel, kKa).transpose());
-  Eigen::Matrix<double, 9, 9> EPEt = EPFt;
-  EPEt.noalias() += EPFt.lazyProduct(0.5 * A.transpose());
+  const Matrix9 EPEt = EPFt + times_dynamics_transposed(EPFt, half_A);
   P.topRows<9>() += EP;
   P.leftCols<9>() += EP.transpose();
   P.topLeftCorner<9, 9>() += EPEt;
@@ -105,6 +126,25 @@ void ErrorStateKf::bring_covariance_up_to_date() const {
   pending_.dt_s = 0;
 }
 
+namespace {
+
+// P Hᵀ over only the 3-wide blocks of the error state that H touches: an aiding
+// measurement reads a few of them (a position fix: attitude and position), so most
+// of the dense product would multiply zeros.
+template <int M>
+Eigen::Matrix<double, kErrorStates, M> covariance_times_jacobian(const ErrorMatrix& P,
+                                                                 const Eigen::Matrix<double, M, kErrorStates>& H) {
+  Eigen::Matrix<double, kErrorStates, M> PHt = Eigen::Matrix<double, kErrorStates, M>::Zero();
+  for (int block = 0; block < kErrorStates; block += 3) {
+    const auto H_block = H.template middleCols<3>(block);
+    if ((H_block.array() == 0.0).all()) continue;
+    PHt.noalias() += P.template middleCols<3>(block).lazyProduct(H_block.transpose());
+  }
+  return PHt;
+}
+
+}  // namespace
+
 template <int M>
 UpdateResult ErrorStateKf::update(const Eigen::Matrix<double, M, 1>& nu,
                                   const Eigen::Matrix<double, M, kErrorStates>& H,
@@ -112,9 +152,8 @@ UpdateResult ErrorStateKf::update(const Eigen::Matrix<double, M, 1>& nu,
   UpdateResult result;
   result.dof = M;
   bring_covariance_up_to_date();
-  Eigen::Matrix<double, kErrorStates, M> PHt;
-  PHt.noalias() = P_.lazyProduct(H.transpose());
-  const Eigen::Matrix<double, M, M> HPHt = H * PHt;
+  const Eigen::Matrix<double, kErrorStates, M> PHt = covariance_times_jacobian(P_, H);
+  const Eigen::Matrix<double, M, M> HPHt = H.lazyProduct(PHt);
   const Eigen::Matrix<double, M, M> R = noise_scale * R_stated;
   const Eigen::Matrix<double, M, M> S = HPHt + R;
   const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
@@ -125,16 +164,24 @@ UpdateResult ErrorStateKf::update(const Eigen::Matrix<double, M, 1>& nu,
       noise_scale == 1.0 ? result.nis : nu.dot(Eigen::Matrix<double, M, M>(HPHt + R_stated).llt().solve(nu));
   if (gate > 0 && result.nis > gate) return result;
 
-  const Eigen::Matrix<double, kErrorStates, M> K = llt.solve(PHt.transpose()).transpose();
+  // S⁻¹ from its factor, then K = P Hᵀ S⁻¹ as a fixed-size product (solving for Kᵀ
+  // directly takes Eigen's blocked solver, slower at these sizes).
+  const Eigen::Matrix<double, M, M> S_inv = llt.solve(Eigen::Matrix<double, M, M>::Identity());
+  Eigen::Matrix<double, kErrorStates, M> K;
+  K.noalias() = PHt.lazyProduct(S_inv);
   // Joseph form, expanded without approximation and valid for any gain: with
   // A = I − KH and H P = (P Hᵀ)ᵀ, A P Aᵀ + K R Kᵀ = P − X − Xᵀ + K S Kᵀ, X = K (PHᵀ)ᵀ.
-  // Two 21×21 products of inner size M, coefficient-based (lazy) at these sizes.
-  ErrorMatrix X, KSKt;
-  X.noalias() = K.lazyProduct(PHt.transpose());
-  const Eigen::Matrix<double, kErrorStates, M> KS = K * S;
-  KSKt.noalias() = KS.lazyProduct(K.transpose());
-  P_ += KSKt - X - X.transpose();
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  // With Z = P Hᵀ − ½ K S that is P − (W + Wᵀ), W = Z Kᵀ: one 21×21 product of
+  // inner size M, and W + Wᵀ keeps a symmetric P exactly symmetric.
+  const Eigen::Matrix<double, kErrorStates, M> Z = PHt - 0.5 * K.lazyProduct(S);
+  ErrorMatrix W;
+  W.noalias() = Z.lazyProduct(K.transpose());
+  for (int j = 0; j < kErrorStates; ++j) {
+    for (int i = j; i < kErrorStates; ++i) {
+      P_(i, j) -= W(i, j) + W(j, i);
+      P_(j, i) = P_(i, j);
+    }
+  }
 
   x_ = apply_error(x_, K * nu);
   result.accepted = true;

@@ -493,7 +493,9 @@ FusedState GpsInsFilter::make_state(const ErrorStateKf& kf, TimeNs t) const {
   J.block<3, 3>(0, 3) = metres_to_llh(x.p_llh).inverse();
   J.block<3, 3>(3, 6).setIdentity();
   J.block<3, 3>(6, 0) = x.C_nb();
-  s.cov = J * kf.P().topLeftCorner<9, 9>() * J.transpose();
+  // Coefficient-based products: at 9 × 9 Eigen's blocked one costs more than it saves.
+  const Eigen::Matrix<double, 9, 9> JP = J.lazyProduct(kf.P().topLeftCorner<9, 9>());
+  s.cov = JP.lazyProduct(J.transpose());
   s.status = kPositionValid | kVelocityValid | kAttitudeValid | kHeadingValid;
   if (ns_to_seconds(t - last_gps_accept_ns_) > config_.dead_reckoning_after_s) s.status |= kDeadReckoning;
   s.faulty_inputs = faulty_inputs();

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace sf::ins {
 
@@ -64,9 +65,20 @@ inline Matrix3 skew(const Vector3& v) {
 }
 
 /// The body-frame rotation-vector exponential as a quaternion (exact for any angle).
+/// Below 0.05 rad (an IMU sample's rotation, or an update's correction) the half
+/// angle's cosine and sin(x)/x come from their series to x⁶: the first term left
+/// out, x⁸/8!, is under 4e-18 there, below double rounding, and no sin or cos is
+/// called.
 inline Eigen::Quaterniond quaternion_from_rotation_vector(const Vector3& theta) {
-  const double angle = theta.norm();
-  if (angle < 1e-12) return Eigen::Quaterniond(1.0, 0.5 * theta.x(), 0.5 * theta.y(), 0.5 * theta.z()).normalized();
+  const double angle_sq = theta.squaredNorm();
+  if (angle_sq < 0.05 * 0.05) {
+    const double x2 = 0.25 * angle_sq;  // (angle / 2)²
+    const double cos_half = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0));
+    const double sinc_half = 1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0));
+    const Vector3 v = 0.5 * sinc_half * theta;
+    return Eigen::Quaterniond(cos_half, v.x(), v.y(), v.z());
+  }
+  const double angle = std::sqrt(angle_sq);
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, theta / angle));
 }
 

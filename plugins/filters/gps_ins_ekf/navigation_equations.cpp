@@ -30,9 +30,12 @@ EarthTerms::EarthTerms(const Vector3& p, const Vector3& v) {
   dM_dlat = 3.0 * r_m * e2 * sin_lat * cos_lat / w;
 
   const double s2 = sin_lat * sin_lat;
-  const double sin_2lat = std::sin(2.0 * lat);
+  // Double angles from sinφ and cosφ: two calls to sin fewer, in a function the
+  // mean's integration calls twice per IMU sample.
+  const double sin_2lat = 2.0 * sin_lat * cos_lat;
+  const double sin_4lat = 2.0 * sin_2lat * (cos_lat * cos_lat - s2);
   gravity_mps2 = kG0 * (1.0 + kG1 * s2 - kG2 * sin_2lat * sin_2lat) - (kH1 - kH2 * s2) * h + kH3 * h * h;
-  dg_dlat = kG0 * (kG1 * sin_2lat - 2.0 * kG2 * std::sin(4.0 * lat)) + kH2 * sin_2lat * h;
+  dg_dlat = kG0 * (kG1 * sin_2lat - 2.0 * kG2 * sin_4lat) + kH2 * sin_2lat * h;
   dg_dh = -(kH1 - kH2 * s2) + 2.0 * kH3 * h;
 
   const double we = wgs84::kEarthRate_rps;

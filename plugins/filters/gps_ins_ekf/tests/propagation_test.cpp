@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "error_state_kf.hpp"
 #include "measurement_models.hpp"
@@ -127,6 +129,39 @@ TEST(GpsInsPropagation, ReadingTheCovarianceMidIntervalBringsItUpToTheMeansTime)
   const double scale = every.P().cwiseAbs().maxCoeff();
   EXPECT_LT((gathered.P() - every.P()).cwiseAbs().maxCoeff(), 1e-12 * scale);
   EXPECT_GT((gathered.P() - ErrorMatrix::Identity() * 1e-6).cwiseAbs().maxCoeff(), 1e-9);  // it did move
+}
+
+// The rotation exponential's series branch (below 0.05 rad) against the closed form
+// in long double: the terms the series leaves out are under 4e-18, so what is left
+// is double rounding, a few units of 2⁻⁵³ on each component.
+TEST(GpsInsPropagation, TheSmallAngleExponentialMatchesTheClosedFormToRounding) {
+  const Vector3 axis = Vector3(0.3, -0.8, 0.52).normalized();
+  double worst = 0;
+  for (double angle = 1e-15; angle < 0.2; angle *= 1.1) {
+    const Vector3 theta = angle * axis;
+    const Eigen::Quaterniond q = quaternion_from_rotation_vector(theta);
+    const long double half = 0.5L * static_cast<long double>(angle);
+    const long double s = std::sin(half) / static_cast<long double>(angle);
+    const long double expected[4] = {std::cos(half), s * theta.x(), s * theta.y(), s * theta.z()};
+    const double got[4] = {q.w(), q.x(), q.y(), q.z()};
+    for (int i = 0; i < 4; ++i) worst = std::max(worst, static_cast<double>(std::fabs(got[i] - expected[i])));
+  }
+  EXPECT_LT(worst, 4 * std::numeric_limits<double>::epsilon()) << "largest component error " << worst;
+}
+
+// EarthTerms takes sin 2φ and sin 4φ from sinφ, cosφ: gravity and its slope agree
+// with the formula evaluated with the library's sin to rounding, at every latitude.
+TEST(GpsInsPropagation, GravityFromDoubleAnglesMatchesTheNormalGravityFormula) {
+  for (double lat_deg = -89.5; lat_deg <= 89.5; lat_deg += 0.5) {
+    const double lat = deg_to_rad(lat_deg), h = 421.5;
+    const EarthTerms e(Vector3(lat, 0.1, h), Vector3::Zero());
+    const double s2 = std::sin(lat) * std::sin(lat), sin_2 = std::sin(2 * lat);
+    const double g =
+        9.780327 * (1 + 5.3024e-3 * s2 - 5.8e-6 * sin_2 * sin_2) - (3.0877e-6 - 4.4e-9 * s2) * h + 7.2e-14 * h * h;
+    const double dg = 9.780327 * (5.3024e-3 * sin_2 - 2 * 5.8e-6 * std::sin(4 * lat)) + 4.4e-9 * sin_2 * h;
+    EXPECT_NEAR(e.gravity_mps2, g, 1e-14) << lat_deg;
+    EXPECT_NEAR(e.dg_dlat, dg, 1e-16) << lat_deg;
+  }
 }
 
 }  // namespace
