@@ -120,21 +120,28 @@ add_library(seafuse_runtime STATIC
 target_include_directories(seafuse_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/runtime)
 target_link_libraries(seafuse_runtime PUBLIC seafuse_pipeline seafuse_dds seafuse_survey seafuse_evaluation)
 
-# The other commands: decode, evaluate, import-sonde, the bus tools, report.
+# `seafuse evaluate` and the dataset reader: kept apart from DDS and GDAL, so that
+# the program runs evaluate without loading them (apps/seafuse/main.cpp).
+add_library(seafuse_evaluate STATIC
+  tools/cli/evaluate.cpp
+  tools/cli/logging.cpp
+  tools/dataset/dataset_reader.cpp
+)
+target_include_directories(seafuse_evaluate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_link_libraries(seafuse_evaluate PUBLIC seafuse_output seafuse_evaluation)
+
+# The other commands: decode, import-sonde, the bus tools, report.
 add_library(seafuse_tools STATIC
   tools/cli/bus_tools.cpp
   tools/cli/decode.cpp
   tools/cli/echo.cpp
-  tools/cli/evaluate.cpp
   tools/cli/import_sonde.cpp
-  tools/cli/logging.cpp
   tools/cli/topic_catalog.cpp
-  tools/dataset/dataset_reader.cpp
   tools/report/survey_data.cpp
   tools/report/survey_report.cpp
 )
 target_include_directories(seafuse_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
-target_link_libraries(seafuse_tools PUBLIC seafuse_pipeline seafuse_dds seafuse_survey seafuse_evaluation)
+target_link_libraries(seafuse_tools PUBLIC seafuse_evaluate seafuse_pipeline seafuse_dds seafuse_survey)
 
 # The simulator behind `seafuse sim`, also used by tests to make their data.
 add_library(seafuse_sim STATIC

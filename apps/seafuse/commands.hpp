@@ -16,6 +16,9 @@ struct Command {
   Action action;
 };
 
+/// The values --log-level takes.
+inline CLI::IsMember log_levels() { return CLI::IsMember({"debug", "info", "warn", "error"}); }
+
 /// `log_level` is shared by the commands that take --log-level.
 Command add_run(CLI::App& app, std::string& log_level);
 Command add_sim(CLI::App& app);

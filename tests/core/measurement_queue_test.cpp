@@ -108,6 +108,36 @@ TEST(MeasurementQueue, EqualTimesLeaveInArrivalOrder) {
   EXPECT_FALSE(q.pop());
 }
 
+// A batch is pushed as its measurements one by one would be: merged by time with
+// another source, ties in the batch's order, late and overflowing ones counted,
+// and the watermark moved to the batch's latest.
+TEST(MeasurementQueue, ABatchIsPushedAsItsMeasurementsOneByOne) {
+  auto q = make(10ms, 6);
+  const SourceId imu = q.add_source("imu", true);
+  const SourceId gps = q.add_source("gps", true);
+  q.push(gps, at(15));
+  ASSERT_EQ(q.pop()->measurement.header.t_valid_ns, 15);  // released by the window
+  std::vector<Measurement> batch{at(10), at(20), at(20), at(40), at(30), at(50), at(60), at(70), at(80)};
+  for (std::size_t i = 0; i < batch.size(); ++i) batch[i].header.seq = i;
+  const auto result = q.push_batch(imu, batch);
+  EXPECT_EQ(result.late, 1u);      // 10, before the 15 already released
+  EXPECT_EQ(result.accepted, 6u);  // 20, 20, 40, 30, 50, 60: the queue holds 6
+  EXPECT_EQ(result.overflow, 2u);  // 70 and 80
+  EXPECT_EQ(q.stats().late, 1u);
+  EXPECT_EQ(q.stats().overflow, 2u);
+  EXPECT_EQ(q.watermark(imu), 80);
+  q.push(gps, at(100));
+  q.close();
+  std::vector<std::uint64_t> seqs;
+  std::vector<TimeNs> times;
+  while (auto item = q.pop()) {
+    times.push_back(item->measurement.header.t_valid_ns);
+    if (item->measurement.header.t_valid_ns == 20) seqs.push_back(item->measurement.header.seq);
+  }
+  EXPECT_EQ(times, (std::vector<TimeNs>{20, 20, 30, 40, 50, 60}));
+  EXPECT_EQ(seqs, (std::vector<std::uint64_t>{1, 2}));
+}
+
 TEST(MeasurementQueue, CloseReleasesWhatIsHeldInOrderThenEnds) {
   auto q = make();
   const SourceId a = q.add_source("a", false);

@@ -116,14 +116,16 @@ void TruthEvaluator::on_state(const FusedState& state) {
   }
   {
     const int dof = 3 * static_cast<int>(blocks.size());
-    Eigen::MatrixXd P(dof, dof);
-    Eigen::VectorXd ed(dof);
+    // At most 9 × 9: sized at run time, held on the stack (one per scored state).
+    using Covariance = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 9, 9>;
+    Covariance P(dof, dof);
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 9, 1> ed(dof);
     for (int i = 0; i < static_cast<int>(blocks.size()); ++i) {
       ed.segment<3>(3 * i) = e.segment<3>(blocks[i]);
       for (int j = 0; j < static_cast<int>(blocks.size()); ++j)
         P.block<3, 3>(3 * i, 3 * j) = state.cov.block<3, 3>(blocks[i], blocks[j]);
     }
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(P);
+    const Eigen::LDLT<Covariance> ldlt(P);
     if (ldlt.info() == Eigen::Success && ldlt.isPositive()) {
       ++stats.nees_count;
       const int band = nees_band(ed.dot(ldlt.solve(ed)), dof);

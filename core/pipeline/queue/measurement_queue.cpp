@@ -13,40 +13,62 @@ SourceId MeasurementQueue::add_source(std::string name, bool live) {
   return static_cast<SourceId>(sources_.size() - 1);
 }
 
-MeasurementQueue::PushResult MeasurementQueue::push(SourceId source, Measurement measurement) {
+MeasurementQueue::PushResult MeasurementQueue::push_locked(SourceId source, Measurement&& measurement) {
   const TimeNs t = measurement.header.t_valid_ns;
+  Source& s = sources_.at(source);
+  s.watermark = std::max(s.watermark, t);
+  if (t < last_released_ns_ && !is_survey_record(measurement.kind())) {
+    ++stats_.late;
+    return PushResult::late;
+  }
+  if (heap_.size() >= options_.capacity) {
+    ++stats_.overflow;
+    return PushResult::overflow;
+  }
+  std::uint32_t slot;
+  if (free_slots_.empty()) {
+    slot = static_cast<std::uint32_t>(slots_.size());
+    slots_.emplace_back();
+  } else {
+    slot = free_slots_.back();
+    free_slots_.pop_back();
+  }
+  slots_[slot] = Item{std::move(measurement), source, any_live_ ? Clock::now() : Clock::time_point{}};
+  heap_.push_back(Key{t, next_order_++, slot});
+  std::push_heap(heap_.begin(), heap_.end(), Later{});
+  ++stats_.pushed;
+  stats_.max_size = std::max(stats_.max_size, heap_.size());
+  return PushResult::accepted;
+}
+
+MeasurementQueue::PushResult MeasurementQueue::push(SourceId source, Measurement measurement) {
+  PushResult result;
   {
     std::lock_guard lock(mutex_);
-    Source& s = sources_.at(source);
-    s.watermark = std::max(s.watermark, t);
-    if (t < last_released_ns_ && !is_survey_record(measurement.kind())) {
-      ++stats_.late;
-      ready_.notify_one();  // the watermark moved
-      return PushResult::late;
-    }
-    if (heap_.size() >= options_.capacity) {
-      ++stats_.overflow;
-      ready_.notify_one();
-      return PushResult::overflow;
-    }
-    std::uint32_t slot;
-    if (free_slots_.empty()) {
-      slot = static_cast<std::uint32_t>(slots_.size());
-      slots_.emplace_back();
-    } else {
-      slot = free_slots_.back();
-      free_slots_.pop_back();
-    }
-    slots_[slot] = Item{std::move(measurement), source, any_live_ ? Clock::now() : Clock::time_point{}};
-    heap_.push_back(Key{t, next_order_++, slot});
-    std::push_heap(heap_.begin(), heap_.end(), Later{});
-    ++stats_.pushed;
-    stats_.max_size = std::max(stats_.max_size, heap_.size());
-    // A wake-up costs a system call: only when fusion is waiting for one.
-    if (!consumer_waiting_) return PushResult::accepted;
+    result = push_locked(source, std::move(measurement));
+    // A wake-up costs a system call: only when fusion is waiting for one (a
+    // refused push still moved the watermark).
+    if (!consumer_waiting_) return result;
   }
   ready_.notify_one();
-  return PushResult::accepted;
+  return result;
+}
+
+MeasurementQueue::BatchResult MeasurementQueue::push_batch(SourceId source, std::span<Measurement> batch) {
+  BatchResult result;
+  {
+    std::lock_guard lock(mutex_);
+    for (Measurement& m : batch) {
+      switch (push_locked(source, std::move(m))) {
+        case PushResult::accepted: ++result.accepted; break;
+        case PushResult::late: ++result.late; break;
+        case PushResult::overflow: ++result.overflow; break;
+      }
+    }
+    if (!consumer_waiting_) return result;
+  }
+  ready_.notify_one();
+  return result;
 }
 
 void MeasurementQueue::finish_source(SourceId source) {
@@ -126,6 +148,12 @@ MeasurementQueue::Released MeasurementQueue::release_top() {
   std::pop_heap(heap_.begin(), heap_.end(), Later{});
   const std::uint32_t slot = heap_.back().slot;
   heap_.pop_back();
+  // The next item was most likely written by a producer on another core: ask for
+  // its cache lines now, so that they travel while this one is handed over.
+  if (!heap_.empty()) {
+    const auto* next = reinterpret_cast<const char*>(&slots_[heap_.front().slot]);
+    for (std::size_t line = 0; line < sizeof(Item); line += 64) __builtin_prefetch(next + line);
+  }
   Released out{slots_[slot].source, std::move(slots_[slot].measurement)};
   free_slots_.push_back(slot);
   last_released_ns_ = std::max(last_released_ns_, out.measurement.header.t_valid_ns);

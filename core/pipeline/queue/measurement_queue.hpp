@@ -21,6 +21,7 @@
 #include <limits>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,12 @@ class MeasurementQueue {
 
   /// Thread-safe. Updates the source's watermark.
   PushResult push(SourceId source, Measurement measurement);
+  struct BatchResult {
+    std::size_t accepted = 0, late = 0, overflow = 0;
+  };
+  /// push() for each measurement of `batch` (moved from) under one lock, with at
+  /// most one wake-up: what a replay hands over in chunks.
+  BatchResult push_batch(SourceId source, std::span<Measurement> batch);
   /// The source will push no more (end of a replay, sensor stopped).
   void finish_source(SourceId source);
   /// Blocks until an item may be released; nullopt once every source has
@@ -118,6 +125,7 @@ class MeasurementQueue {
   /// With the lock held: may the top item go now? If not, until when to wait.
   bool releasable(std::optional<Clock::time_point>& wait_until) const;
   Released release_top();  ///< with the lock held and the heap not empty
+  PushResult push_locked(SourceId source, Measurement&& measurement);
   std::size_t replay_limit() const;
   std::size_t replay_low_mark() const;
 

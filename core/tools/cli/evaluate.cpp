@@ -209,16 +209,25 @@ void feed_and_fuse(DatasetFeed& feed, Pipeline& pipeline) {
   std::exception_ptr reading_failed;
   std::thread feeder([&] {
     try {
-      // Back-pressure once per kChunk measurements: within the queue's headroom
-      // for a chunk, and one lock instead of one per measurement.
+      // Handed over kChunk measurements at a time (within the queue's headroom
+      // for a chunk): one back-pressure check and one lock per chunk rather
+      // than per measurement, so fusion is rarely kept waiting on the lock.
       constexpr std::size_t kChunk = 256;
-      std::size_t pushed = 0;
-      std::optional<Measurement> m = std::move(feed.first);
-      for (; m; m = feed.reader.next()) {
+      std::vector<Measurement> chunk;
+      chunk.reserve(kChunk);
+      const auto hand_over = [&] {
+        const bool open = queue.wait_for_space();
+        if (open) queue.push_batch(source, chunk);
+        chunk.clear();
+        return open;
+      };
+      bool open = true;
+      for (std::optional<Measurement> m = std::move(feed.first); m && open; m = feed.reader.next()) {
         if (feed.removed_by_outage(*m)) continue;
-        if (pushed++ % kChunk == 0 && !queue.wait_for_space()) break;
-        queue.push(source, std::move(*m));
+        chunk.push_back(std::move(*m));
+        if (chunk.size() == kChunk) open = hand_over();
       }
+      if (open && !chunk.empty()) hand_over();
     } catch (...) {
       reading_failed = std::current_exception();
     }
