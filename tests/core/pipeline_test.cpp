@@ -5,11 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <mutex>
 #include <thread>
 
+#include "output/async_output.hpp"
 #include "output/decimator.hpp"
 #include "output/output_set.hpp"
 
@@ -300,6 +303,106 @@ TEST(OutputSet, AnOutputOfMeasurementsOnlyWantsNoState) {
   OutputSet outputs(/*replay=*/true);
   outputs.add(std::make_unique<DecimatingOutput>(StateDemand{false, "", 0}, written));
   EXPECT_FALSE(outputs.wants_state("ekf", 0));
+  outputs.close();
+}
+
+// An output whose thread can be held: on_state blocks while `held` is set.
+class HeldOutput : public Output {
+ public:
+  StateDemand state_demand() const override { return {true, "", 0}; }
+  void on_state(const FusedState& s) override {
+    std::unique_lock lock(mutex);
+    released.wait(lock, [this] { return !held; });
+    written.push_back(s.t_ns);
+  }
+  std::string describe() const override { return "held"; }
+  void release() {
+    {
+      std::lock_guard lock(mutex);
+      held = false;
+    }
+    released.notify_all();
+  }
+  std::vector<TimeNs> snapshot() {
+    std::lock_guard lock(mutex);
+    return written;
+  }
+
+  std::mutex mutex;
+  std::condition_variable released;
+  bool held = true;
+  std::vector<TimeNs> written;
+};
+
+FusedState state_at(TimeNs t) {
+  FusedState s;
+  s.t_ns = t;
+  s.filter = "ekf";
+  return s;
+}
+
+// Replaying, a full queue makes the producer wait, so an output far slower than
+// fusion still gets every state, in order, however they were handed over.
+TEST(AsyncOutput, InAReplayASlowOutputGetsEveryStateInOrder) {
+  auto output = std::make_unique<HeldOutput>();
+  HeldOutput& held = *output;
+  AsyncOutput async(std::move(output), /*capacity=*/16, /*wait_when_full=*/true);
+  std::thread releaser([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    held.release();
+  });
+  std::vector<TimeNs> expected;
+  for (TimeNs t = 0; t < 3000; ++t) {
+    async.on_state(state_at(t));
+    expected.push_back(t);
+    if (t % 37 == 0) async.hand_over();  // batches of odd sizes, some past the capacity
+  }
+  async.close();
+  releaser.join();
+  EXPECT_EQ(held.written, expected);
+  EXPECT_EQ(async.dropped(), 0u);
+  EXPECT_EQ(async.written(), 3000u);
+}
+
+// Live, fusion never waits: behind a stuck output the queue keeps the newest
+// `capacity` entries, and every entry is either written or counted as dropped.
+TEST(AsyncOutput, LiveAStuckOutputLosesTheOldestAndCountsThem) {
+  auto output = std::make_unique<HeldOutput>();
+  HeldOutput& held = *output;
+  AsyncOutput async(std::move(output), /*capacity=*/16, /*wait_when_full=*/false);
+  async.on_state(state_at(0));
+  async.hand_over();
+  // the output's thread is now stuck on state 0 (or about to be)
+  constexpr TimeNs kTotal = 1000;
+  for (TimeNs t = 1; t < kTotal; ++t) {
+    async.on_state(state_at(t));
+    if (t % 10 == 0) async.hand_over();
+  }
+  async.hand_over();
+  held.release();
+  async.close();
+  const std::vector<TimeNs>& written = held.written;
+  EXPECT_EQ(written.size() + async.dropped(), static_cast<std::size_t>(kTotal));
+  EXPECT_GT(async.dropped(), 0u);
+  ASSERT_GE(written.size(), 16u);
+  EXPECT_TRUE(std::is_sorted(written.begin(), written.end()));
+  for (std::size_t i = 0; i < 16; ++i) EXPECT_EQ(written[written.size() - 16 + i], kTotal - 16 + i);
+}
+
+// What fusion hands the set during a batch reaches the output's thread at the
+// batch's end, not when enough has gathered (or the run ends).
+TEST(OutputSet, AStateReachesItsOutputAtTheEndOfFusionsBatch) {
+  auto output = std::make_unique<HeldOutput>();
+  HeldOutput& held = *output;
+  held.release();
+  OutputSet outputs(/*replay=*/false);
+  outputs.add(std::move(output));
+  outputs.on_state(state_at(42));
+  outputs.on_batch_end();
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (held.snapshot().empty() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_EQ(held.snapshot(), std::vector<TimeNs>{42});
   outputs.close();
 }
 

@@ -1,6 +1,7 @@
 #include "output/async_output.hpp"
 
 #include <chrono>
+#include <utility>
 
 #include <spdlog/spdlog.h>
 
@@ -26,17 +27,29 @@ void AsyncOutput::on_sample(const GeoreferencedSample& sample) {
 }
 
 void AsyncOutput::enqueue(Entry entry) {
+  pending_.push_back(std::move(entry));
+  if (pending_.size() >= kHandOverAt) hand_over();
+}
+
+void AsyncOutput::hand_over() {
+  if (pending_.empty()) return;
   {
     std::unique_lock lock(mutex_);
-    if (wait_when_full_) space_.wait(lock, [this] { return closing_ || queue_.size() < capacity_; });
-    if (closing_) return;
-    if (queue_.size() >= capacity_) {
-      queue_.pop_front();
-      if (dropped_++ % 1000 == 0)
-        spdlog::warn("{}: output too slow, dropping oldest ({} dropped so far)", output_->describe(), dropped_);
+    for (Entry& entry : pending_) {
+      if (wait_when_full_ && queued() >= capacity_) {
+        wake_.notify_one();  // it may be asleep with a full queue: it has not been told yet
+        space_.wait(lock, [this] { return closing_ || queued() < capacity_; });
+      }
+      if (closing_) break;
+      if (queued() >= capacity_) {
+        queue_[queue_front_++] = Entry{};  // the oldest, dropped (its memory freed now)
+        if (dropped_++ % 1000 == 0)
+          spdlog::warn("{}: output too slow, dropping oldest ({} dropped so far)", output_->describe(), dropped_);
+      }
+      queue_.push_back(std::move(entry));
     }
-    queue_.push_back(std::move(entry));
   }
+  pending_.clear();
   wake_.notify_one();
 }
 
@@ -83,27 +96,31 @@ void AsyncOutput::flush_and_assess() {
 void AsyncOutput::run() {
   using namespace std::chrono_literals;
   auto last_flush = std::chrono::steady_clock::now();
+  std::vector<Entry> batch;  // swapped with queue_: the two keep their capacity
   std::unique_lock lock(mutex_);
   while (true) {
-    wake_.wait_for(lock, 1s, [this] { return closing_ || !queue_.empty(); });
-    std::deque<Entry> batch;
+    wake_.wait_for(lock, 1s, [this] { return closing_ || queued() > 0; });
     batch.swap(queue_);
+    const std::size_t first = std::exchange(queue_front_, 0);
     const bool closing = closing_;
     lock.unlock();
     space_.notify_all();
-    for (const Entry& e : batch) deliver(e);
+    for (std::size_t i = first; i < batch.size(); ++i) deliver(batch[i]);
+    const std::size_t delivered = batch.size() - first;
+    batch.clear();
     // Flush about once a second, so a power cut loses at most that much.
     if (closing || std::chrono::steady_clock::now() - last_flush >= 1s) {
       flush_and_assess();
       last_flush = std::chrono::steady_clock::now();
     }
     lock.lock();
-    written_ += batch.size();
-    if (closing && queue_.empty()) return;
+    written_ += delivered;
+    if (closing && queued() == 0) return;
   }
 }
 
 void AsyncOutput::close() {
+  hand_over();
   {
     std::lock_guard lock(mutex_);
     if (closing_ && !thread_.joinable()) return;

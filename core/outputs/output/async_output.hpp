@@ -3,13 +3,19 @@
 // is full the oldest entry is dropped and counted: fusion never waits for an
 // output. Replaying a recording, nothing is live to fall behind, so a full queue
 // makes fusion wait instead and every output is complete.
+//
+// Entries are handed to the thread in bulk: the producer (the fusion thread)
+// gathers them and hands them over at hand_over() (after each batch fusion takes
+// from the measurement queue) or every kHandOverAt entries, one lock and at most
+// one wake-up for all. Handed over one by one, an output thread faster than fusion
+// slept after each entry and fusion paid a system call to wake it, per state.
 
 #include <condition_variable>
-#include <deque>
 #include <memory>
 #include <mutex>
 #include <thread>
 #include <variant>
+#include <vector>
 
 #include "output/output.hpp"
 
@@ -23,8 +29,12 @@ class AsyncOutput {
   void on_state(const FusedState& state);
   void on_measurement(const Measurement& measurement);
   void on_sample(const GeoreferencedSample& sample);
-  /// Drains what is queued, flushes, and joins the thread.
+  /// Passes what the producer gathered to the output's thread (the producer's thread only).
+  void hand_over();
+  /// Hands over, drains what is queued, flushes, and joins the thread.
   void close();
+
+  static constexpr std::size_t kHandOverAt = 256;
 
   std::uint64_t dropped() const;
   std::uint64_t written() const;
@@ -50,7 +60,12 @@ class AsyncOutput {
   std::condition_variable wake_;
   std::condition_variable space_;
   bool wait_when_full_;
-  std::deque<Entry> queue_;
+  // A vector swapped whole with the thread's (a deque of entries this size
+  // allocated one node per entry); entries before queue_front_ were dropped.
+  std::vector<Entry> queue_;
+  std::size_t queue_front_ = 0;
+  std::size_t queued() const { return queue_.size() - queue_front_; }
+  std::vector<Entry> pending_;  ///< the producer's, until hand_over()
   bool closing_ = false;
   std::uint64_t dropped_ = 0;
   std::uint64_t written_ = 0;

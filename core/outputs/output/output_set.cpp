@@ -5,13 +5,17 @@
 namespace sf {
 
 namespace {
-// Entries each output may hold before it drops (live) or makes fusion wait (replay).
-constexpr std::size_t kOutputQueueCapacity = 8192;
+// Entries each output may hold before it drops (live: 80 s of states at 100 Hz
+// to ride out a stalled disk or link) or makes fusion wait (replay: enough to
+// keep the output's thread busy; more only takes memory, 800 bytes an entry).
+constexpr std::size_t kLiveOutputQueueCapacity = 8192;
+constexpr std::size_t kReplayOutputQueueCapacity = 2048;
 }  // namespace
 
 void OutputSet::add(std::unique_ptr<Output> output) {
   gates_.emplace_back(output->state_demand());
-  outputs_.push_back(std::make_unique<AsyncOutput>(std::move(output), kOutputQueueCapacity, replay_));
+  outputs_.push_back(std::make_unique<AsyncOutput>(
+      std::move(output), replay_ ? kReplayOutputQueueCapacity : kLiveOutputQueueCapacity, replay_));
 }
 
 void OutputSet::close() {
@@ -48,6 +52,10 @@ void OutputSet::on_measurement(const Measurement& m) {
 
 void OutputSet::on_sample(const GeoreferencedSample& sample) {
   for (auto& o : outputs_) o->on_sample(sample);
+}
+
+void OutputSet::on_batch_end() {
+  for (auto& o : outputs_) o->hand_over();
 }
 
 }  // namespace sf

@@ -47,6 +47,8 @@ class OutputSet : public FusionConsumer {
   void on_state(const FusedState& state) override;
   void on_measurement(const Measurement& m) override;
   void on_sample(const GeoreferencedSample& sample);
+  /// Hands what each output was given since the last batch to its thread.
+  void on_batch_end() override;
 
  private:
   /// An output's StateDemand on the fusion thread: a state goes to the output's

@@ -65,6 +65,7 @@ void Pipeline::fuse() {
   while (queue_.pop_batch(batch, kBatch) > 0) {
     const auto start = Clock::now();
     for (const auto& item : batch) fuse_one(item.measurement);
+    for (FusionConsumer* c : consumers_) c->on_batch_end();
     busy += Clock::now() - start;
   }
   stats_.busy_s = std::chrono::duration<double>(busy).count();

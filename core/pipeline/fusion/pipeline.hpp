@@ -34,6 +34,10 @@ class FusionConsumer {
   /// Whether it takes a state of `filter` at t (asked before the filter builds
   /// one; states nobody wants are not built). Default: every state.
   virtual bool wants_state(std::string_view /*filter*/, TimeNs /*t_ns*/) const { return true; }
+  /// Fusion has taken a batch from the queue and fused it all: a consumer that
+  /// holds what it was given to pass it on in bulk passes it on now, so nothing
+  /// waits longer than the batch it came in.
+  virtual void on_batch_end() {}
   /// The queue is empty and every source has finished; the filters can still predict.
   virtual void on_end_of_data() {}
   /// The filters have finished (their last states are out).

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <limits>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
@@ -36,23 +37,43 @@ void ReplayDriver::run() {
   Clock::time_point wall0;
 
   while (remaining > 0 && !stop_) {
-    // The furthest-behind source goes next; one that has not produced a
-    // measurement yet (watermark at its minimum) goes first.
+    // The furthest-behind source goes next (one that has not produced a
+    // measurement yet first); the next one behind it bounds its turn.
     std::size_t next = 0;
-    TimeNs lowest = std::numeric_limits<TimeNs>::max();
+    TimeNs lowest = std::numeric_limits<TimeNs>::max(), second = lowest;
     bool found = false;
     for (std::size_t i = 0; i < sources_.size(); ++i) {
       if (!active[i]) continue;
-      const TimeNs w = queue_.watermark(sources_[i].channel->source());
+      const TimeNs w = sources_[i].channel->latest_valid_ns();
       if (!found || w < lowest) {
+        if (found) second = lowest;
         lowest = w;
         next = i;
         found = true;
+      } else if (w < second) {
+        second = w;
       }
     }
     if (!queue_.wait_for_space()) break;
     Source& source = sources_[next];
-    if (!source.transport->deliver_next_chunk()) {
+    const double speed = source.transport->speed();
+    // As fast as it reads, a source keeps its turn while it is still behind the
+    // next one, for up to kChunksPerTurn chunks and kMeasurementsPerTurn
+    // measurements, pushed to the queue as one batch: a recording of one IMU
+    // sample per chunk would otherwise take the queue's lock several times per
+    // sample. Paced, one chunk a turn, so that the sleeps below keep time.
+    const std::size_t turn = speed <= 0 ? kChunksPerTurn : 1;
+    bool ended = false;
+    source.channel->begin_batch();
+    for (std::size_t k = 0; k < turn; ++k) {
+      if (!source.transport->deliver_next_chunk()) {
+        ended = true;
+        break;
+      }
+      if (source.channel->latest_valid_ns() > second || source.channel->batched() >= kMeasurementsPerTurn) break;
+    }
+    source.channel->end_batch();
+    if (ended) {
       active[next] = false;
       --remaining;
       source.channel->stop();  // lets the plugin hand over what it still holds
@@ -60,9 +81,8 @@ void ReplayDriver::run() {
       spdlog::info("{}: end of replay ({} bytes)", source.channel->name(), source.transport->bytes_read());
       continue;
     }
-    const double speed = source.transport->speed();
     if (speed <= 0) continue;
-    const TimeNs w = queue_.watermark(source.channel->source());
+    const TimeNs w = source.channel->latest_valid_ns();
     if (w == std::numeric_limits<TimeNs>::min()) continue;
     if (!t0) {
       t0 = w;

@@ -31,6 +31,8 @@ class ReplayDriver {
   bool done() const { return done_; }
 
  private:
+  static constexpr std::size_t kChunksPerTurn = 64;
+  static constexpr std::size_t kMeasurementsPerTurn = 64;
   void run();
 
   std::vector<Source> sources_;

@@ -106,7 +106,34 @@ void SensorChannel::on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_recei
     std::lock_guard lock(counters_mutex_);
     counters_.bytes += bytes.size();
   }
+  // What the plugin emits from these bytes goes to the queue at once when it
+  // returns: one lock and at most one wake-up of fusion per read, not per
+  // measurement (a replay's chunk holds a hundred IMU samples).
+  begin_batch();
   guarded("on_bytes", [&] { plugin_->on_bytes(bytes, t_receive_ns, *this); });
+  end_batch();
+}
+
+void SensorChannel::end_batch() {
+  if (--batch_depth_ > 0 || collected_.empty()) return;
+  const auto result = queue_.push_batch(source_, collected_);
+  collected_.clear();
+  if (result.late > 0 || result.overflow > 0) count_refused(result.late, result.overflow);
+}
+
+void SensorChannel::count_refused(std::uint64_t late, std::uint64_t overflow) {
+  std::lock_guard lock(counters_mutex_);
+  for (std::uint64_t i = 0; i < late; ++i) {
+    if (counters_.dropped_late++ < kLoggedErrorsPerReason)
+      spdlog::warn(
+          "{}: measurement older than the reorder window, dropped (raise "
+          "queue.reorder_window_ms if this sensor has that much latency)",
+          name_);
+  }
+  for (std::uint64_t i = 0; i < overflow; ++i) {
+    if (counters_.dropped_overflow++ % kErrorLogInterval == 0)
+      spdlog::warn("{}: measurement queue full, {} dropped so far", name_, counters_.dropped_overflow);
+  }
 }
 
 void SensorChannel::stop() {
@@ -167,23 +194,19 @@ void SensorChannel::emit(Measurement measurement) {
   if (!plausible_time(measurement)) return;
   measurement.header.sensor = name_;
   measurement.header.seq = next_seq_++;
-  const auto result = queue_.push(source_, std::move(measurement));
-  std::lock_guard lock(counters_mutex_);
-  ++counters_.messages;
-  counters_.last_message_host_ns = host_now_ns();
-  counters_.errors_since_message = 0;
-  counters_.first_error_since_message_host_ns = 0;
-  warned_no_valid_data_ = false;
-  if (result == MeasurementQueue::PushResult::late) {
-    if (counters_.dropped_late++ < kLoggedErrorsPerReason)
-      spdlog::warn(
-          "{}: measurement older than the reorder window, dropped (raise "
-          "queue.reorder_window_ms if this sensor has that much latency)",
-          name_);
-  } else if (result == MeasurementQueue::PushResult::overflow) {
-    if (counters_.dropped_overflow++ % kErrorLogInterval == 0)
-      spdlog::warn("{}: measurement queue full, {} dropped so far", name_, counters_.dropped_overflow);
+  {
+    std::lock_guard lock(counters_mutex_);
+    ++counters_.messages;
+    counters_.last_message_host_ns = host_now_ns();
+    counters_.errors_since_message = 0;
+    counters_.first_error_since_message_host_ns = 0;
+    warned_no_valid_data_ = false;
   }
+  latest_valid_ns_ = std::max(latest_valid_ns_, measurement.header.t_valid_ns);
+  if (batch_depth_ > 0) return collected_.push_back(std::move(measurement));
+  const auto result = queue_.push(source_, std::move(measurement));
+  if (result == MeasurementQueue::PushResult::late) count_refused(1, 0);
+  if (result == MeasurementQueue::PushResult::overflow) count_refused(0, 1);
 }
 
 void SensorChannel::write(std::span<const std::uint8_t> bytes) { transport_->write(bytes); }

@@ -5,10 +5,12 @@
 #include <array>
 #include <atomic>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "fusion/plugin_log_sink.hpp"
 #include "plugins/plugin_loader.hpp"
@@ -82,6 +84,17 @@ class SensorChannel : public SensorContext {
   Transport& transport() { return *transport_; }
   SensorCounters counters() const;
 
+  /// Between the two, what the plugin emits is held and pushed to the queue as
+  /// one batch at end_batch() (on_bytes() does the same for each read). The
+  /// transport's thread only, as the two below.
+  void begin_batch() { ++batch_depth_; }
+  void end_batch();
+  /// Measurements held in the current batch.
+  std::size_t batched() const { return collected_.size(); }
+  /// The latest time of validity emitted: the queue's watermark for this source,
+  /// known without its lock. The minimum TimeNs before the first.
+  TimeNs latest_valid_ns() const { return latest_valid_ns_; }
+
   // SensorContext
   void emit(Measurement measurement) override;
   void write(std::span<const std::uint8_t> bytes) override;
@@ -90,6 +103,8 @@ class SensorChannel : public SensorContext {
 
  private:
   void on_bytes(std::span<const std::uint8_t> bytes, TimeNs t_receive_ns);
+  /// Counts (and logs the first of) measurements the queue refused.
+  void count_refused(std::uint64_t late, std::uint64_t overflow);
   /// Calls into the plugin, catching what it throws (`call` names the entry point).
   template <class Call>
   void guarded(const char* call, Call&& f);
@@ -112,6 +127,10 @@ class SensorChannel : public SensorContext {
   TimeNs max_time_ahead_ns_;
   /// Per measurement kind, the last time of validity handed on (emit's thread only).
   std::array<TimeNs, kMeasurementKindCount> last_valid_ns_;
+  /// emit() collects rather than pushes inside a batch (the transport's thread only).
+  int batch_depth_ = 0;
+  std::vector<Measurement> collected_;
+  TimeNs latest_valid_ns_ = std::numeric_limits<TimeNs>::min();
   bool started_ = false;
   bool stopped_ = false;
   bool finished_ = false;

@@ -68,6 +68,13 @@ class ErrorStateKf {
     bring_covariance_up_to_date();
     return P_;
   }
+  /// The covariance as of the last propagation step, at most the covariance
+  /// interval before the mean's time, without propagating the samples gathered
+  /// since: what a state published at every IMU sample carries, so that
+  /// publishing does not undo the gathering (docs/gps_ins_ekf.md says what it misses).
+  const ErrorMatrix& P_at_last_step() const { return P_; }
+  /// Propagates the samples gathered so far (P() does it before reading).
+  void bring_covariance_up_to_date() const;
 
  private:
   /// IMU samples whose covariance propagation is still to be done.
@@ -78,7 +85,6 @@ class ErrorStateKf {
     double dt_s = 0;
     ImuNoise noise;
   };
-  void bring_covariance_up_to_date() const;
 
   NavState x_;
   mutable ErrorMatrix P_ = ErrorMatrix::Identity();

@@ -488,14 +488,7 @@ FusedState GpsInsFilter::make_state(const ErrorStateKf& kf, TimeNs t) const {
   s.q_nb = x.q_nb;
   const Vector3 rpy = rpy_from_dcm(x.C_nb());
   s.rpy_deg = {rad_to_deg(rpy.x()), rad_to_deg(rpy.y()), std::fmod(rad_to_deg(rpy.z()) + 360.0, 360.0)};
-  // [pos NED m, vel, attitude error in NED] = J [δα, δp, δv] with pos = T⁻¹ δp and ψ = C_nb δα.
-  Eigen::Matrix<double, 9, 9> J = Eigen::Matrix<double, 9, 9>::Zero();
-  J.block<3, 3>(0, 3) = metres_to_llh(x.p_llh).inverse();
-  J.block<3, 3>(3, 6).setIdentity();
-  J.block<3, 3>(6, 0) = x.C_nb();
-  // Coefficient-based products: at 9 × 9 Eigen's blocked one costs more than it saves.
-  const Eigen::Matrix<double, 9, 9> JP = J.lazyProduct(kf.P().topLeftCorner<9, 9>());
-  s.cov = JP.lazyProduct(J.transpose());
+  s.cov = navigation_covariance(x, kf.P_at_last_step());
   s.status = kPositionValid | kVelocityValid | kAttitudeValid | kHeadingValid;
   if (ns_to_seconds(t - last_gps_accept_ns_) > config_.dead_reckoning_after_s) s.status |= kDeadReckoning;
   s.faulty_inputs = faulty_inputs();
@@ -518,6 +511,7 @@ std::optional<FusedState> GpsInsFilter::predict(TimeNs t) const {
     copy.propagate(last_imu_, dt, config_.noise);
     remaining -= dt;
   }
+  copy.bring_covariance_up_to_date();  // a prediction's covariance is at its time
   return make_state(copy, std::max(t, t_ns_));
 }
 

@@ -146,6 +146,30 @@ void error_dynamics(const NavState& x, const ImuInput& u, ErrorMatrix& F,
   G.block<3, 3>(kBa, 9).setIdentity();
 }
 
+Eigen::Matrix<double, 9, 9> navigation_covariance(const NavState& x, const ErrorMatrix& P) {
+  const EarthTerms e(x.p_llh, Vector3::Zero());
+  const Vector3 metres_per_llh(e.M, e.N * e.cos_lat, -1.0);  // T⁻¹'s diagonal
+  const auto D = metres_per_llh.asDiagonal();
+  const Matrix3 C = x.C_nb();
+  const Matrix3 P_pa_Ct = P.block<3, 3>(kPos, kAtt) * C.transpose();
+  const Matrix3 P_va_Ct = P.block<3, 3>(kVel, kAtt) * C.transpose();
+  Eigen::Matrix<double, 9, 9> cov;
+  // The two products below are symmetric but for rounding; a published covariance
+  // is exactly so.
+  const Matrix3 pos = D * P.block<3, 3>(kPos, kPos) * D;
+  cov.block<3, 3>(0, 0) = 0.5 * (pos + pos.transpose());
+  cov.block<3, 3>(0, 3) = D * P.block<3, 3>(kPos, kVel);
+  cov.block<3, 3>(0, 6) = D * P_pa_Ct;
+  cov.block<3, 3>(3, 3) = P.block<3, 3>(kVel, kVel);
+  cov.block<3, 3>(3, 6) = P_va_Ct;
+  const Matrix3 att = C * P.block<3, 3>(kAtt, kAtt) * C.transpose();
+  cov.block<3, 3>(6, 6) = 0.5 * (att + att.transpose());
+  cov.block<3, 3>(3, 0) = cov.block<3, 3>(0, 3).transpose();
+  cov.block<3, 3>(6, 0) = cov.block<3, 3>(0, 6).transpose();
+  cov.block<3, 3>(6, 3) = cov.block<3, 3>(3, 6).transpose();
+  return cov;
+}
+
 NavState apply_error(const NavState& x, const ErrorVector& dx) {
   NavState out = x;
   // C_nb⁺ = Ĉ_nb Exp([δα×]): the seed's q̂ + ½Ξ(q̂)δα, without its first-order error.

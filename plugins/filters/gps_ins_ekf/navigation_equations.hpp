@@ -46,6 +46,10 @@ StateRates state_rates(const NavState& x, const ImuInput& u);
 void error_dynamics(const NavState& x, const ImuInput& u, ErrorMatrix& F,
                     Eigen::Matrix<double, kErrorStates, kNoiseStates>& G);
 
+/// The covariance of [position error NED (m), velocity NED, attitude error ψ in NED]
+/// from the error covariance P: J P₉ Jᵀ with J = T⁻¹ on δp (T: metres → (φ, λ, h),
+/// diagonal), I on δv and C_nb on δα (ψ = C_nb δα), computed block by block.
+Eigen::Matrix<double, 9, 9> navigation_covariance(const NavState& x, const ErrorMatrix& P);
 /// Applies an error estimate to a state (x ⊕ Δx): the seed's update of table 3.4,
 /// with the quaternion rotated exactly by δα (then it is unit by construction).
 NavState apply_error(const NavState& x, const ErrorVector& dx);

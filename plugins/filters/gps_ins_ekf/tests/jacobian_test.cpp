@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "measurement_models.hpp"
@@ -174,6 +175,34 @@ TEST(GpsInsJacobians, WaterVelocityInACurrent) {
 TEST(GpsInsJacobians, MagneticField) {
   const Vector3 m_n = earth_field_ned(deg_to_rad(2.5), deg_to_rad(63), 0.47);
   check_measurement<3>("magnetometer", [&](const NavState& x) { return magnetic_field(x, m_n); });
+}
+
+// The published covariance by blocks against the dense J P₉ Jᵀ it stands for
+// (J = T⁻¹ on δp, I on δv, C_nb on δα), to the rounding of the dense product
+// (Higham's γ: a few units of 2⁻⁵³ times |J| |P| |J|ᵀ), and exactly symmetric.
+TEST(GpsInsJacobians, ThePublishedCovarianceIsJPJtransposed) {
+  RandomStates random;
+  for (int trial = 0; trial < 20; ++trial) {
+    const NavState x = random.state();
+    ErrorMatrix A;
+    for (int i = 0; i < kErrorStates; ++i)
+      for (int j = 0; j < kErrorStates; ++j) A(i, j) = random.u(random.rng);
+    // Scaled as a real P: radians² of latitude are (1e-7)² of the metres².
+    const ErrorVector scale = (ErrorVector() << 1e-2, 1e-2, 1e-2, 1e-7, 1e-7, 1.0, Vector3::Constant(0.1),
+                               ErrorVector::Constant(1e-3).tail<12>())
+                                  .finished();
+    const ErrorMatrix P = scale.asDiagonal() * (A * A.transpose()) * scale.asDiagonal();
+    Eigen::Matrix<double, 9, 9> J = Eigen::Matrix<double, 9, 9>::Zero();
+    J.block<3, 3>(0, 3) = metres_to_llh(x.p_llh).inverse();
+    J.block<3, 3>(3, 6).setIdentity();
+    J.block<3, 3>(6, 0) = x.C_nb();
+    const Eigen::Matrix<double, 9, 9> dense = J * P.topLeftCorner<9, 9>() * J.transpose();
+    const Eigen::Matrix<double, 9, 9> bound = 32 * std::numeric_limits<double>::epsilon() * J.cwiseAbs() *
+                                              P.topLeftCorner<9, 9>().cwiseAbs() * J.cwiseAbs().transpose();
+    const Eigen::Matrix<double, 9, 9> cov = navigation_covariance(x, P);
+    EXPECT_TRUE(((cov - dense).cwiseAbs().array() <= bound.array()).all()) << "trial " << trial;
+    EXPECT_EQ(cov, cov.transpose());
+  }
 }
 
 }  // namespace
