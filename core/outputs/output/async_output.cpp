@@ -45,6 +45,12 @@ void AsyncOutput::hand_over() {
         queue_[queue_front_++] = Entry{};  // the oldest, dropped (its memory freed now)
         if (dropped_++ % 1000 == 0)
           spdlog::warn("{}: output too slow, dropping oldest ({} dropped so far)", output_->describe(), dropped_);
+        // Behind a stuck output the dropped places would pile up at the front:
+        // removed once they are as many as the queue holds (amortised O(1)).
+        if (queue_front_ >= capacity_) {
+          queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(queue_front_));
+          queue_front_ = 0;
+        }
       }
       queue_.push_back(std::move(entry));
     }

@@ -61,7 +61,8 @@ class AsyncOutput {
   std::condition_variable space_;
   bool wait_when_full_;
   // A vector swapped whole with the thread's (a deque of entries this size
-  // allocated one node per entry); entries before queue_front_ were dropped.
+  // allocated one node per entry); entries before queue_front_ were dropped
+  // (at most capacity_ of them: the vector holds at most twice the capacity).
   std::vector<Entry> queue_;
   std::size_t queue_front_ = 0;
   std::size_t queued() const { return queue_.size() - queue_front_; }
