@@ -18,7 +18,8 @@
 // EKF would add the queue's wait for its slowest live source (up to the reorder
 // window) and is not measured here.
 //
-// Prints `key value` lines: sent, received, p50_us, p99_us, max_us.
+// Prints `key value` lines: sent, received, p50_us, p90_us, p99_us, max_us, and
+// slowest_us (the eight slowest epochs).
 
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -243,8 +244,15 @@ int run(int argc, char** argv) {
     return 1;
   }
   std::sort(latency_us.begin(), latency_us.end());
-  std::printf("p50_us %.0f\np99_us %.0f\nmax_us %.0f\n", percentile(latency_us, 0.5), percentile(latency_us, 0.99),
-              latency_us.back());
+  std::printf("p50_us %.0f\np90_us %.0f\np99_us %.0f\nmax_us %.0f\n", percentile(latency_us, 0.5),
+              percentile(latency_us, 0.9), percentile(latency_us, 0.99), latency_us.back());
+  // The slowest epochs one by one: with 5 epochs a second, p99 is the second or
+  // third slowest, and whether it is one outlier or a step in the distribution
+  // shows only here.
+  std::printf("slowest_us");
+  for (std::size_t i = 0; i < std::min<std::size_t>(8, latency_us.size()); ++i)
+    std::printf(" %.0f", latency_us[latency_us.size() - 1 - i]);
+  std::printf("\n");
   return 0;
 }
 

@@ -37,9 +37,15 @@ void apply_common(Qos& q, const TopicQos& qos) {
 
 void apply(dds::DataWriterQos& q, const TopicQos& qos) {
   apply_common(q, qos);
-  // Asynchronous publication: write() returns at once; a slow network never
-  // holds the output thread for long.
-  q.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
+  // A best-effort writer publishes synchronously: write() sends from the
+  // output's own thread, which already stands between fusion and the network
+  // (AsyncOutput). Fast DDS's asynchronous mode adds a thread hop and, on two
+  // cores, put 4-5 ms on 2 % of the states, its sender thread busy all that time
+  // in lock/unlock and writer lookups (docs/dds-interoperability.md). A reliable
+  // writer stays asynchronous: synchronous, it waited 2 s for a reader killed
+  // without a goodbye (LoadFaults test). A link cap needs the asynchronous mode
+  // and sets it (TopicWriter).
+  q.publish_mode().kind = qos.reliable ? dds::ASYNCHRONOUS_PUBLISH_MODE : dds::SYNCHRONOUS_PUBLISH_MODE;
   if (qos.lifespan_ms > 0) q.lifespan().duration = eprosima::fastrtps::Duration_t(qos.lifespan_ms * 1e-3);
 }
 

@@ -74,9 +74,12 @@ class TopicWriter {
     publisher_ = participant.create_publisher(dds::PUBLISHER_QOS_DEFAULT);
     dds::DataWriterQos wqos = dds::DATAWRITER_QOS_DEFAULT;
     dds_detail::apply(wqos, qos);
-    // A participant with a link cap (participant_links.hpp) holds all its writers to it.
-    if (const auto& controllers = participant.get_qos().flow_controllers(); !controllers.empty())
+    // A participant with a link cap (participant_links.hpp) holds all its writers
+    // to it; only an asynchronous writer goes through a flow controller.
+    if (const auto& controllers = participant.get_qos().flow_controllers(); !controllers.empty()) {
+      wqos.publish_mode().kind = eprosima::fastdds::dds::ASYNCHRONOUS_PUBLISH_MODE;
       wqos.publish_mode().flow_controller_name = controllers.front()->name;
+    }
     writer_ = publisher_ ? publisher_->create_datawriter(topic_, wqos, &listener_) : nullptr;
     if (writer_ == nullptr) throw std::runtime_error("cannot create DDS writer on '" + topic + "'");
   }
