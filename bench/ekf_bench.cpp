@@ -1,10 +1,11 @@
 // EKF timings (Google Benchmark): one propagation step (covariance at every
-// sample, and gathered over 20 ms as the filter runs by default), one GPS
+// sample, and gathered over the filter's default interval), one GPS
 // position update, one heading update. `scripts/bench` builds in Release and runs it.
 
 #include <benchmark/benchmark.h>
 
 #include "error_state_kf.hpp"
+#include "gps_ins_config.hpp"
 #include "measurement_models.hpp"
 #include "sf/geodesy.hpp"
 #include "sf/mounting.hpp"
@@ -37,10 +38,10 @@ void BM_Propagate(benchmark::State& state) {
 BENCHMARK(BM_Propagate);
 
 // What gps_ins_ekf does per IMU sample with its default covariance_interval_s
-// (0.02 s at 100 Hz: the mean every sample, the covariance every second one).
+// (0.04 s at 100 Hz: the mean every sample, the covariance every fourth one).
 void BM_PropagateGathered(benchmark::State& state) {
   ErrorStateKf kf = settled_filter();
-  kf.set_covariance_interval(0.02);
+  kf.set_covariance_interval(GpsInsConfig{}.covariance_interval_s);
   const ImuNoise noise;
   for (auto _ : state) {
     kf.propagate(kInput, 0.01, noise);

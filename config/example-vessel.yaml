@@ -148,7 +148,7 @@ filters:                      # optional
         accel_noise_mps2_rthz: 4.0e-3     # velocity random walk
         accel_bias_walk_mps3_rthz: 1.0e-4
       alignment_s: 5.0        # roll and pitch from the specific force averaged this long
-      covariance_interval_s: 0.02  # covariance propagated per 20 ms of IMU, the mean every sample (0: every sample)
+      covariance_interval_s: 0.04  # covariance propagated per 40 ms of IMU, the mean every sample (0: every sample)
       initial:                # uncertainty at alignment
         sigma_roll_pitch_deg: 2.0
         sigma_velocity_mps: 1.0

@@ -64,7 +64,7 @@ struct GpsInsConfig {
   double max_imu_step_s = 0.02;  ///< longer gaps are integrated in steps of this
   /// The covariance is propagated once per this much IMU time, the mean at every
   /// sample (ErrorStateKf::set_covariance_interval; 0: every sample).
-  double covariance_interval_s = 0.02;
+  double covariance_interval_s = 0.04;
   int innovation_window = 20;
 };
 

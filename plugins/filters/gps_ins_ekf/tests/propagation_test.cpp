@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "error_state_kf.hpp"
+#include "gps_ins_config.hpp"
 #include "measurement_models.hpp"
 #include "sf/geodesy.hpp"
 
@@ -59,19 +60,19 @@ TEST(GpsInsPropagation, CovarianceGrowsAsTheNoiseDensitiesSay) {
   EXPECT_NEAR(kf.P()(kAtt + 2, kAtt + 2), heading_var, 1e-3 * heading_var);
 }
 
-// The covariance gathered over an interval (ErrorStateKf::set_covariance_interval)
-// against the same filter propagating it at every sample. Over an interval T the
-// gathered step linearises once, at the interval's first state and mean input,
-// where the per-sample steps linearise at each sample: their Φ differ to first
-// order by Σ (F_i − F̄) dt, which is F's change across the interval, ω T / 2 of
-// its attitude-dependent blocks (0.15 % at 0.3 rad/s and 20 ms), and Q_d not at
-// all to first order (G Q Gᵀ turns with the attitude but the densities are the
-// same on every axis). The GPS updates then contract what difference there is.
-// So the two agree to within a few tenths of a percent of each σ (2e-4 observed);
-// the stated tolerance for "accuracy unchanged" is 1 % of each σ, asserted here.
-// A gathering that lost samples (an interval's dt not summed, its mean input
-// wrong) moves the σ by tens of percent.
-TEST(GpsInsPropagation, CovarianceGatheredOver20MsAgreesWithEverySampleToAPercentOfEachSigma) {
+// The covariance gathered over the default interval T (40 ms,
+// ErrorStateKf::set_covariance_interval) against the same filter propagating it
+// at every sample. Over T the gathered step linearises once, at the interval's
+// first state and mean input, where the per-sample steps linearise at each
+// sample: their Φ differ to first order by Σ (F_i − F̄) dt, which is F's change
+// across the interval, ω T / 2 of its attitude-dependent blocks (0.6 % at
+// 0.3 rad/s and 40 ms), and Q_d not at all to first order (G Q Gᵀ turns with the
+// attitude but the densities are the same on every axis). The GPS updates then
+// contract what difference there is. So the two agree to within a few tenths of
+// a percent of each σ; the stated tolerance for "accuracy unchanged" is 1 % of
+// each σ, asserted here. A gathering that lost samples (an interval's dt not
+// summed, its mean input wrong) moves the σ by tens of percent.
+TEST(GpsInsPropagation, CovarianceGatheredOverTheDefaultIntervalAgreesWithEverySampleToAPercentOfEachSigma) {
   NavState x;
   x.p_llh = {deg_to_rad(46.5), deg_to_rad(6.6), 420.0};
   x.v_ned_mps = {2.0, 0.0, 0.0};
@@ -92,7 +93,8 @@ TEST(GpsInsPropagation, CovarianceGatheredOver20MsAgreesWithEverySampleToAPercen
   ErrorStateKf every, gathered;
   every.initialise(x, P);
   gathered.initialise(x, P);
-  gathered.set_covariance_interval(0.02);
+  const double interval_s = GpsInsConfig{}.covariance_interval_s;
+  gathered.set_covariance_interval(interval_s);
   const ImuNoise noise;
   const Matrix3 R = to_llh * Matrix3::Identity() * 2.25 * to_llh;  // 1.5 m fixes at 5 Hz
   int covariance_steps = 0;
@@ -106,7 +108,8 @@ TEST(GpsInsPropagation, CovarianceGatheredOver20MsAgreesWithEverySampleToAPercen
       kf->update<3>(Vector3::Zero(), h.H, R, 0.0);
     }
   }
-  EXPECT_EQ(covariance_steps, 3000);  // every second sample: the gathering is real
+  // One step per interval (its samples fall on the fixes' 200 ms): the gathering is real.
+  EXPECT_EQ(covariance_steps, static_cast<int>(std::lround(60.0 / interval_s)));
   const Eigen::Matrix<double, kErrorStates, 1> sigma_every = every.P().diagonal().cwiseSqrt();
   const Eigen::Matrix<double, kErrorStates, 1> sigma_gathered = gathered.P().diagonal().cwiseSqrt();
   const double worst = (sigma_gathered.cwiseQuotient(sigma_every).array() - 1.0).abs().maxCoeff();
