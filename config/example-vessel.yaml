@@ -159,7 +159,8 @@ filters:                      # optional
       heading_source: auto    # auto (compass, else magnetometer, else GPS course) | compass | magnetometer | gps_course
       gps_course_min_speed_mps: 1.0
       sigma_gps_course_deg: 5.0
-      gates: {gps_position: 0.9999, gps_velocity: 0.9999, heading: 0.9999, magnetometer: 0.9999}  # 0: no gate
+      gates: {gps_position: 0.9999, gps_velocity: 0.9999, heading: 0.9999, magnetometer: 0.9999,
+              vessel_constraints: 0.9999}  # 0: no gate
       # Gating and recovery (docs/gps_ins_ekf.md): a filter must never lock itself out.
       noise_floor:            # a stated σ below these is raised to them: the model's own resolution
         gps_position_m: 0.03  #   (a taped lever arm, white noise for RTK errors correlated over seconds)
@@ -179,6 +180,15 @@ filters:                      # optional
         after_gps_s: 2.0            # fused once no fix was accepted this long; before, it teaches the current
         current_time_constant_s: 120  # the current's mean remembers this long
         current_drift_mps_per_sqrt_s: 0.002   # how fast the current may change unseen (≈ 0.05 m/s in 10 min)
+      vessel_constraints:           # what a boat is, for the dead reckoning (docs/gps_ins_ekf.md, "Vessel constraints")
+        enabled: true               # false for anything but a surface vessel (a walk, a car, an ROV)
+        apply: outage               # outage: only while dead reckoning | always
+        rate_hz: 1                  # pseudo-measurements per second
+        heave_m: 0.3                # 1σ of the height about the water's level (learnt while fixes come)
+        heave_rate_mps: 0.2         # 1σ of the vertical velocity about zero
+        leeway_mps: 0.1             # 1σ of the velocity across the bow through the water
+        current_prior_mps: 0.3      # 1σ of the current before fixes have shown it (learnt across the bow)
+        water_level_time_constant_s: 60  # the level's mean remembers this long (tide, squat)
       # magnetometer: {declination_deg: 2.5, inclination_deg: 63.0, strength_gauss: 0.47,
       #                sigma_gauss: 0.01, rate_hz: 5}  # the field of any input's samples (the GX2's,
       #                                                #   a magnetometer of its own) as a measurement

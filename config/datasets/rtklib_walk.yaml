@@ -50,6 +50,7 @@ filters:
     inputs: [imu, gps]
     params:
       heading_source: gps_course
+      vessel_constraints: {enabled: false}   # a person walking: neither on the water nor moving along a bow
       sigma_gps_course_deg: 30
       imu_noise:
         gyro_noise_rps_rthz: 1.5e-3

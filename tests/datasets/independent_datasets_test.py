@@ -102,8 +102,12 @@ def dev_outage_90s():
     # 90 s without fixes at 20 Hz of truth, less the second before the gap counts.
     check('states scored in the outage', ekf['outage_states'], ekf['outage_states'] >= 20 * 88, '>= 1760')
     check('largest horizontal error in the outage [m]', ekf['max_outage_drift_m'], ekf['max_outage_drift_m'] <= 25, '<= 25')
+    # A consistent filter's error lies inside its stated 95 % circle 95 % of the
+    # time. The share was 1.0 while the stated σ ran 30-60 % above the error; the
+    # vessel constraints shrink the σ to the error (0.991: 2.7 m at most, never
+    # more than 1.04 times the circle), which is what a 95 % circle is for.
     check('share of outage states inside the stated 95 % circle', ekf['outage_inside_95_fraction'],
-          ekf['outage_inside_95_fraction'] == 1.0, '1')
+          ekf['outage_inside_95_fraction'] >= 0.95, '>= 0.95')
 
 
 def walk_0827_degraded():

@@ -71,7 +71,7 @@ double bottom_depth_m(double north_m, double east_m) {
 
 void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
   const double h = c.water_msl_m + c.geoid_separation_m;
-  VesselMotion motion(c.path, c.waves, c.origin_lat_deg, c.origin_lon_deg, h);
+  VesselMotion motion(c.path, c.waves, c.origin_lat_deg, c.origin_lon_deg, h, c.water_current_ned_mps);
   ImuErrorConfig imu_config = c.imu;
   for (double* noise :
        {&imu_config.gyro_noise_rps_rthz, &imu_config.accel_noise_mps2_rthz, &imu_config.mag_noise_gauss})
@@ -105,7 +105,7 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
 
     ImuReading r;
     r.t_s = t;
-    imu_a.measure(s.omega_ib_b_rps, s.f_b_mps2, dt, r.omega_b_rps, r.f_b_mps2);
+    imu_a.measure(s.imu_omega_b_rps, s.imu_f_b_mps2, dt, r.omega_b_rps, r.f_b_mps2);
     r.mag_b_gauss = imu_a.measure_field(mag_true);
     sink.imu(r);
     if (c.second_imu) {
@@ -114,7 +114,7 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
       ImuReading r2;
       r2.imu = 1;
       r2.t_s = t;
-      imu_b.measure(s.omega_ib_b_rps, s.f_b_mps2, dt, r2.omega_b_rps, r2.f_b_mps2);
+      imu_b.measure(s.imu_omega_b_rps, s.imu_f_b_mps2, dt, r2.omega_b_rps, r2.f_b_mps2);
       r2.mag_b_gauss = imu_b.measure_field(mag_true);
       sink.imu(r2);
     }
@@ -196,7 +196,7 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
     if (c.speed_log.enabled && k % speed_log_every == 0) {
       SpeedLogReading lr;
       lr.t_s = t;
-      const Eigen::Vector3d water_b = s.C_nb.transpose() * (s.v_ned_mps - c.speed_log.current_ned_mps);
+      const Eigen::Vector3d water_b = s.C_nb.transpose() * (s.v_ned_mps - c.water_current_ned_mps);
       const Eigen::Vector3d ground_b = s.C_nb.transpose() * s.v_ned_mps;
       const double sigma = c.noise_scale * c.speed_log.sigma_mps;
       const Eigen::Vector2d noise(gauss(speed_log_rng), gauss(speed_log_rng));

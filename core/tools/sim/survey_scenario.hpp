@@ -61,12 +61,10 @@ struct SounderSimConfig {
   double latency_s = 0.05;
 };
 
-/// A speed log (through the water) in a steady current.
+/// A speed log (through the water) in the scenario's current.
 struct SpeedLogSimConfig {
   bool enabled = true;
   double rate_hz = 1.0;
-  /// The water's velocity over ground: a weak lake current, 0.16 m/s to the ENE.
-  Eigen::Vector3d current_ned_mps{0.05, 0.15, 0.0};
   double sigma_mps = 0.03;
   double latency_s = 0.1;
   double scale_error = 0.0;  ///< the log reads (1 + this) × the true speed through the water
@@ -83,6 +81,9 @@ struct ScenarioConfig {
   double geoid_separation_m = 49.5;
   LawnmowerConfig path;
   WaveConfig waves;
+  /// The water's velocity over ground: a weak lake current, 0.16 m/s to the ENE.
+  /// The boat crabs into it to hold its lines (vessel_motion.hpp).
+  Eigen::Vector3d water_current_ned_mps{0.05, 0.15, 0.0};
   double imu_rate_hz = 100.0;
   ImuErrorConfig imu;
   GpsSimConfig gps;

@@ -11,6 +11,7 @@ add_library(sf_gps_ins_math STATIC
   noise_scale.cpp
   recent_gps.cpp
   track_monitor.cpp
+  vessel_constraints.cpp
   water_current.cpp
 )
 target_include_directories(sf_gps_ins_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -25,7 +26,7 @@ if(BUILD_TESTING)
   add_library(sf_gps_ins_scenarios STATIC tests/scenario_runner.cpp)
   target_link_libraries(sf_gps_ins_scenarios PUBLIC sf_gps_ins_math seafuse_sim)
   sf_test(test_gps_ins_scenarios tests/consistency_test.cpp tests/scenarios_test.cpp tests/aiding_paths_test.cpp
-          tests/recovery_test.cpp
+          tests/recovery_test.cpp tests/sim_motion_test.cpp tests/vessel_constraints_test.cpp
           LINK sf_gps_ins_scenarios)
   # ../shared/data beside the repository (CI has it at the same place).
   sf_test(test_gps_ins_independent tests/independent_data_test.cpp LINK sf_gps_ins_math seafuse_runtime)

@@ -9,6 +9,21 @@
 
 namespace sf::ins {
 
+/// A surface vessel's constraints on the dead reckoning (vessel_constraints.hpp;
+/// docs/gps_ins_ekf.md, "Vessel constraints" derives each default).
+struct VesselConstraintsConfig {
+  bool enabled = true;
+  /// false: only while dead reckoning (no fix accepted for dead_reckoning_after_s).
+  bool always = false;
+  double rate_hz = 1.0;
+  double sigma_heave_m = 0.3;         ///< the height about the water's level
+  double sigma_heave_rate_mps = 0.2;  ///< the vertical velocity about zero
+  double sigma_leeway_mps = 0.1;      ///< across the bow, through the water
+  double sigma_current_mps = 0.3;     ///< the current before anything is learnt
+  double current_drift_mps_per_sqrt_s = 0.002;
+  double water_level_time_constant_s = 60.0;
+};
+
 struct GpsInsConfig {
   ImuNoise noise;
   double alignment_s = 5.0;
@@ -27,6 +42,7 @@ struct GpsInsConfig {
   double gate_gps_velocity = 0.9999;
   double gate_heading = 0.9999;
   double gate_magnetometer = 0.9999;
+  double gate_vessel_constraints = 0.9999;
   /// Gating and recovery (track_monitor.hpp): after gps_inflate_after_s of
   /// rejected GPS tests whose innovation lies within the glitch radius the
   /// covariance grows by it; after gps_reset_after_s of rejections, or when the
@@ -66,6 +82,7 @@ struct GpsInsConfig {
   /// sample (ErrorStateKf::set_covariance_interval; 0: every sample).
   double covariance_interval_s = 0.04;
   int innovation_window = 20;
+  VesselConstraintsConfig vessel_constraints;
 };
 
 }  // namespace sf::ins

@@ -9,6 +9,27 @@ namespace sf {
 
 namespace {
 
+// `vessel_constraints:` (config/example-vessel.yaml documents each key).
+ins::VesselConstraintsConfig vessel_constraints_from_yaml(const YamlNode& node, double current_drift) {
+  ins::VesselConstraintsConfig c;
+  c.current_drift_mps_per_sqrt_s = current_drift;
+  Params v(node);
+  c.enabled = v.get("enabled", c.enabled);
+  c.always = v.get<std::string>("apply", "outage", [](const std::string& a) {
+    return a == "outage" || a == "always" ? "" : "must be outage or always";
+  }) == "always";
+  c.rate_hz = v.get("rate_hz", c.rate_hz, [](const double& r) {
+    return r >= 0.01 && r <= 100 ? std::string() : "must be in [0.01, 100] Hz";
+  });
+  c.sigma_heave_m = v.get("heave_m", c.sigma_heave_m, positive);
+  c.sigma_heave_rate_mps = v.get("heave_rate_mps", c.sigma_heave_rate_mps, positive);
+  c.sigma_leeway_mps = v.get("leeway_mps", c.sigma_leeway_mps, positive);
+  c.sigma_current_mps = v.get("current_prior_mps", c.sigma_current_mps, positive);
+  c.water_level_time_constant_s = v.get("water_level_time_constant_s", c.water_level_time_constant_s, positive);
+  v.finish();
+  return c;
+}
+
 ins::GpsInsConfig config_from_yaml(const YamlNode& node) {
   ins::GpsInsConfig c;
   Params p(node);
@@ -50,6 +71,7 @@ ins::GpsInsConfig config_from_yaml(const YamlNode& node) {
     c.gate_gps_velocity = g.get("gps_velocity", c.gate_gps_velocity, gate_probability);
     c.gate_heading = g.get("heading", c.gate_heading, gate_probability);
     c.gate_magnetometer = g.get("magnetometer", c.gate_magnetometer, gate_probability);
+    c.gate_vessel_constraints = g.get("vessel_constraints", c.gate_vessel_constraints, gate_probability);
     g.finish();
   }
   c.gps_reset_after_s = p.get("gps_reset_after_s", c.gps_reset_after_s, positive);
@@ -101,6 +123,7 @@ ins::GpsInsConfig config_from_yaml(const YamlNode& node) {
   }
   c.innovation_window = p.get<int>("innovation_window", c.innovation_window,
                                    [](const int& v) { return v >= 5 ? "" : "must be at least 5"; });
+  c.vessel_constraints = vessel_constraints_from_yaml(p.at("vessel_constraints"), c.current_drift_mps_per_sqrt_s);
   p.finish();
   return c;
 }

@@ -45,7 +45,8 @@ GpsInsFilter::GpsInsFilter(GpsInsConfig config, std::vector<FilterInput> inputs)
       alignment_(config_.alignment_s),
       position_track_("gps_position", track_policy(config_)),
       velocity_track_("gps_velocity", track_policy(config_)),
-      current_(config_.current_time_constant_s, config_.current_drift_mps_per_sqrt_s) {
+      current_(config_.current_time_constant_s, config_.current_drift_mps_per_sqrt_s),
+      constraints_(config_.vessel_constraints) {
   for (const auto& in : inputs) inputs_.emplace_back(in, config_);
   kf_.set_covariance_interval(config_.covariance_interval_s);
   gate_pos_ = gate(config_.gate_gps_position, 3);
@@ -54,6 +55,8 @@ GpsInsFilter::GpsInsFilter(GpsInsConfig config, std::vector<FilterInput> inputs)
   gate_heading_ = gate(config_.gate_heading, 1);
   gate_mag_ = gate(config_.gate_magnetometer, 3);
   gate_water_1d_ = gate(config_.gate_gps_velocity, 1);
+  gate_constraints_2d_ = gate(config_.gate_vessel_constraints, 2);
+  gate_constraints_3d_ = gate(config_.gate_vessel_constraints, 3);
 }
 
 int GpsInsFilter::index_of(std::string_view sensor) const {
@@ -138,6 +141,7 @@ void GpsInsFilter::on_inertial(int index, TimeNs t, const ImuInput& u, PluginLog
       ++counters_.covariance_repairs;
       covariance_repaired_ns_ = t;
     }
+    apply_vessel_constraints(t);
     return;
   }
 
@@ -179,6 +183,35 @@ void GpsInsFilter::on_inertial(int index, TimeNs t, const ImuInput& u, PluginLog
              " while the aiding sensors agree with the filter: " + in.sensor + " judged faulty and isolated");
     in.faulty = true;
   }
+}
+
+bool GpsInsFilter::dead_reckoning(TimeNs t) const {
+  return last_gps_accept_ns_ == 0 || ns_to_seconds(t - last_gps_accept_ns_) > config_.dead_reckoning_after_s;
+}
+
+void GpsInsFilter::apply_vessel_constraints(TimeNs t) {
+  const bool reckoning = dead_reckoning(t);
+  // The published covariance, not P(): reading P() would propagate the
+  // covariance at every sample (ErrorStateKf::set_covariance_interval).
+  if (!reckoning) constraints_.learn(t, kf_.x(), kf_.P_at_last_step()(kPos + 2, kPos + 2));
+  if (!constraints_.due(t, reckoning)) return;
+  const VesselConstraints::PseudoMeasurement p = constraints_.measure(t, kf_.x());
+  UpdateResult r;
+  double gate = gate_constraints_3d_;
+  if (p.dof == 3) {
+    r = kf_.update<3>(p.innovation, p.H, p.R, gate, 1.0);
+  } else {
+    gate = gate_constraints_2d_;
+    const Eigen::Matrix<double, 2, kErrorStates> H2 = p.H.topRows<2>();
+    r = kf_.update<2>(Eigen::Vector2d(p.innovation.head<2>()), H2, Eigen::Matrix2d(p.R.topLeftCorner<2, 2>()), gate,
+                      1.0);
+  }
+  if (!r.ok) return;
+  if (r.accepted)
+    ++counters_.fused_vessel_constraints;
+  else
+    ++counters_.rejected_vessel_constraints;
+  health_.record({"vessel_constraints", r.nis, r.nis_stated, gate, r.dof, r.accepted, t, 1.0});
 }
 
 void GpsInsFilter::on_magnetometer(int index, TimeNs t, const Vector3& mag_b, PluginLog&) {
@@ -490,7 +523,7 @@ FusedState GpsInsFilter::make_state(const ErrorStateKf& kf, TimeNs t) const {
   s.rpy_deg = {rad_to_deg(rpy.x()), rad_to_deg(rpy.y()), std::fmod(rad_to_deg(rpy.z()) + 360.0, 360.0)};
   s.cov = navigation_covariance(x, kf.P_at_last_step());
   s.status = kPositionValid | kVelocityValid | kAttitudeValid | kHeadingValid;
-  if (ns_to_seconds(t - last_gps_accept_ns_) > config_.dead_reckoning_after_s) s.status |= kDeadReckoning;
+  if (dead_reckoning(t)) s.status |= kDeadReckoning;
   s.faulty_inputs = faulty_inputs();
   if (s.faulty_inputs) s.status |= kSensorFault;
   if (covariance_repaired_ns_ >= 0 && t - covariance_repaired_ns_ < kNsPerSecond) s.status |= kCovarianceRepaired;

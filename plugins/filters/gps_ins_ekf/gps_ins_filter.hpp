@@ -18,6 +18,7 @@
 #include "recent_gps.hpp"
 #include "sf/filter_plugin.hpp"
 #include "track_monitor.hpp"
+#include "vessel_constraints.hpp"
 #include "water_current.hpp"
 
 namespace sf::ins {
@@ -39,16 +40,17 @@ class GpsInsFilter {
 
   struct Counters {
     std::uint64_t rejected_position = 0, rejected_velocity = 0, rejected_heading = 0, rejected_magnetometer = 0,
-                  rejected_water_speed = 0;
+                  rejected_water_speed = 0, rejected_vessel_constraints = 0;
     /// Updates applied, per kind: what proves an aiding path runs at all.
     std::uint64_t fused_position = 0, fused_velocity = 0, fused_heading = 0, fused_magnetometer = 0,
-                  fused_water_speed = 0;
+                  fused_water_speed = 0, fused_vessel_constraints = 0;
     /// Speed-log readings that taught the current (while fixes came).
     std::uint64_t current_samples = 0;
     std::uint64_t gps_resets = 0, gps_inflations = 0, covariance_repairs = 0, imu_switches = 0, imu_gaps = 0;
   };
   const Counters& counters() const { return counters_; }
   const FilterHealthReport& health() const { return health_.report(); }
+  const VesselConstraints& vessel_constraints() const { return constraints_; }
 
  private:
   struct Input {
@@ -81,6 +83,11 @@ class GpsInsFilter {
   void on_inertial(int index, TimeNs t, const ImuInput& u, PluginLog& log);
   void on_magnetometer(int index, TimeNs t, const Vector3& mag_b, PluginLog& log);
   void on_water_speed(const Measurement& m, const WaterSpeed& w);
+  /// No fix accepted for dead_reckoning_after_s (or none yet).
+  bool dead_reckoning(TimeNs t) const;
+  /// At the primary IMU's samples: learn the water while fixes hold; fuse the
+  /// surface vessel's constraints when they are due.
+  void apply_vessel_constraints(TimeNs t);
   void try_initialise(TimeNs t_ns, PluginLog& log);
   /// True when the covariance moved too (it may gather samples first).
   bool propagate_to(TimeNs t_ns);
@@ -105,6 +112,7 @@ class GpsInsFilter {
   GpsInsConfig config_;
   std::vector<Input> inputs_;
   double gate_pos_ = 0, gate_vel_2d_ = 0, gate_vel_3d_ = 0, gate_heading_ = 0, gate_mag_ = 0, gate_water_1d_ = 0;
+  double gate_constraints_2d_ = 0, gate_constraints_3d_ = 0;
   ErrorStateKf kf_;
   CoarseAlignment alignment_;
   bool aligned_ = false;
@@ -122,6 +130,7 @@ class GpsInsFilter {
   Counters counters_;
   AidingHealthTracker health_;
   WaterCurrentTracker current_;
+  VesselConstraints constraints_;
 };
 
 }  // namespace sf::ins

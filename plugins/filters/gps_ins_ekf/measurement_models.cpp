@@ -94,6 +94,17 @@ Linearised<2> water_velocity(const NavState& x, const Vector3& current_ned) {
   return out;
 }
 
+Linearised<3> surface_motion(const NavState& x, const Vector3& current_ned) {
+  const Linearised<2> through_water = water_velocity(x, current_ned);
+  Linearised<3> out;
+  out.predicted << x.p_llh.z(), x.v_ned_mps.z(), through_water.predicted.y();
+  out.H.setZero();
+  out.H(0, kPos + 2) = 1.0;  // the position error is in (φ, λ, h)
+  out.H(1, kVel + 2) = 1.0;
+  out.H.row(2) = through_water.H.row(1);
+  return out;
+}
+
 Vector3 earth_field_ned(double declination, double inclination, double strength) {
   return strength * Vector3(std::cos(inclination) * std::cos(declination),
                             std::cos(inclination) * std::sin(declination), std::sin(inclination));

@@ -35,6 +35,11 @@ Linearised<3> magnetic_field(const NavState& x, const Vector3& m_n);
 /// forward and starboard components, C_bn (v − c) for a current c (NED).
 Linearised<2> water_velocity(const NavState& x, const Vector3& current_ned);
 
+/// A surface vessel's constrained quantities (vessel_constraints.hpp): the
+/// height h, the vertical velocity v_D, and the velocity across the bow through
+/// a current c (NED), (C_bn (v − c))_y.
+Linearised<3> surface_motion(const NavState& x, const Vector3& current_ned);
+
 /// The Earth's field in NED from declination (E positive), inclination (down
 /// positive) and total intensity.
 Vector3 earth_field_ned(double declination_rad, double inclination_rad, double strength);

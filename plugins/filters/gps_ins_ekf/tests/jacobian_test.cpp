@@ -172,6 +172,10 @@ TEST(GpsInsJacobians, WaterVelocityInACurrent) {
   check_measurement<2>("water velocity", [](const NavState& x) { return water_velocity(x, {0.3, -0.5, 0.0}); });
 }
 
+TEST(GpsInsJacobians, SurfaceMotionInACurrent) {
+  check_measurement<3>("surface motion", [](const NavState& x) { return surface_motion(x, {0.1, -0.15, 0.0}); });
+}
+
 TEST(GpsInsJacobians, MagneticField) {
   const Vector3 m_n = earth_field_ned(deg_to_rad(2.5), deg_to_rad(63), 0.47);
   check_measurement<3>("magnetometer", [&](const NavState& x) { return magnetic_field(x, m_n); });
