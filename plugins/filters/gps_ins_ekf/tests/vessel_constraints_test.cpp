@@ -181,10 +181,11 @@ TEST(VesselConstraints, TheyShortenTheDriftOfSixtySecondOutagesWithACompassHeadi
 }
 
 // With the GX2's own magnetometer fused too, its field observes the tilt about
-// the axis the constraints leave free (σ 0.01 G of 0.47 G at 5 Hz: about 1 mrad
-// over a minute, against 7.6 mrad of random-walk tilt), and the constraints take
-// what remains: the aim, 15 m in the median and in the worst of the
-// twelve, holds.
+// the axis the constraints leave free (σ 2 mG of 0.47 G, 4 mrad per sample, at
+// 5 Hz: about 0.25 mrad over a minute, against 7.6 mrad of random-walk tilt;
+// a perfect magnetometer but for white noise, which a boat's is not), and the
+// constraints take what remains: the aim, 15 m in the median and in the
+// worst of the twelve, holds.
 TEST(VesselConstraints, WithTheImusMagnetometerSixtySecondOutagesDriftLessThanFifteenMetres) {
   const Drifts d = twelve_outages(true);
   EXPECT_LT(d.median_with, 15.0);
