@@ -130,6 +130,15 @@ add_library(seafuse_evaluate STATIC
 target_include_directories(seafuse_evaluate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 target_link_libraries(seafuse_evaluate PUBLIC seafuse_output seafuse_evaluation)
 
+# `seafuse calibrate`: Allan deviation and noise-term fits.
+add_library(seafuse_calibrate STATIC
+  tools/calibrate/allan_deviation.cpp
+  tools/calibrate/imu_calibration.cpp
+  tools/calibrate/noise_fit.cpp
+)
+target_include_directories(seafuse_calibrate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_link_libraries(seafuse_calibrate PUBLIC seafuse_evaluation fmt::fmt)
+
 # The other commands: decode, import-sonde, the bus tools, report.
 add_library(seafuse_tools STATIC
   tools/cli/bus_tools.cpp
@@ -141,7 +150,8 @@ add_library(seafuse_tools STATIC
   tools/report/survey_report.cpp
 )
 target_include_directories(seafuse_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
-target_link_libraries(seafuse_tools PUBLIC seafuse_evaluate seafuse_pipeline seafuse_dds seafuse_survey)
+target_link_libraries(seafuse_tools PUBLIC seafuse_evaluate seafuse_pipeline seafuse_dds seafuse_survey
+                      seafuse_calibrate)
 
 # The simulator behind `seafuse sim`, also used by tests to make their data.
 add_library(seafuse_sim STATIC

@@ -5,6 +5,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "calibrate/imu_calibration.hpp"
 #include "cli/decode.hpp"
 #include "cli/import_sonde.hpp"
 #include "cli/logging.hpp"
@@ -39,9 +40,15 @@ struct SimArgs {
   sf::sim::SurveyConfig config;
   std::vector<double> outage, jump;
   double faulty_imu_ramp = 0, faulty_imu_start = -1;
+  bool at_rest = false;
 
   void apply() {
     sf::sim::ScenarioConfig& sc = config.scenario;
+    if (at_rest) {
+      // Moored in still water for the whole recording: an IMU calibration's input.
+      sc.path.still_s = sc.path.duration_s + 1;
+      sc.waves.roll_amplitude_deg = sc.waves.pitch_amplitude_deg = sc.waves.heave_amplitude_m = 0;
+    }
     auto t = sf::parse_iso8601(start);
     if (!t) throw CLI::ValidationError("--start", "expected YYYY-MM-DDThh:mm:ssZ");
     sc.start_ns = *t;
@@ -80,6 +87,7 @@ Command add_sim(CLI::App& app) {
   cmd->add_option("--faulty-imu", a->faulty_imu_start, "Add a second IMU whose gyro z bias ramps from this time (s)");
   cmd->add_option("--faulty-imu-ramp", a->faulty_imu_ramp, "Its ramp, °/s per s")->default_val(0.05);
   cmd->add_flag("--second-imu", sc.second_imu, "Add a second, healthy IMU (imu_b.sfcap)");
+  cmd->add_flag("--static", a->at_rest, "At rest in still water throughout (for `seafuse calibrate imu`)");
   cmd->add_option("--start", a->start, "UTC start, YYYY-MM-DDThh:mm:ssZ")->capture_default_str();
   return {cmd, [a] {
             a->apply();
@@ -150,6 +158,29 @@ Command add_report(CLI::App& app) {
   return {cmd, [o] {
             const auto files = sf::write_report(*o);
             spdlog::info("wrote {} and {}", files.svg.string(), files.summary.string());
+            return 0;
+          }};
+}
+
+Command add_calibrate(CLI::App& app) {
+  auto* cmd = app.add_subcommand("calibrate", "Measure a sensor's errors from a recording");
+  cmd->require_subcommand(1);
+  auto* imu = cmd->add_subcommand("imu", "IMU noise from a static recording: Allan deviation, fit, imu_noise block");
+  auto input = std::make_shared<std::string>();
+  auto svg = std::make_shared<std::string>();
+  imu->add_option("recording", *input, "A dataset folder (its imu.csv) or an imu.csv, recorded at rest")
+      ->required()
+      ->check(CLI::ExistingPath);
+  imu->add_option("--svg", *svg, "Write the log-log plot here");
+  return {cmd, [input, svg] {
+            std::filesystem::path csv(*input);
+            if (std::filesystem::is_directory(csv)) csv /= "imu.csv";
+            const sf::calibrate::ImuCalibration c = sf::calibrate::calibrate_imu_csv(csv);
+            std::fputs(sf::calibrate::imu_noise_yaml(c).c_str(), stdout);
+            if (!svg->empty()) {
+              sf::calibrate::write_allan_svg(c, *svg);
+              spdlog::info("wrote {}", *svg);
+            }
             return 0;
           }};
 }
