@@ -7,6 +7,7 @@ add_library(seafuse_sdk SHARED
   sdk/fused_state.cpp
   sdk/geodesy.cpp
   sdk/geoid.cpp
+  sdk/iho_s44.cpp
   sdk/measurement.cpp
   sdk/mounting.cpp
   sdk/nmea.cpp

@@ -18,7 +18,7 @@ find_package(GeographicLib REQUIRED)
 
 sf_test(test_sdk sdk/time_test.cpp sdk/geodesy_test.cpp sdk/params_test.cpp
         sdk/chi_square_test.cpp sdk/horizontal_95_test.cpp sdk/nmea_test.cpp sdk/geoid_test.cpp
-        sdk/validate_test.cpp
+        sdk/validate_test.cpp sdk/iho_s44_test.cpp
         LINK ${GeographicLib_LIBRARIES})
 target_include_directories(test_sdk PRIVATE ${GeographicLib_INCLUDE_DIRS})
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -14,6 +15,7 @@
 #include "evaluation/csv_table.hpp"
 #include "run/runtime.hpp"
 #include "sf/geodesy.hpp"
+#include "sf/iho_s44.hpp"
 #include "sim/survey_simulator.hpp"
 #include "temp_dir.hpp"
 
@@ -122,6 +124,9 @@ TEST_F(SurveyTest, EverySampleLandsInTheGeoPackageWhereItWasTaken) {
     sum_sq += h * h;
     inside += h <= std::stod(f.at("h95_m"));
     ++scored;
+    // Its IHO S-44 order is the one its stated h95 meets at the probe's depth.
+    ASSERT_TRUE(f.count("depth_m"));
+    EXPECT_EQ(f.at("iho_s44_order"), iho_s44_name(iho_s44_order(std::stod(f.at("h95_m")), std::stod(f.at("depth_m")))));
   }
   const double fraction = static_cast<double>(inside) / scored;
   std::printf(

@@ -17,7 +17,7 @@ EARTH_M_PER_DEG = 111_320.0  # for metre-scale differences only (lat ~46°: cos 
 def samples(gpkg):
     db = sqlite3.connect(gpkg)
     fixed = ("time_utc", "t_ns", "sensor", "seq", "filter", "lat_deg", "lon_deg", "height_m",
-             "sigma_north_m", "sigma_east_m", "sigma_down_m", "h95_m", "v95_m", "flags",
+             "sigma_north_m", "sigma_east_m", "sigma_down_m", "h95_m", "v95_m", "iho_s44_order", "flags",
              "flags_text", "fid", "geom")
     cols = [r[1] for r in db.execute("PRAGMA table_info(samples)")]
     params = [c for c in cols if c not in fixed]

@@ -9,6 +9,8 @@
 #include <ogrsf_frmts.h>
 #include <spdlog/spdlog.h>
 
+#include "sf/iho_s44.hpp"
+
 namespace sf {
 
 namespace {
@@ -34,11 +36,23 @@ struct Column {
   OGRFieldType type;
 };
 constexpr Column kSampleColumns[] = {
-    {"time_utc", OFTString},    {"t_ns", OFTInteger64},    {"sensor", OFTString},     {"seq", OFTInteger64},
-    {"filter", OFTString},      {"lat_deg", OFTReal},      {"lon_deg", OFTReal},      {"height_m", OFTReal},
-    {"sigma_north_m", OFTReal}, {"sigma_east_m", OFTReal}, {"sigma_down_m", OFTReal}, {"h95_m", OFTReal},
-    {"v95_m", OFTReal},         {"flags", OFTInteger},     {"flags_text", OFTString},
+    {"time_utc", OFTString},    {"t_ns", OFTInteger64},       {"sensor", OFTString},     {"seq", OFTInteger64},
+    {"filter", OFTString},      {"lat_deg", OFTReal},         {"lon_deg", OFTReal},      {"height_m", OFTReal},
+    {"sigma_north_m", OFTReal}, {"sigma_east_m", OFTReal},    {"sigma_down_m", OFTReal}, {"h95_m", OFTReal},
+    {"v95_m", OFTReal},         {"iho_s44_order", OFTString}, {"flags", OFTInteger},     {"flags_text", OFTString},
 };
+
+// The depth an IHO S-44 limit grows with: the record's own, below the surface
+// (a sounding's "depth", else its depth below the transducer; a sonde's
+// "depth"); NaN when it has none (the limits' fixed parts apply).
+double record_depth_m(const GeoreferencedSample& s) {
+  double below_transducer = std::nan("");
+  for (const auto& p : s.parameters) {
+    if (p.name == "depth" && p.unit == "m") return p.value;
+    if (p.name == "depth_below_transducer") below_transducer = p.value;
+  }
+  return below_transducer;
+}
 
 }  // namespace
 
@@ -150,6 +164,7 @@ void SurveyDatabase::add_sample(const GeoreferencedSample& s) {
     f->SetField("sigma_down_m", s.sigma_down_m);
     f->SetField("h95_m", s.h95_m);
     f->SetField("v95_m", s.v95_m);
+    f->SetField("iho_s44_order", std::string(iho_s44_name(iho_s44_order(s.h95_m, record_depth_m(s)))).c_str());
     OGRPoint point(s.lon_deg, s.lat_deg);
     f->SetGeometry(&point);
   }  // no fix: the sample is kept, with no geometry and null position fields

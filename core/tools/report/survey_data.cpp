@@ -15,9 +15,9 @@ namespace sf {
 namespace {
 
 // A point layer's own columns; every other real column is a value (a parameter).
-const std::set<std::string> kFixedColumns{"time_utc",     "t_ns",    "sensor",   "seq",           "filter",
-                                          "lat_deg",      "lon_deg", "height_m", "sigma_north_m", "sigma_east_m",
-                                          "sigma_down_m", "h95_m",   "v95_m",    "flags",         "flags_text"};
+const std::set<std::string> kFixedColumns{
+    "time_utc",      "t_ns",         "sensor",       "seq",   "filter", "lat_deg", "lon_deg",    "height_m",
+    "sigma_north_m", "sigma_east_m", "sigma_down_m", "h95_m", "v95_m",  "flags",   "flags_text", "iho_s44_order"};
 
 // A point layer's features: times, positions, flags and every value column. A file
 // another tool wrote (or a user edited) may lack columns: without a time the layer
@@ -37,7 +37,7 @@ void read_points(const std::filesystem::path& gpkg, OGRLayer* layer, std::vector
   }
   const int t_field = defn->GetFieldIndex("t_ns"), flags_field = defn->GetFieldIndex("flags");
   const int lat_field = defn->GetFieldIndex("lat_deg"), lon_field = defn->GetFieldIndex("lon_deg");
-  const int h95_field = defn->GetFieldIndex("h95_m");
+  const int h95_field = defn->GetFieldIndex("h95_m"), iho_field = defn->GetFieldIndex("iho_s44_order");
   if (t_field < 0) throw std::runtime_error(gpkg.string() + ": layer '" + layer->GetName() + "' has no 't_ns' column");
   auto is_set = [](OGRFeature& f, int field) { return field >= 0 && f.IsFieldSetAndNotNull(field); };
   layer->ResetReading();
@@ -57,6 +57,7 @@ void read_points(const std::filesystem::path& gpkg, OGRLayer* layer, std::vector
       s.lat_deg = *lat;
       s.lon_deg = *lon;
       s.h95_m = finite(h95_field).value_or(0.0);
+      if (is_set(*f, iho_field)) s.iho_s44_order = f->GetFieldAsString(iho_field);
     }
     for (std::size_t k = 0; k < value_fields.size(); ++k)
       if (const auto v = finite(value_fields[k])) s.values[columns[k]] = *v;

@@ -13,6 +13,7 @@ struct SurveyData {
   struct Sample {
     double t_s = 0;  ///< seconds since the UTC epoch
     double lat_deg = 0, lon_deg = 0, h95_m = 0;
+    std::string iho_s44_order;  ///< the IHO S-44 order its h95 meets (empty in older files)
     bool has_fix = false;
     std::uint32_t flags = 0;
     std::map<std::string, double> values;  ///< column name → value (present only when set)

@@ -90,6 +90,31 @@ std::string soundings_summary(const SurveyData& data) {
   return md;
 }
 
+// The share of a layer's placed records within each IHO S-44 order (the column
+// the survey database writes from each record's h95 and depth).
+std::string iho_s44_summary(const std::vector<SurveyData::Sample>& records, const char* what) {
+  std::map<std::string, long> counts;
+  long placed = 0;
+  for (const auto& r : records) {
+    if (!r.has_fix || r.iho_s44_order.empty()) continue;
+    ++counts[r.iho_s44_order];
+    ++placed;
+  }
+  if (placed == 0) return "";
+  std::string md = fmt::format("\n### IHO S-44 horizontal order of the {} ({} placed)\n\n", what, placed);
+  md += "| order | THU limit (95 %) | records | share |\n|---|---|---|---|\n";
+  const std::pair<const char*, const char*> kOrders[] = {{"exclusive", "1 m"},
+                                                         {"special", "2 m"},
+                                                         {"1a/1b", "5 m + 5 % of depth"},
+                                                         {"2", "20 m + 10 % of depth"},
+                                                         {"none", "beyond order 2"}};
+  for (const auto& [order, limit] : kOrders) {
+    const long n = counts.count(order) ? counts[order] : 0;
+    md += fmt::format("| {} | {} | {} | {:.1f} % |\n", order, limit, n, 100.0 * n / placed);
+  }
+  return md;
+}
+
 }  // namespace
 
 std::pair<std::string, std::string> parameter_label(const std::string& column) {
@@ -327,7 +352,9 @@ std::string summary_markdown(const SurveyData& data, const SurveyStats& st, cons
     md += fmt::format("| {} | {} | {} | {:.4g} | {:.4g} | {:.4g} |\n", name, unit, n, st.ranges.at(p).lo, sum / n,
                       st.ranges.at(p).hi);
   }
+  md += iho_s44_summary(data.samples, "samples");
   md += soundings_summary(data);
+  md += iho_s44_summary(data.soundings, "soundings");
   md += fmt::format("\n![survey]({})\n", svg.filename().string());
   return md;
 }
