@@ -47,6 +47,16 @@ find_package(Threads REQUIRED)
 
 include(cmake/SeafusePlugin.cmake)
 
+# Unity builds: each library's sources compile in batches of 8, so the standard
+# library, Eigen, Fast DDS and spdlog headers are parsed once per batch rather
+# than once per file. Parsing was half of every file's compile time: the program
+# and the plugins build cold in 166 s instead of 312 s on 2 cores (Release, no
+# ccache). Tests and benchmarks compile file by file (sf_test, bench/), so that a
+# change to one test rebuilds one test. OFF gives the classic build, which a
+# change to one library file rebuilds faster.
+option(SEAFUSE_UNITY_BUILD "Compile the libraries, plugins and program in unity batches" ON)
+set(CMAKE_UNITY_BUILD ${SEAFUSE_UNITY_BUILD})
+
 include(CTest)
 if(BUILD_TESTING)
   include(cmake/SeafuseTesting.cmake)
@@ -64,6 +74,7 @@ add_subdirectory(apps)
 get_property(seafuse_plugins GLOBAL PROPERTY SEAFUSE_PLUGINS)
 add_custom_target(programs)
 add_dependencies(programs seafuse ${seafuse_plugins})
+set(CMAKE_UNITY_BUILD OFF)
 add_subdirectory(bench)
 if(BUILD_TESTING)
   add_subdirectory(tests)

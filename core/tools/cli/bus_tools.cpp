@@ -18,8 +18,8 @@ namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_bus_signal(int) { g_interrupted = true; }
+std::atomic<bool> g_bus_interrupted{false};
+extern "C" void on_bus_signal(int) { g_bus_interrupted = true; }
 
 /// Subscribes to every topic and hands each sample (with "topic") to `sink`
 /// until a stop condition; returns the count.
@@ -51,7 +51,7 @@ std::uint64_t read_bus(const BusReadOptions& options, const std::function<void(j
   std::signal(SIGINT, on_bus_signal);
   std::signal(SIGTERM, on_bus_signal);
   const auto start = Clock::now();
-  while (!g_interrupted) {
+  while (!g_bus_interrupted) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     std::lock_guard lock(mutex);
     const auto now = Clock::now();

@@ -16,8 +16,8 @@ namespace sf {
 
 namespace {
 
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_signal(int) { g_interrupted = true; }
+std::atomic<bool> g_echo_interrupted{false};
+extern "C" void on_signal(int) { g_echo_interrupted = true; }
 
 std::string status_text(std::uint32_t status) {
   static constexpr std::pair<std::uint32_t, const char*> kNames[] = {
@@ -68,7 +68,7 @@ std::uint64_t echo_states(const EchoOptions& options, std::FILE* out) {
   std::signal(SIGTERM, on_signal);
   const auto start = Clock::now();
   bool seen_data = false;
-  while (!g_interrupted) {
+  while (!g_echo_interrupted) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     std::lock_guard lock(mutex);
     seen_data = seen_data || received > 0;
