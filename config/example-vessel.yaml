@@ -68,6 +68,7 @@ sensors:                      # required, at least one
       accept_simulation: false  # a fix of quality 8 / mode S (a simulator) on a real boat is ignored
       require_checksum: true  # false accepts sentences without *hh
       velocity_from: auto     # auto (the first of RMC/VTG seen) | RMC | VTG | none
+      velocity_latency_ms: 0  # how late the velocity is on the positions (seafuse calibrate timing)
       # A dual-antenna receiver's HDT (or THS) heading is the heading of its antenna
       # baseline: set mounting.rpy_deg's yaw to the baseline's angle from the bow. The
       # GPS/INS EKF fuses it as a heading (set heading_source to compass or auto).

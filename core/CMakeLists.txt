@@ -131,14 +131,17 @@ add_library(seafuse_evaluate STATIC
 target_include_directories(seafuse_evaluate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 target_link_libraries(seafuse_evaluate PUBLIC seafuse_output seafuse_evaluation)
 
-# `seafuse calibrate`: Allan deviation and noise-term fits.
+# `seafuse calibrate`: Allan deviation and noise-term fits (imu), time shifts
+# between sensors (timing).
 add_library(seafuse_calibrate STATIC
   tools/calibrate/allan_deviation.cpp
   tools/calibrate/imu_calibration.cpp
   tools/calibrate/noise_fit.cpp
+  tools/calibrate/time_shift.cpp
+  tools/calibrate/timing_calibration.cpp
 )
 target_include_directories(seafuse_calibrate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
-target_link_libraries(seafuse_calibrate PUBLIC seafuse_evaluation fmt::fmt)
+target_link_libraries(seafuse_calibrate PUBLIC seafuse_evaluate fmt::fmt)
 
 # The other commands: decode, import-sonde, the bus tools, report.
 add_library(seafuse_tools STATIC

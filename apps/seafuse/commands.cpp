@@ -6,7 +6,9 @@
 #include <spdlog/spdlog.h>
 
 #include "calibrate/imu_calibration.hpp"
+#include "calibrate/timing_calibration.hpp"
 #include "cli/decode.hpp"
+#include "cli/evaluate.hpp"
 #include "cli/import_sonde.hpp"
 #include "cli/logging.hpp"
 #include "config/vessel_config.hpp"
@@ -40,6 +42,7 @@ struct SimArgs {
   sf::sim::SurveyConfig config;
   std::vector<double> outage, jump;
   double faulty_imu_ramp = 0, faulty_imu_start = -1;
+  double imu_offset_ms = 0, gps_velocity_lag_ms = 0, compass_lag_ms = 0;
   bool at_rest = false;
 
   void apply() {
@@ -52,6 +55,9 @@ struct SimArgs {
     auto t = sf::parse_iso8601(start);
     if (!t) throw CLI::ValidationError("--start", "expected YYYY-MM-DDThh:mm:ssZ");
     sc.start_ns = *t;
+    sc.timing.imu_stamp_offset_s = imu_offset_ms * 1e-3;
+    sc.timing.gps_velocity_lag_s = gps_velocity_lag_ms * 1e-3;
+    sc.timing.compass_lag_s = compass_lag_ms * 1e-3;
     if (outage.size() == 2) {
       sc.gps_outage_start_s = outage[0];
       sc.gps_outage_s = outage[1];
@@ -87,6 +93,15 @@ Command add_sim(CLI::App& app) {
   cmd->add_option("--faulty-imu", a->faulty_imu_start, "Add a second IMU whose gyro z bias ramps from this time (s)");
   cmd->add_option("--faulty-imu-ramp", a->faulty_imu_ramp, "Its ramp, °/s per s")->default_val(0.05);
   cmd->add_flag("--second-imu", sc.second_imu, "Add a second, healthy IMU (imu_b.sfcap)");
+  cmd->add_option("--gps-uere", sc.gps.uere_m, "GPS range error, m (0.03: RTK grade)")->capture_default_str();
+  cmd->add_option("--gps-velocity-sigma", sc.gps.velocity_sigma_mps, "GPS velocity noise per axis, m/s")
+      ->capture_default_str();
+  cmd->add_option("--imu-time-offset-ms", a->imu_offset_ms,
+                  "The IMU's stamps minus true time (for `calibrate timing`)");
+  cmd->add_option("--gps-velocity-lag-ms", a->gps_velocity_lag_ms, "How late the GPS velocity is on its positions")
+      ->check(CLI::Range(0.0, 2000.0));
+  cmd->add_option("--compass-lag-ms", a->compass_lag_ms, "How late the compass heading is beyond its latency")
+      ->check(CLI::Range(0.0, 2000.0));
   cmd->add_flag("--static", a->at_rest, "At rest in still water throughout (for `seafuse calibrate imu`)");
   cmd->add_option("--start", a->start, "UTC start, YYYY-MM-DDThh:mm:ssZ")->capture_default_str();
   return {cmd, [a] {
@@ -162,6 +177,48 @@ Command add_report(CLI::App& app) {
           }};
 }
 
+namespace {
+
+struct TimingArgs {
+  std::string vessel, dataset, imu_stamp = "end";
+  std::vector<std::string> maps;
+  sf::calibrate::TimingOptions options;
+};
+
+Command add_calibrate_timing(CLI::App& calibrate) {
+  auto* cmd = calibrate.add_subcommand(
+      "timing", "Time offsets of the IMU, the GPS velocity and the compass against the GPS positions");
+  auto a = std::make_shared<TimingArgs>();
+  cmd->add_option("vessel", a->vessel, "Vessel YAML file (its sensors and mountings)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--dataset", a->dataset, "Folder in the dataset layout (docs/dataset-format.md)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--map", a->maps, "Attribute a stream to a sensor: imu|gps|mag|heading=<sensor>");
+  cmd->add_option("--imu-stamp", a->imu_stamp, "What an imu.csv row's time marks: end or start (as evaluate)")
+      ->check(CLI::IsMember({"end", "start"}))
+      ->capture_default_str();
+  cmd->add_option("--max-offset-ms", a->options.shift.max_shift_s, "Search offsets within ± this, ms")
+      ->transform([](std::string v) { return std::to_string(std::stod(v) * 1e-3); })
+      ->default_str("1000");
+  cmd->add_option("--min-speed", a->options.min_speed_mps, "Use courses above this speed, m/s")->capture_default_str();
+  return {cmd, [a] {
+            const sf::VesselConfig vessel = sf::load_vessel_config(a->vessel, sf::VesselUse::evaluate);
+            const sf::DatasetMapping mapping = sf::dataset_mapping_for(vessel, a->maps);
+            sf::DatasetOptions reading;
+            for (const auto& s : vessel.sensors) reading.mountings.emplace(s.name, s.mounting);
+            if (a->imu_stamp == "start") reading.imu_stamp = sf::DatasetOptions::ImuStamp::start;
+            if (const auto gps = reading.mountings.find(mapping.gps); gps != reading.mountings.end())
+              a->options.gps_lever_arm_b_m = gps->second.lever_arm_b_m;
+            sf::DatasetReader reader(a->dataset, mapping, reading);
+            sf::calibrate::print_timing(sf::calibrate::calibrate_timing(reader, a->options), mapping, stdout);
+            return 0;
+          }};
+}
+
+}  // namespace
+
 Command add_calibrate(CLI::App& app) {
   auto* cmd = app.add_subcommand("calibrate", "Measure a sensor's errors from a recording");
   cmd->require_subcommand(1);
@@ -172,17 +229,20 @@ Command add_calibrate(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingPath);
   imu->add_option("--svg", *svg, "Write the log-log plot here");
-  return {cmd, [input, svg] {
-            std::filesystem::path csv(*input);
-            if (std::filesystem::is_directory(csv)) csv /= "imu.csv";
-            const sf::calibrate::ImuCalibration c = sf::calibrate::calibrate_imu_csv(csv);
-            std::fputs(sf::calibrate::imu_noise_yaml(c).c_str(), stdout);
-            if (!svg->empty()) {
-              sf::calibrate::write_allan_svg(c, *svg);
-              spdlog::info("wrote {}", *svg);
-            }
-            return 0;
-          }};
+  const Command calibrate_imu{imu, [input, svg] {
+                                std::filesystem::path csv(*input);
+                                if (std::filesystem::is_directory(csv)) csv /= "imu.csv";
+                                const sf::calibrate::ImuCalibration c = sf::calibrate::calibrate_imu_csv(csv);
+                                std::fputs(sf::calibrate::imu_noise_yaml(c).c_str(), stdout);
+                                if (!svg->empty()) {
+                                  sf::calibrate::write_allan_svg(c, *svg);
+                                  spdlog::info("wrote {}", *svg);
+                                }
+                                return 0;
+                              }};
+  const Command timing = add_calibrate_timing(*cmd);
+  return {cmd,
+          [calibrate_imu, timing] { return calibrate_imu.app->parsed() ? calibrate_imu.action() : timing.action(); }};
 }
 
 }  // namespace seafuse_app

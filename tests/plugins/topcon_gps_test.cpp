@@ -95,6 +95,20 @@ TEST(TopconGps, RmcGivesVelocityFromSpeedAndCourse) {
   EXPECT_EQ(ctx.measurements[0].header.t_valid_ns, *utc_to_ns(2026, 6, 15, 12, 0, 0));
 }
 
+TEST(TopconGps, AVelocityLatencyDatesTheVelocityBeforeItsEpochAndNotTheFix) {
+  NmeaGpsConfig config;
+  config.velocity_latency_ns = 130 * kNsPerSecond / 1000;
+  const RecordingContext ctx =
+      parse(gga("120000.00") + sentence("GPRMC,120000.00,A,4629.4,N,00637.2,E,10.0,90.0,150626,,,A"), config);
+  const TimeNs epoch = *utc_to_ns(2026, 6, 15, 12, 0, 0);
+  ASSERT_EQ(ctx.all<GnssVelocity>().size(), 1u);
+  ASSERT_EQ(ctx.all<GnssFix>().size(), 1u);
+  for (const Measurement& m : ctx.measurements) {
+    if (m.get_if<GnssVelocity>()) EXPECT_EQ(m.header.t_valid_ns, epoch - 130 * kNsPerSecond / 1000);
+    if (m.get_if<GnssFix>()) EXPECT_EQ(m.header.t_valid_ns, epoch);
+  }
+}
+
 TEST(TopconGps, FixesWaitForTheDateThenComeOutInOrder) {
   NmeaGpsParser parser{NmeaGpsConfig{}};
   RecordingContext ctx;

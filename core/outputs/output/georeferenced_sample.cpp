@@ -21,7 +21,11 @@ std::string sample_flags_text(std::uint32_t flags) {
                                                                   {kSampleStateGap, "state_gap"}};
   std::string s;
   for (const auto& [bit, name] : kNames)
-    if (flags & bit) s += (s.empty() ? "" : "|") + std::string(name);
+    if (flags & bit) {
+      // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "|" + std::string.
+      if (!s.empty()) s += '|';
+      s += name;
+    }
   return s;
 }
 

@@ -26,7 +26,11 @@ std::string status_text(std::uint32_t status) {
       {kInitialising, "init"}, {kSensorFault, "FAULT"}, {kCovarianceRepaired, "P-repaired"}};
   std::string s;
   for (const auto& [bit, name] : kNames)
-    if (status & bit) s += (s.empty() ? "" : "|") + std::string(name);
+    if (status & bit) {
+      // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "|" + std::string.
+      if (!s.empty()) s += '|';
+      s += name;
+    }
   return s.empty() ? "-" : s;
 }
 

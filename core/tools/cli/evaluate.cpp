@@ -25,27 +25,6 @@ std::string first_sensor(const VesselConfig& v, std::initializer_list<const char
   return "";
 }
 
-DatasetMapping mapping_for(const VesselConfig& v, const std::vector<std::string>& overrides) {
-  // Defaults by plugin: the GX2 gives the IMU and magnetometer streams, a GPS
-  // plugin the fixes, the compass the headings.
-  DatasetMapping m{first_sensor(v, {"microstrain_gx2"}), first_sensor(v, {"topcon_gps", "csv_gnss"}),
-                   first_sensor(v, {"microstrain_gx2"}), first_sensor(v, {"nmea_compass"})};
-  for (const auto& o : overrides) {
-    const auto eq = o.find('=');
-    const std::string stream = o.substr(0, eq), sensor = eq == std::string::npos ? "" : o.substr(eq + 1);
-    std::string* slot = stream == "imu"       ? &m.imu
-                        : stream == "gps"     ? &m.gps
-                        : stream == "mag"     ? &m.mag
-                        : stream == "heading" ? &m.heading
-                                              : nullptr;
-    const bool known = std::any_of(v.sensors.begin(), v.sensors.end(), [&](const auto& s) { return s.name == sensor; });
-    if (slot == nullptr || !known)
-      throw std::runtime_error("--map " + o + ": expected imu|gps|mag|heading=<a sensor of the vessel>");
-    *slot = sensor;
-  }
-  return m;
-}
-
 std::string health_line(const std::string& name, const FilterHealthReport& h) {
   std::string text = name + ":";
   for (const auto& a : h.aiding)
@@ -263,9 +242,30 @@ void print_results(const EvaluateOptions& options, const TruthEvaluator& evaluat
 
 }  // namespace
 
+DatasetMapping dataset_mapping_for(const VesselConfig& v, const std::vector<std::string>& overrides) {
+  // Defaults by plugin: the GX2 gives the IMU and magnetometer streams, a GPS
+  // plugin the fixes, the compass the headings.
+  DatasetMapping m{first_sensor(v, {"microstrain_gx2"}), first_sensor(v, {"topcon_gps", "csv_gnss"}),
+                   first_sensor(v, {"microstrain_gx2"}), first_sensor(v, {"nmea_compass"})};
+  for (const auto& o : overrides) {
+    const auto eq = o.find('=');
+    const std::string stream = o.substr(0, eq), sensor = eq == std::string::npos ? "" : o.substr(eq + 1);
+    std::string* slot = stream == "imu"       ? &m.imu
+                        : stream == "gps"     ? &m.gps
+                        : stream == "mag"     ? &m.mag
+                        : stream == "heading" ? &m.heading
+                                              : nullptr;
+    const bool known = std::any_of(v.sensors.begin(), v.sensors.end(), [&](const auto& s) { return s.name == sensor; });
+    if (slot == nullptr || !known)
+      throw std::runtime_error("--map " + o + ": expected imu|gps|mag|heading=<a sensor of the vessel>");
+    *slot = sensor;
+  }
+  return m;
+}
+
 int evaluate_dataset(const EvaluateOptions& options, std::FILE* out) {
   const VesselConfig vessel = load_vessel_config(options.vessel, VesselUse::evaluate);
-  const DatasetMapping mapping = mapping_for(vessel, options.maps);
+  const DatasetMapping mapping = dataset_mapping_for(vessel, options.maps);
   DatasetOptions reading;
   for (const auto& s : vessel.sensors) reading.mountings.emplace(s.name, s.mounting);
   reading.gps_velocity_sigma_mps = options.gps_velocity_sigma_mps;

@@ -10,6 +10,9 @@
 
 namespace sf {
 
+struct VesselConfig;
+struct DatasetMapping;
+
 struct EvaluateOptions {
   std::filesystem::path vessel;
   std::filesystem::path dataset;
@@ -23,6 +26,12 @@ struct EvaluateOptions {
   std::string window;                    ///< "t0:t1" seconds from the start; empty: all
   std::string outages;                   ///< "N:S"; empty: none
 };
+
+/// Which vessel sensor each dataset stream belongs to: by default the first
+/// microstrain_gx2 (imu, mag), topcon_gps or csv_gnss (gps) and nmea_compass
+/// (heading); "stream=sensor" overrides. Throws std::runtime_error for an
+/// override that names no stream or no sensor of the vessel.
+DatasetMapping dataset_mapping_for(const VesselConfig& v, const std::vector<std::string>& overrides);
 
 /// Exit status when a filter never produced a state to score.
 inline constexpr int kExitNeverAligned = 3;

@@ -1,7 +1,10 @@
 #include "sim/survey_scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <deque>
 #include <random>
+#include <stdexcept>
 
 #include "sf/geodesy.hpp"
 
@@ -63,6 +66,47 @@ double beam_range_m(const Eigen::Vector3d& p, const Eigen::Vector3d& u) {
   return r;
 }
 
+// The antenna's velocity and the heading over the last seconds, so that a sensor
+// with a lag reports them as they were (TimingErrorConfig).
+class LaggedSignals {
+ public:
+  void add(double t, const Eigen::Vector3d& v_antenna_ned, double heading_deg) {
+    samples_.push_back({t, v_antenna_ned, heading_deg});
+    while (samples_.size() > 2 && samples_[1].t < t - kKeptS) samples_.pop_front();
+  }
+  Eigen::Vector3d velocity_at(double t) const {
+    const auto [a, b, w] = bracket(t);
+    return (1 - w) * a.v + w * b.v;
+  }
+  double heading_deg_at(double t) const {
+    const auto [a, b, w] = bracket(t);
+    // Across north, interpolate the short way round.
+    const double step = std::remainder(b.heading_deg - a.heading_deg, 360.0);
+    return a.heading_deg + w * step;
+  }
+
+ private:
+  static constexpr double kKeptS = 3.0;
+  struct Sample {
+    double t;
+    Eigen::Vector3d v;
+    double heading_deg;
+  };
+  struct Bracket {
+    const Sample &a, &b;
+    double w;
+  };
+  // Before the first sample (a lag at the start): the first.
+  Bracket bracket(double t) const {
+    if (t <= samples_.front().t || samples_.size() == 1) return {samples_.front(), samples_.front(), 0.0};
+    std::size_t i = samples_.size() - 1;
+    while (i > 0 && samples_[i - 1].t > t) --i;
+    const Sample &a = samples_[i - 1], &b = samples_[i];
+    return {a, b, std::clamp((t - a.t) / (b.t - a.t), 0.0, 1.0)};
+  }
+  std::deque<Sample> samples_;
+};
+
 }  // namespace
 
 double bottom_depth_m(double north_m, double east_m) {
@@ -96,15 +140,23 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
   std::vector<double> do_lagged;  // the DO probe's first-order response state
   const double lat0 = deg_to_rad(c.origin_lat_deg), lon0 = deg_to_rad(c.origin_lon_deg);
   double hdop = 0.9;
+  const TimingErrorConfig& timing = c.timing;
+  if (timing.gps_velocity_lag_s < 0 || timing.gps_velocity_lag_s > 2 || timing.compass_lag_s < 0 ||
+      timing.compass_lag_s > 2)
+    throw std::invalid_argument("the simulated GPS velocity and compass lags must be within [0, 2] s");
+  LaggedSignals lagged;
 
   for (long k = 0; k <= ticks; ++k) {
     const double t = k * dt;
     const TrueState& s = motion.advance_to(t);
     sink.truth(s);
     const Eigen::Vector3d mag_true = s.C_nb.transpose() * field_n;
+    const Eigen::Vector3d& l = c.gps.lever_arm_b_m;
+    const Eigen::Vector3d v_antenna = s.v_ned_mps + s.C_nb * s.omega_nb_b_rps.cross(l);
+    lagged.add(t, v_antenna, rad_to_deg(s.rpy_rad.z()));
 
     ImuReading r;
-    r.t_s = t;
+    r.t_s = t + timing.imu_stamp_offset_s;
     imu_a.measure(s.imu_omega_b_rps, s.imu_f_b_mps2, dt, r.omega_b_rps, r.f_b_mps2);
     r.mag_b_gauss = imu_a.measure_field(mag_true);
     sink.imu(r);
@@ -113,7 +165,7 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
         imu_b.add_gyro_bias({0.0, 0.0, deg_to_rad(c.faulty_imu_gyro_ramp_dps_per_s) * dt});
       ImuReading r2;
       r2.imu = 1;
-      r2.t_s = t;
+      r2.t_s = t + timing.imu_stamp_offset_s;
       imu_b.measure(s.imu_omega_b_rps, s.imu_f_b_mps2, dt, r2.omega_b_rps, r2.f_b_mps2);
       r2.mag_b_gauss = imu_b.measure_field(mag_true);
       sink.imu(r2);
@@ -128,7 +180,6 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
       const double sh = c.noise_scale * hdop * c.gps.uere_m / std::sqrt(2.0);
       const double sv = c.noise_scale * c.gps.vdop_over_hdop * hdop * c.gps.uere_m;
       g.sigma_ned_m = {sh, sh, sv};
-      const Eigen::Vector3d& l = c.gps.lever_arm_b_m;
       Eigen::Vector3d offset_ned = s.C_nb * l + Eigen::Vector3d(sh * gauss(rng), sh * gauss(rng), sv * gauss(rng));
       if (c.gps_jump_start_s >= 0 && t >= c.gps_jump_start_s && t < c.gps_jump_start_s + c.gps_jump_s)
         offset_ned.y() += c.gps_jump_east_m;
@@ -137,7 +188,7 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
       g.antenna_llh =
           s.p_llh + Eigen::Vector3d(offset_ned.x() / M, offset_ned.y() / (N * std::cos(s.p_llh.x())), -offset_ned.z());
       const double sv_mps = c.noise_scale * c.gps.velocity_sigma_mps;
-      g.v_ned_mps = s.v_ned_mps + s.C_nb * s.omega_nb_b_rps.cross(l) +
+      g.v_ned_mps = (timing.gps_velocity_lag_s > 0 ? lagged.velocity_at(t - timing.gps_velocity_lag_s) : v_antenna) +
                     sv_mps * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
       g.valid = !(c.gps_outage_start_s >= 0 && t >= c.gps_outage_start_s && t < c.gps_outage_start_s + c.gps_outage_s);
       sink.gps(g);
@@ -209,7 +260,8 @@ void run_scenario(const ScenarioConfig& c, ScenarioSink& sink) {
     if (k % compass_every == 0) {
       CompassReading cr;
       cr.t_s = t;
-      const double true_heading = rad_to_deg(s.rpy_rad.z());
+      const double true_heading =
+          timing.compass_lag_s > 0 ? lagged.heading_deg_at(t - timing.compass_lag_s) : rad_to_deg(s.rpy_rad.z());
       const double magnetic = true_heading - c.compass.declination_deg;
       const double sensor =
           magnetic - compass_deviation_deg(c.compass, magnetic) + c.noise_scale * c.compass.sigma_deg * gauss(rng);

@@ -70,6 +70,20 @@ struct SpeedLogSimConfig {
   double scale_error = 0.0;  ///< the log reads (1 + this) × the true speed through the water
 };
 
+/// Timing errors a real installation has (`seafuse calibrate timing` estimates
+/// them): each is a sensor's time stamp minus the true time of what it reports,
+/// against the GPS positions' time. Zero: every stamp true.
+struct TimingErrorConfig {
+  /// The IMU's samples carry this offset (negative: stamped early).
+  double imu_stamp_offset_s = 0.0;
+  /// The receiver's velocity lags its positions: the velocity stamped t is the
+  /// antenna's at t − this (its Doppler filter's delay).
+  double gps_velocity_lag_s = 0.0;
+  /// The compass's heading stamped t is the heading at t − this: a delay its
+  /// configured latency does not account for.
+  double compass_lag_s = 0.0;
+};
+
 struct ScenarioConfig {
   std::uint64_t seed = 1;
   TimeNs start_ns = 0;
@@ -95,6 +109,7 @@ struct ScenarioConfig {
   double field_inclination_deg = 63.0;
   double field_strength_gauss = 0.47;
   double noise_scale = 1.0;  ///< multiplies every sensor noise
+  TimingErrorConfig timing;
 
   // Scenario switches.
   double gps_outage_start_s = -1, gps_outage_s = 0;

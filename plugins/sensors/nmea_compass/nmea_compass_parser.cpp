@@ -13,7 +13,8 @@ constexpr double kMaxHeadingDeg = 360.0;  // 360.0 itself is a rounded 359.95…
 constexpr double kMaxTiltDeg = 180.0;
 constexpr double kMaxVariationDeg = 180.0;
 
-std::string text(std::string_view body) { return "$" + std::string(body); }
+// Not "$" + std::string(body): GCC 12 warns on it (-Wrestrict, a false positive).
+std::string text(std::string_view body) { return std::string("$").append(body); }
 
 bool is_upper(char c) { return c >= 'A' && c <= 'Z'; }
 bool is_lower(char c) { return c >= 'a' && c <= 'z'; }

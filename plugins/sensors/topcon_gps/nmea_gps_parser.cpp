@@ -20,7 +20,8 @@ constexpr int kMaxZdaYear = 2200;
 /// A 2-D fix's vertical σ: nothing is known of its height.
 constexpr double kNoHeightSigma_m = 1e4;
 
-std::string text(std::string_view body) { return "$" + std::string(body); }
+// Not "$" + std::string(body): GCC 12 warns on it (-Wrestrict, a false positive).
+std::string text(std::string_view body) { return std::string("$").append(body); }
 
 // The day that puts a time of day closest to a reference time.
 TimeNs closest_dating(TimeNs time_of_day_ns, TimeNs reference_ns) {
@@ -337,7 +338,7 @@ void NmeaGpsParser::emit_velocity(std::string_view source, double speed_kn, std:
   v.cov_ned_m2ps2 = Eigen::Vector3d(var, var, 0.0).asDiagonal();
 
   Measurement m;
-  m.header.t_valid_ns = *t_valid_ns;
+  m.header.t_valid_ns = *t_valid_ns - config_.velocity_latency_ns;
   m.header.t_receive_ns = t_receive_ns;
   m.data = v;
   sink.emit(std::move(m));

@@ -61,6 +61,10 @@ struct NmeaGpsConfig {
   /// Where velocity comes from: "auto" (the first of RMC or VTG seen), "RMC", "VTG",
   /// or "none".
   std::string velocity_from = "auto";
+  /// How late the velocity is on the positions (a receiver's Doppler smoothing;
+  /// `seafuse calibrate timing` measures it): each velocity is dated this much
+  /// before the epoch it came with. Keep it below the fix interval.
+  TimeNs velocity_latency_ns = 0;
   /// 1σ of a dual-antenna heading (HDT/THS): about 0.2° / baseline in metres.
   double sigma_heading_deg = 0.2;
   /// Fixes of quality 8 / mode S ("simulation") are a hazard on a real boat:

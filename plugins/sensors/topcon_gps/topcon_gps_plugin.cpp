@@ -37,6 +37,7 @@ PluginConfig config_from_yaml(const YamlNode& node) {
   c.require_checksum = p.get("require_checksum", c.require_checksum);
   c.velocity_from = p.get<std::string>("velocity_from", c.velocity_from, one_of({"auto", "RMC", "VTG", "none"}));
   c.sigma_heading_deg = p.get("sigma_heading_deg", c.sigma_heading_deg, positive);
+  c.velocity_latency_ns = seconds_to_ns(1e-3 * p.get("velocity_latency_ms", 0.0, in_range(-500.0, 500.0)));
   out.geoid_model = p.get<std::string>("geoid_model", GeoidGrid::kEgm96Path);
   p.finish();
   return out;
