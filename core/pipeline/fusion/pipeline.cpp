@@ -57,9 +57,12 @@ void Pipeline::fuse_one(const Measurement& m) {
 void Pipeline::fuse() {
   using Clock = std::chrono::steady_clock;
   Clock::duration busy{};
-  // Taken a few at a time: one lock for several measurements, so that a replay
-  // feeding as fast as it reads does not contend for the queue on each one.
-  constexpr std::size_t kBatch = 64;
+  // Taken many at a time: one lock for up to kBatch measurements, and one
+  // hand-over to each output thread (a wake-up) per batch. Live, a batch is what
+  // is releasable, a few items; a replay at speed 0 fills it. 1024 rather than
+  // 64 took the 10-hour replay from 1.01 M to 1.14 M measurements/s with DDS
+  // off and from 650 k to 780 k with it (scripts/bench-replay, 2 cores).
+  constexpr std::size_t kBatch = 1024;
   std::vector<MeasurementQueue::Released> batch;
   batch.reserve(kBatch);
   while (queue_.pop_batch(batch, kBatch) > 0) {

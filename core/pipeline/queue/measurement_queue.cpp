@@ -48,7 +48,7 @@ MeasurementQueue::PushResult MeasurementQueue::push(SourceId source, Measurement
     result = push_locked(source, std::move(measurement));
     // A wake-up costs a system call: only when fusion is waiting for one (a
     // refused push still moved the watermark).
-    if (!consumer_waiting_) return result;
+    if (!consumer_waiting_ || !wake_after_push()) return result;
   }
   ready_.notify_one();
   return result;
@@ -65,7 +65,7 @@ MeasurementQueue::BatchResult MeasurementQueue::push_batch(SourceId source, std:
         case PushResult::overflow: ++result.overflow; break;
       }
     }
-    if (!consumer_waiting_) return result;
+    if (!consumer_waiting_ || !wake_after_push()) return result;
   }
   ready_.notify_one();
   return result;
@@ -178,6 +178,8 @@ bool MeasurementQueue::wait_for_space() {
   // cannot go before some source's watermark moves (a chunk of one file far
   // ahead of another's), so the replay must push whatever the queue holds.
   ++producers_waiting_;
+  // Fusion may be waiting for the wake-up pushes held back (replay_wake_batch).
+  if (consumer_waiting_) ready_.notify_one();
   // (Fusion's flag alone is not enough: it stays set until fusion runs again,
   // after a push has given it something to take.)
   std::optional<Clock::time_point> ignored;

@@ -38,6 +38,13 @@ class MeasurementQueue {
   struct Options {
     std::chrono::nanoseconds reorder_window{std::chrono::milliseconds(100)};
     std::size_t capacity = 65536;
+    /// With no live source, fusion waiting for data is woken once this many
+    /// items are queued (or a source finishes, or a replay waits for space),
+    /// not at every push: an unpaced replay otherwise hands over a chunk at a
+    /// time, and each hand-over is a sleep and a wake-up on both sides (a
+    /// quarter of a 10-hour replay's time on 2 cores). 1: at every push, what
+    /// a paced replay needs.
+    std::size_t replay_wake_batch = 1;
   };
 
   enum class PushResult { accepted, late, overflow };
@@ -128,6 +135,8 @@ class MeasurementQueue {
   PushResult push_locked(SourceId source, Measurement&& measurement);
   std::size_t replay_limit() const;
   std::size_t replay_low_mark() const;
+  /// With the lock held: whether a push should wake fusion if it waits.
+  bool wake_after_push() const { return any_live_ || heap_.size() >= options_.replay_wake_batch; }
 
   Options options_;
   mutable std::mutex mutex_;

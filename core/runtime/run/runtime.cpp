@@ -52,14 +52,28 @@ std::unique_ptr<Transport> make_transport(const TransportConfig& t, asio::io_con
   throw std::logic_error("unknown transport type");
 }
 
+// Replaying files as fast as they read, fusion is woken for a batch of pushes,
+// not for each (MeasurementQueue::Options::replay_wake_batch).
+constexpr std::size_t kUnpacedReplayWakeBatch = 1024;
+
+MeasurementQueue::Options queue_options(const VesselConfig& config) {
+  MeasurementQueue::Options o;
+  o.reorder_window = std::chrono::nanoseconds(static_cast<std::int64_t>(config.queue.reorder_window_ms * 1e6));
+  o.capacity = static_cast<std::size_t>(config.queue.capacity);
+  const bool unpaced_replay =
+      !config.sensors.empty() && std::all_of(config.sensors.begin(), config.sensors.end(), [](const SensorConfig& s) {
+        return s.transport.type == TransportConfig::Type::replay && s.transport.speed <= 0;
+      });
+  if (unpaced_replay) o.replay_wake_batch = kUnpacedReplayWakeBatch;
+  return o;
+}
+
 }  // namespace
 
 struct Runtime::Impl {
   explicit Impl(const VesselConfig& config)
       : loader(plugin_search_path(config)),
-        pipeline(MeasurementQueue::Options{
-            std::chrono::nanoseconds(static_cast<std::int64_t>(config.queue.reorder_window_ms * 1e6)),
-            static_cast<std::size_t>(config.queue.capacity)}),
+        pipeline(queue_options(config)),
         // Replaying only: outputs make fusion wait rather than drop (nothing is live).
         outputs(std::all_of(config.sensors.begin(), config.sensors.end(),
                             [](const SensorConfig& s) { return s.transport.type == TransportConfig::Type::replay; })),
