@@ -17,6 +17,7 @@ void DiagnosticsPublisher::start(boost::asio::io_context& io) {
 }
 
 void DiagnosticsPublisher::cancel() {
+  cancelled_ = true;
   for (auto& t : timers_) t->cancel();
 }
 
@@ -47,7 +48,7 @@ void DiagnosticsPublisher::schedule(std::size_t d) {
   auto& timer = *timers_[d];
   timer.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(writers_[d]->topic().period_s * 1000)));
   timer.async_wait([this, d](const boost::system::error_code& ec) {
-    if (ec) return;
+    if (ec || cancelled_) return;
     publish(d);
     schedule(d);
   });

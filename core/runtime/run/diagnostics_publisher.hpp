@@ -58,6 +58,7 @@ class DiagnosticsPublisher : public FusionConsumer {
   std::vector<std::unique_ptr<DiagnosticsWriter>> writers_;
   const OutputSet* outputs_ = nullptr;
   std::vector<std::unique_ptr<boost::asio::steady_timer>> timers_;
+  bool cancelled_ = false;                           // the Asio thread only (SensorRateLog::cancel() says why)
   std::vector<std::vector<SensorCounters>> before_;  // by topic, by sensor
 
   std::mutex latest_mutex_;

@@ -11,7 +11,7 @@ namespace sf {
 void HostClockWatch::schedule() {
   timer_.expires_after(std::chrono::seconds(1));
   timer_.async_wait([this](const boost::system::error_code& ec) {
-    if (ec) return;
+    if (ec || cancelled_) return;
     look();
     schedule();
   });

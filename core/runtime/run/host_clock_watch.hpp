@@ -19,8 +19,11 @@ class HostClockWatch {
 
   explicit HostClockWatch(boost::asio::io_context& io) : timer_(io) {}
   void start() { schedule(); }
-  /// On the Asio thread.
-  void cancel() { timer_.cancel(); }
+  /// On the Asio thread (SensorRateLog::cancel() says why the flag).
+  void cancel() {
+    cancelled_ = true;
+    timer_.cancel();
+  }
 
   /// One look (the timer's, once a second): logs a step since the last look.
   void look();
@@ -29,6 +32,7 @@ class HostClockWatch {
   void schedule();
 
   boost::asio::steady_timer timer_;
+  bool cancelled_ = false;  // the Asio thread only
   TimeNs reported_ns_ = 0;  ///< the system clock's offset as last reported (0: none)
 };
 

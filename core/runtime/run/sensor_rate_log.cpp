@@ -11,7 +11,7 @@ SensorRateLog::SensorRateLog(boost::asio::io_context& io, const std::vector<std:
 void SensorRateLog::schedule() {
   timer_.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(interval_s_ * 1000)));
   timer_.async_wait([this](const boost::system::error_code& ec) {
-    if (ec) return;
+    if (ec || cancelled_) return;
     report();
     schedule();
   });

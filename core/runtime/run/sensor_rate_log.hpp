@@ -18,8 +18,14 @@ class SensorRateLog {
   SensorRateLog(boost::asio::io_context& io, const std::vector<std::unique_ptr<SensorChannel>>& sensors,
                 double interval_s);
   void start() { schedule(); }
-  /// On the Asio thread.
-  void cancel() { timer_.cancel(); }
+  /// On the Asio thread. A wait that already expired has its handler queued
+  /// with success, and a cancel() then does nothing to it: the flag keeps that
+  /// handler from arming the timer again (it kept the demo's Asio thread alive
+  /// after the replay, now and then).
+  void cancel() {
+    cancelled_ = true;
+    timer_.cancel();
+  }
 
  private:
   void schedule();
@@ -28,6 +34,7 @@ class SensorRateLog {
   const std::vector<std::unique_ptr<SensorChannel>>& sensors_;
   double interval_s_;
   boost::asio::steady_timer timer_;
+  bool cancelled_ = false;  // the Asio thread only
   std::vector<SensorCounters> previous_;
 };
 
