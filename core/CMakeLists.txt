@@ -148,6 +148,7 @@ add_library(seafuse_tools STATIC
   tools/cli/bus_tools.cpp
   tools/cli/decode.cpp
   tools/cli/echo.cpp
+  tools/cli/imu_capture.cpp
   tools/cli/import_sonde.cpp
   tools/cli/topic_catalog.cpp
   tools/report/survey_data.cpp

@@ -35,7 +35,8 @@ sf_test(test_core core/vessel_config_test.cpp core/dds_config_test.cpp core/meas
 # The shipped vessel files load every in-tree plugin.
 add_dependencies(test_core abi_mismatch_plugin not_a_plugin programs)
 
-sf_test(test_calibrate core/allan_test.cpp core/timing_calibration_test.cpp LINK seafuse_calibrate seafuse_sim)
+sf_test(test_calibrate core/allan_test.cpp core/imu_capture_test.cpp core/timing_calibration_test.cpp
+  LINK seafuse_calibrate seafuse_sim seafuse_tools)
 
 sf_test(test_transports core/serial_transport_test.cpp core/udp_transport_test.cpp
         core/tcp_transport_test.cpp LINK seafuse_runtime util)

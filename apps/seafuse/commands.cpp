@@ -10,6 +10,7 @@
 #include "cli/decode.hpp"
 #include "cli/evaluate.hpp"
 #include "cli/import_sonde.hpp"
+#include "cli/imu_capture.hpp"
 #include "cli/logging.hpp"
 #include "config/vessel_config.hpp"
 #include "report/survey_report.hpp"
@@ -225,14 +226,28 @@ Command add_calibrate(CLI::App& app) {
   auto* imu = cmd->add_subcommand("imu", "IMU noise from a static recording: Allan deviation, fit, imu_noise block");
   auto input = std::make_shared<std::string>();
   auto svg = std::make_shared<std::string>();
-  imu->add_option("recording", *input, "A dataset folder (its imu.csv) or an imu.csv, recorded at rest")
+  auto capture = std::make_shared<sf::DecodeOptions>();
+  capture->plugin = "microstrain_gx2";
+  imu->add_option("recording", *input,
+                  "A dataset folder (its imu.csv), an imu.csv, or a capture (.sfcap, any other file: --plugin), "
+                  "recorded at rest")
       ->required()
       ->check(CLI::ExistingPath);
+  imu->add_option("--plugin", capture->plugin, "The sensor plugin that reads a capture")->capture_default_str();
+  imu->add_option("--params", capture->params_yaml, "Its params as YAML, e.g. '{command: 0xCB}'");
   imu->add_option("--svg", *svg, "Write the log-log plot here");
-  const Command calibrate_imu{imu, [input, svg] {
-                                std::filesystem::path csv(*input);
-                                if (std::filesystem::is_directory(csv)) csv /= "imu.csv";
-                                const sf::calibrate::ImuCalibration c = sf::calibrate::calibrate_imu_csv(csv);
+  const Command calibrate_imu{imu, [input, svg, capture, imu] {
+                                std::filesystem::path path(*input);
+                                if (std::filesystem::is_directory(path)) path /= "imu.csv";
+                                // A capture is read by its plugin; a CSV in the dataset layout directly.
+                                const bool is_capture = path.extension() != ".csv" || imu->count("--plugin") > 0;
+                                sf::calibrate::ImuCalibration c;
+                                if (is_capture) {
+                                  capture->capture = path;
+                                  c = sf::calibrate::calibrate_imu(sf::read_imu_capture(*capture));
+                                } else {
+                                  c = sf::calibrate::calibrate_imu_csv(path);
+                                }
                                 std::fputs(sf::calibrate::imu_noise_yaml(c).c_str(), stdout);
                                 if (!svg->empty()) {
                                   sf::calibrate::write_allan_svg(c, *svg);

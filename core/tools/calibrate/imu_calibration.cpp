@@ -24,23 +24,11 @@ AxisCalibration fit_axis(const std::vector<double>& samples, double dt_s) {
 
 }  // namespace
 
-ImuCalibration calibrate_imu_csv(const std::filesystem::path& imu_csv) {
-  CsvReader in(imu_csv, {"t_s", "ax", "ay", "az", "gx", "gy", "gz"});
-  const int t_col = in.column("t_s");
-  const int cols[6] = {in.column("gx"), in.column("gy"), in.column("gz"),
-                       in.column("ax"), in.column("ay"), in.column("az")};
-  std::array<std::vector<double>, 6> axes;
-  std::vector<double> times;
-  std::vector<int> lines;
-  while (in.next()) {
-    in.require({t_col, cols[0], cols[1], cols[2], cols[3], cols[4], cols[5]}, "a static recording needs every axis");
-    times.push_back(in.time_s(t_col));
-    lines.push_back(in.line());
-    for (int i = 0; i < 6; ++i) axes[i].push_back(in.at(cols[i]));
-  }
+ImuCalibration calibrate_imu(const ImuRecording& r) {
+  const std::vector<double>& times = r.t_s;
   if (times.size() < 1000)
-    throw std::runtime_error(imu_csv.string() + ": " + std::to_string(times.size()) +
-                             " rows: an Allan deviation needs a long recording (hours at rest)");
+    throw std::runtime_error(r.source + ": " + std::to_string(times.size()) +
+                             " samples: an Allan deviation needs a long recording (hours at rest)");
   // The sample interval from the record's span; any interval far from it is a
   // gap, and a gap would be read as noise.
   const double dt = (times.back() - times.front()) / static_cast<double>(times.size() - 1);
@@ -48,19 +36,36 @@ ImuCalibration calibrate_imu_csv(const std::filesystem::path& imu_csv) {
     const double step = times[i] - times[i - 1];
     if (step > 1.5 * dt || step < 0.5 * dt)
       throw std::runtime_error(fmt::format(
-          "{}:{}: t_s {:.3f} is {:.4f} s after the row before, where the recording's mean interval is {:.4f} s: "
+          "{}: t {:.3f} s is {:.4f} s after the sample before, where the recording's mean interval is {:.4f} s: "
           "the Allan deviation needs an unbroken recording at one rate",
-          imu_csv.string(), lines[i], times[i], step, dt));
+          r.where(i), times[i], step, dt));
   }
   ImuCalibration c;
   c.rate_hz = 1.0 / dt;
   c.duration_s = times.back() - times.front();
   c.samples = times.size();
   for (int i = 0; i < 3; ++i) {
-    c.gyro[i] = fit_axis(axes[i], dt);
-    c.accel[i] = fit_axis(axes[3 + i], dt);
+    c.gyro[i] = fit_axis(r.axes[i], dt);
+    c.accel[i] = fit_axis(r.axes[3 + i], dt);
   }
   return c;
+}
+
+ImuCalibration calibrate_imu_csv(const std::filesystem::path& imu_csv) {
+  CsvReader in(imu_csv, {"t_s", "ax", "ay", "az", "gx", "gy", "gz"});
+  const int t_col = in.column("t_s");
+  const int cols[6] = {in.column("gx"), in.column("gy"), in.column("gz"),
+                       in.column("ax"), in.column("ay"), in.column("az")};
+  ImuRecording r;
+  r.source = imu_csv.string();
+  while (in.next()) {
+    in.require({t_col, cols[0], cols[1], cols[2], cols[3], cols[4], cols[5]}, "a static recording needs every axis");
+    std::array<double, 6> values;
+    for (int i = 0; i < 6; ++i) values[i] = in.at(cols[i]);
+    r.add(in.time_s(t_col), values);
+    r.lines.push_back(in.line());
+  }
+  return calibrate_imu(r);
 }
 
 std::string imu_noise_yaml(const ImuCalibration& c) {

@@ -25,6 +25,28 @@ struct ImuCalibration {
   std::size_t samples = 0;
 };
 
+/// A static recording's samples: times (s) and the six axes (gx, gy, gz in
+/// rad/s, ax, ay, az in m/s²), and where each came from, for errors.
+struct ImuRecording {
+  std::string source;  ///< the file
+  std::vector<double> t_s;
+  std::array<std::vector<double>, 6> axes;
+  std::vector<int> lines;  ///< each sample's line in a CSV; empty: samples are counted
+
+  void add(double t, const std::array<double, 6>& values) {
+    t_s.push_back(t);
+    for (int i = 0; i < 6; ++i) axes[i].push_back(values[i]);
+  }
+  /// "file:line" or "file: IMU sample n".
+  std::string where(std::size_t i) const {
+    return lines.empty() ? source + ": IMU sample " + std::to_string(i + 1) : source + ":" + std::to_string(lines[i]);
+  }
+};
+
+/// Checks that the recording is long and unbroken (no gap over 1.5 sample
+/// intervals: "where: …"), and fits each axis.
+ImuCalibration calibrate_imu(const ImuRecording& recording);
+
 /// Reads a dataset's imu.csv (docs/dataset-format.md: t_s, ax, ay, az, gx, gy,
 /// gz) recorded at rest, checks that it is unbroken (no gap over 1.5 sample
 /// intervals: "file:line: …"), and fits each axis.

@@ -54,17 +54,22 @@ YAML::Node parse_params(const std::string& text) {
 
 }  // namespace
 
-DecodeResult decode_capture(const DecodeOptions& options, std::FILE* out) {
+CapturePlugin make_capture_plugin(const DecodeOptions& options, const std::string& sensor_name) {
   std::vector<std::filesystem::path> path = options.plugin_path;
   for (auto& dir : PluginLoader::default_search_path()) path.push_back(dir);
   PluginLoader loader(path);
-  auto library = loader.load(options.plugin, PluginKind::sensor);
-  SensorSetup setup{"decode", Mounting{}, YamlNode{parse_params(options.params_yaml), "--params", ""}};
-  auto plugin = library->descriptor().make_sensor(setup);
+  CapturePlugin p;
+  p.library = loader.load(options.plugin, PluginKind::sensor);
+  SensorSetup setup{sensor_name, Mounting{}, YamlNode{parse_params(options.params_yaml), "--params", ""}};
+  p.plugin = p.library->descriptor().make_sensor(setup);
+  return p;
+}
 
+DecodeResult decode_capture(const DecodeOptions& options, std::FILE* out) {
+  CapturePlugin p = make_capture_plugin(options, "decode");
   Printer printer(out);
   const CaptureReplayResult replay =
-      replay_capture("decode", library, std::move(plugin), options.capture, printer,
+      replay_capture("decode", p.library, std::move(p.plugin), options.capture, printer,
                      [&printer](std::string_view what, std::string_view detail) { printer.error(what, detail); });
   const SensorCounters& c = replay.counters;
   const DecodeResult result{c.bytes, printer.measurements, c.parse_errors};

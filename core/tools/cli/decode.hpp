@@ -4,8 +4,12 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "plugins/plugin_loader.hpp"
+#include "sf/sensor_plugin.hpp"
 
 namespace sf {
 
@@ -21,6 +25,13 @@ struct DecodeResult {
   std::uint64_t measurements = 0;
   std::uint64_t parse_errors = 0;
 };
+
+/// The plugin `options` names, made with its --params, for a capture.
+struct CapturePlugin {
+  std::shared_ptr<PluginLibrary> library;
+  std::unique_ptr<SensorPlugin> plugin;
+};
+CapturePlugin make_capture_plugin(const DecodeOptions& options, const std::string& sensor_name);
 
 /// Writes JSON lines to `out` and the error summary to the log. Throws
 /// ConfigError or PluginLoadError on bad options.
