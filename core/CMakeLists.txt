@@ -68,6 +68,7 @@ add_library(seafuse_output STATIC
   outputs/output/csv_state_output.cpp
   outputs/output/georeferenced_sample.cpp
   outputs/output/output_set.cpp
+  outputs/output/state_interpolation.cpp
   outputs/json/json_conversion.cpp
 )
 target_include_directories(seafuse_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/outputs)
@@ -127,9 +128,11 @@ add_library(seafuse_evaluate STATIC
   tools/cli/evaluate.cpp
   tools/cli/logging.cpp
   tools/dataset/dataset_reader.cpp
+  tools/smooth/smoothed_scoring.cpp
+  tools/smooth/smoothed_states.cpp
 )
 target_include_directories(seafuse_evaluate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
-target_link_libraries(seafuse_evaluate PUBLIC seafuse_output seafuse_evaluation)
+target_link_libraries(seafuse_evaluate PUBLIC seafuse_output seafuse_evaluation sf_gps_ins_math)
 
 # `seafuse calibrate`: Allan deviation and noise-term fits (imu), time shifts
 # between sensors (timing).

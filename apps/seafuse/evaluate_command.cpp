@@ -38,6 +38,8 @@ Command add_evaluate(CLI::App& app, std::string& log_level) {
   cmd->add_option("--window", o->window, "Score only t0:t1, seconds from the dataset's start");
   cmd->add_option("--outages", o->outages,
                   "N:S — remove the GPS in N windows of S seconds spread over the scored span, score inside them");
+  cmd->add_flag("--smooth", o->smooth,
+                "Also smooth each GPS/INS filter's pass (Rauch–Tung–Striebel) and score it as <filter>_smoothed");
   return {cmd, [o, imu_stamp] {
             o->imu_stamp_at_start = *imu_stamp == "start";
             return sf::evaluate_dataset(*o, stdout);

@@ -25,6 +25,8 @@ enum StatusFlag : std::uint32_t {
   kInitialising = 1u << 6,        ///< before the first position fix
   kSensorFault = 1u << 7,         ///< an input is judged faulty and isolated: see faulty_inputs
   kCovarianceRepaired = 1u << 8,  ///< the covariance lost positive definiteness and was repaired
+  kSmoothed = 1u << 9,            ///< estimated after the survey from the measurements before and after it
+  kSmootherDisagrees = 1u << 10,  ///< smoothed and forward positions differ beyond their covariances
 };
 
 struct FusedState {

@@ -114,7 +114,9 @@ constexpr std::pair<StatusFlag, const char*> kStatusNames[] = {{kPositionValid, 
                                                                {kAligning, "aligning"},
                                                                {kInitialising, "initialising"},
                                                                {kSensorFault, "sensor_fault"},
-                                                               {kCovarianceRepaired, "covariance_repaired"}};
+                                                               {kCovarianceRepaired, "covariance_repaired"},
+                                                               {kSmoothed, "smoothed"},
+                                                               {kSmootherDisagrees, "smoother_disagrees"}};
 
 json to_json(const FusedState& s) {
   json status = json::array();

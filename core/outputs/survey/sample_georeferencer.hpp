@@ -13,6 +13,7 @@
 #include <string>
 
 #include "output/georeferenced_sample.hpp"
+#include "output/state_interpolation.hpp"
 #include "sf/filter_plugin.hpp"
 #include "sf/mounting.hpp"
 
@@ -61,13 +62,5 @@ class SampleGeoreferencer {
   std::deque<Measurement> pending_;
   TimeNs latest_ns_ = std::numeric_limits<TimeNs>::min();
 };
-
-/// Interpolates two states at t (t0 ≤ t ≤ t1): position and velocity linearly,
-/// attitude by slerp, covariance linearly; status the union of both.
-FusedState interpolate_states(const FusedState& a, const FusedState& b, TimeNs t_ns);
-
-/// `s` carried back to t ≤ s.t_ns at its own velocity, the position covariance grown
-/// by the velocity's (J P Jᵀ with ∂p/∂v = −dt).
-FusedState carried_back(const FusedState& s, TimeNs t_ns);
 
 }  // namespace sf

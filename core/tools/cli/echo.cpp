@@ -20,10 +20,17 @@ std::atomic<bool> g_echo_interrupted{false};
 extern "C" void on_signal(int) { g_echo_interrupted = true; }
 
 std::string status_text(std::uint32_t status) {
-  static constexpr std::pair<std::uint32_t, const char*> kNames[] = {
-      {kPositionValid, "pos"}, {kVelocityValid, "vel"}, {kAttitudeValid, "att"},
-      {kHeadingValid, "hdg"},  {kDeadReckoning, "DR"},  {kAligning, "align"},
-      {kInitialising, "init"}, {kSensorFault, "FAULT"}, {kCovarianceRepaired, "P-repaired"}};
+  static constexpr std::pair<std::uint32_t, const char*> kNames[] = {{kPositionValid, "pos"},
+                                                                     {kVelocityValid, "vel"},
+                                                                     {kAttitudeValid, "att"},
+                                                                     {kHeadingValid, "hdg"},
+                                                                     {kDeadReckoning, "DR"},
+                                                                     {kAligning, "align"},
+                                                                     {kInitialising, "init"},
+                                                                     {kSensorFault, "FAULT"},
+                                                                     {kCovarianceRepaired, "P-repaired"},
+                                                                     {kSmoothed, "smoothed"},
+                                                                     {kSmootherDisagrees, "F/B-DISAGREE"}};
   std::string s;
   for (const auto& [bit, name] : kNames)
     if (status & bit) {

@@ -1,5 +1,7 @@
 #include "cli/evaluate.hpp"
 
+#include <chrono>
+#include <cstdlib>
 #include <limits>
 #include <thread>
 
@@ -12,6 +14,8 @@
 #include "fusion/filter_factory.hpp"
 #include "fusion/pipeline.hpp"
 #include "output/csv_state_output.hpp"
+#include "smooth/smoothed_scoring.hpp"
+#include "smooth/smoothed_states.hpp"
 
 namespace sf {
 
@@ -101,6 +105,7 @@ class Scoring : public FusionConsumer {
   void before_fusing(const Measurement& m) override {
     score_until([&](TimeNs t) { return t < m.header.t_valid_ns; });
     evaluator_.on_measurement(m);
+    if (keep_fixes_ && m.get_if<GnssFix>() != nullptr) fixes_.push_back(m);
     last_t_ns_ = m.header.t_valid_ns;
   }
   void on_end_of_data() override {
@@ -108,6 +113,10 @@ class Scoring : public FusionConsumer {
   }
   // Predictions are scored, not the states the filters publish: none is built.
   bool wants_state(std::string_view, TimeNs) const override { return false; }
+
+  /// Keeps the GPS fixes fused, for scoring a smoothed pass afterwards.
+  void keep_fixes() { keep_fixes_ = true; }
+  const std::vector<Measurement>& fixes() const { return fixes_; }
 
   /// The filters that never gave a prediction inside the scored span.
   std::vector<std::string> never_aligned() const {
@@ -160,7 +169,82 @@ class Scoring : public FusionConsumer {
   std::optional<TimeNs> last_instant_;  ///< the latest scored
   bool truth_ended_ = false;
   TimeNs last_t_ns_ = std::numeric_limits<TimeNs>::min();
+  bool keep_fixes_ = false;
+  std::vector<Measurement> fixes_;
 };
+
+// A folder of its own for the smoother's records, removed with everything in it.
+class ScratchFolder {
+ public:
+  ScratchFolder() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "seafuse-smooth-XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error(pattern + ": cannot create a scratch folder");
+    path_ = pattern;
+  }
+  ~ScratchFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// The filters evaluate smooths: every GPS/INS filter under evaluation, each
+// recording its forward pass into the scratch folder.
+struct SmoothedFilter {
+  std::string name;
+  std::filesystem::path record;
+  ins::SmootherStats stats;
+  double seconds = 0;
+};
+
+std::vector<SmoothedFilter> request_smoothing(const EvaluateOptions& options, VesselConfig& vessel,
+                                              const std::filesystem::path& folder) {
+  std::vector<SmoothedFilter> smoothed;
+  for (auto& f : vessel.filters) {
+    if (!options.filter.empty() && f.name != options.filter) continue;
+    if (request_smoothing_record(f, folder / f.name))
+      smoothed.push_back({f.name, folder / f.name, {}, 0.0});
+    else
+      spdlog::warn("--smooth: filter {} ({}) has no smoother; only gps_ins_ekf filters are smoothed", f.name, f.plugin);
+  }
+  return smoothed;
+}
+
+// Smooths each recorded pass and scores it as "<filter>_smoothed" with an
+// evaluator of its own, set up as the forward one was.
+ErrorTable score_smoothed(const EvaluateOptions& options, const std::filesystem::path& truth,
+                          const DatasetOptions& reading, TimeSpan scored, const std::vector<TimeSpan>& outages,
+                          const std::vector<Measurement>& fixes, std::vector<SmoothedFilter>& smoothed) {
+  ErrorTable rows;
+  for (auto& f : smoothed) {
+    TruthEvaluator evaluator(TruthTrajectory::open(truth), reading.mountings, /*max_rate_hz=*/0);
+    if (!options.window.empty()) evaluator.set_window(scored);
+    evaluator.set_outages(outages);
+    const std::string name = f.name + "_smoothed";
+    SmoothedScoring scoring(evaluator, scored, fixes, name,
+                            options.trajectory_dir.empty() ? "" : options.trajectory_dir / (name + ".csv"));
+    const auto start = std::chrono::steady_clock::now();
+    f.stats = smooth_recorded_survey(f.record, [&](const FusedState& s) { scoring.on_state(s); });
+    scoring.finish();
+    f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    spdlog::info(
+        "{}: {} epochs in {} segments, {} samples smoothed in {:.2f} s; {} epochs fail the forward/backward "
+        "check",
+        name, f.stats.epochs, f.stats.segments, f.stats.samples, f.seconds, f.stats.disagreeing_epochs);
+    if (f.stats.singular_priors > 0)
+      spdlog::warn(
+          "{}: {} epochs had a prior covariance that was not positive definite: the smoother's chain was cut "
+          "there",
+          name, f.stats.singular_priors);
+    for (auto& [row, stats] : evaluator.filters()) rows.emplace(row, stats);
+  }
+  return rows;
+}
 
 // The dataset's measurements: the first, already taken, then the rest as the
 // reader gives them, less the GPS stream's inside the outages.
@@ -225,19 +309,34 @@ void feed_and_fuse(DatasetFeed& feed, Pipeline& pipeline) {
     throw std::logic_error(fmt::format("{} dataset measurements were out of time order", late));
 }
 
-void print_results(const EvaluateOptions& options, const TruthEvaluator& evaluator, const Pipeline& pipeline,
+std::string smoother_line(const SmoothedFilter& f) {
+  return fmt::format("{}_smoothed: {} epochs, {} segments, {} of them failing the forward/backward check; {:.2f} s",
+                     f.name, f.stats.epochs, f.stats.segments, f.stats.disagreeing_epochs, f.seconds);
+}
+
+void print_results(const EvaluateOptions& options, const TruthEvaluator& evaluator, const ErrorTable& smoothed_rows,
+                   const std::vector<SmoothedFilter>& smoothed, const Pipeline& pipeline,
                    const std::vector<std::string>& never_aligned, std::FILE* out) {
+  ErrorTable filters = evaluator.filters();
+  filters.insert(smoothed_rows.begin(), smoothed_rows.end());
   if (options.json) {
-    nlohmann::json rows = accuracy_json(evaluator.filters(), evaluator.sensors(), never_aligned);
-    for (auto& row : rows)
+    nlohmann::json rows = accuracy_json(filters, evaluator.sensors(), never_aligned);
+    for (auto& row : rows) {
       for (const auto& f : pipeline.filters())
         if (row["filter"] == f->name()) row["health"] = health_json(f->health());
+      for (const auto& f : smoothed)
+        if (row["filter"] == f.name + "_smoothed")
+          row["smoother"] = {{"epochs", f.stats.epochs},
+                             {"segments", f.stats.segments},
+                             {"disagreeing_epochs", f.stats.disagreeing_epochs},
+                             {"seconds", f.seconds}};
+    }
     fmt::print(out, "{}\n", rows.dump(2));
     return;
   }
-  for (const auto& line : accuracy_table(evaluator.filters(), evaluator.sensors(), never_aligned))
-    fmt::print(out, "{}\n", line);
+  for (const auto& line : accuracy_table(filters, evaluator.sensors(), never_aligned)) fmt::print(out, "{}\n", line);
   for (const auto& f : pipeline.filters()) fmt::print(out, "{}\n", health_line(f->name(), f->health()));
+  for (const auto& f : smoothed) fmt::print(out, "{}\n", smoother_line(f));
 }
 
 }  // namespace
@@ -264,7 +363,13 @@ DatasetMapping dataset_mapping_for(const VesselConfig& v, const std::vector<std:
 }
 
 int evaluate_dataset(const EvaluateOptions& options, std::FILE* out) {
-  const VesselConfig vessel = load_vessel_config(options.vessel, VesselUse::evaluate);
+  VesselConfig vessel = load_vessel_config(options.vessel, VesselUse::evaluate);
+  std::optional<ScratchFolder> scratch;
+  std::vector<SmoothedFilter> smoothed;
+  if (options.smooth) {
+    scratch.emplace();
+    smoothed = request_smoothing(options, vessel, scratch->path());
+  }
   const DatasetMapping mapping = dataset_mapping_for(vessel, options.maps);
   DatasetOptions reading;
   for (const auto& s : vessel.sensors) reading.mountings.emplace(s.name, s.mounting);
@@ -285,6 +390,7 @@ int evaluate_dataset(const EvaluateOptions& options, std::FILE* out) {
   add_filters(options, vessel, loader, pipeline);
   Scoring scoring(evaluator, scored, pipeline, options.trajectory_dir);
   pipeline.add_consumer(scoring);
+  if (!smoothed.empty()) scoring.keep_fixes();
   feed_and_fuse(feed, pipeline);
   spdlog::info("{}: {} IMU, {} GPS, {} magnetometer, {} heading rows (as sensors '{}', '{}', '{}', '{}')",
                options.dataset.string(), reader.imu_rows(), reader.gps_rows(), reader.mag_rows(), reader.heading_rows(),
@@ -292,8 +398,10 @@ int evaluate_dataset(const EvaluateOptions& options, std::FILE* out) {
   if (!feed.outages.empty())
     spdlog::info("{} GPS measurements removed in {} outages", feed.removed, feed.outages.size());
 
+  const ErrorTable smoothed_rows =
+      score_smoothed(options, *reader.truth(), reading, scored, feed.outages, scoring.fixes(), smoothed);
   const std::vector<std::string> never_aligned = scoring.never_aligned();
-  print_results(options, evaluator, pipeline, never_aligned, out);
+  print_results(options, evaluator, smoothed_rows, smoothed, pipeline, never_aligned, out);
   for (const auto& name : never_aligned) spdlog::error("filter {} never aligned: nothing of it was scored", name);
   return never_aligned.empty() ? 0 : kExitNeverAligned;
 }

@@ -25,6 +25,9 @@ struct EvaluateOptions {
   std::filesystem::path trajectory_dir;  ///< empty: no trajectories written
   std::string window;                    ///< "t0:t1" seconds from the start; empty: all
   std::string outages;                   ///< "N:S"; empty: none
+  /// Also smooth each GPS/INS filter's pass (Rauch–Tung–Striebel) and score the
+  /// smoothed trajectory beside it, as "<filter>_smoothed".
+  bool smooth = false;
 };
 
 /// Which vessel sensor each dataset stream belongs to: by default the first

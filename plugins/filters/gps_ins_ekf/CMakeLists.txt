@@ -10,6 +10,8 @@ add_library(sf_gps_ins_math STATIC
   navigation_equations.cpp
   noise_scale.cpp
   recent_gps.cpp
+  rts_smoother.cpp
+  smoothing_record.cpp
   track_monitor.cpp
   vessel_constraints.cpp
   water_current.cpp

@@ -40,7 +40,8 @@ Matrix9 times_dynamics_transposed(const Matrix9& X, const Matrix9& B) {
 
 }  // namespace
 
-void propagate_covariance(ErrorMatrix& P, const NavState& x, const ImuInput& u, double dt, const ImuNoise& noise) {
+void propagate_covariance(ErrorMatrix& P, const NavState& x, const ImuInput& u, double dt, const ImuNoise& noise,
+                          TransitionRows* transition) {
   ErrorMatrix F;
   Eigen::Matrix<double, kErrorStates, kNoiseStates> G;
   error_dynamics(x, u, F, G);
@@ -90,10 +91,23 @@ void propagate_covariance(ErrorMatrix& P, const NavState& x, const ImuInput& u, 
   // Only the top-left block can have lost its symmetry (two sums added in
   // either order, and E P Eᵀ): the rest was changed by a block and its transpose.
   P.topLeftCorner<9, 9>() = 0.5 * (P.topLeftCorner<9, 9>() + P.topLeftCorner<9, 9>().transpose()).eval();
+
+  if (transition != nullptr) {
+    // Φ = I + E with E = F₉ dt + ½ A F₉ dt in its top rows. With the product so
+    // far [T; 0 I], Φ [T; 0 I] has top rows T + E₉ T + [0, E₁₂]
+    // (E₉, E₁₂: E's first nine and last twelve columns).
+    TransitionRows E = Fdt;
+    E.noalias() += half_A * Fdt;
+    TransitionRows next = *transition;
+    next.noalias() += E.leftCols<9>() * *transition;
+    next.rightCols<12>() += E.rightCols<12>();
+    *transition = next;
+  }
 }
 
 bool ErrorStateKf::propagate(const ImuInput& u, double dt, const ImuNoise& noise) {
   if (dt <= 0) return false;
+  if (observer_ != nullptr) observer_->before_propagation(*this);
   // Covariance: linearised about the state at the start of the step (or of the
   // interval gathered), so it is noted before the mean moves on.
   if (pending_.dt_s == 0) {
@@ -122,8 +136,20 @@ void ErrorStateKf::bring_covariance_up_to_date() const {
   if (pending_.dt_s == 0) return;
   const double dt = pending_.dt_s;
   const ImuInput mean{pending_.omega_dt_rad / dt, pending_.f_dt_mps / dt};
-  propagate_covariance(P_, pending_.x_start, mean, dt, pending_.noise);
+  propagate_covariance(P_, pending_.x_start, mean, dt, pending_.noise, observer_ != nullptr ? &transition_ : nullptr);
   pending_.dt_s = 0;
+}
+
+void ErrorStateKf::set_observer(UpdateObserver* observer) {
+  observer_ = observer;
+  transition_ = TransitionRows::Identity();
+}
+
+TransitionRows ErrorStateKf::take_transition() {
+  bring_covariance_up_to_date();
+  const TransitionRows phi = transition_;
+  transition_ = TransitionRows::Identity();
+  return phi;
 }
 
 namespace {
@@ -163,6 +189,7 @@ UpdateResult ErrorStateKf::update(const Eigen::Matrix<double, M, 1>& nu,
   result.nis_stated =
       noise_scale == 1.0 ? result.nis : nu.dot(Eigen::Matrix<double, M, M>(HPHt + R_stated).llt().solve(nu));
   if (gate > 0 && result.nis > gate) return result;
+  if (observer_ != nullptr) observer_->before_update(*this);
 
   // S⁻¹ from its factor, then K = P Hᵀ S⁻¹ as a fixed-size product (solving for Kᵀ
   // directly takes Eigen's blocked solver, slower at these sizes).
@@ -183,7 +210,9 @@ UpdateResult ErrorStateKf::update(const Eigen::Matrix<double, M, 1>& nu,
     }
   }
 
-  x_ = apply_error(x_, K * nu);
+  const ErrorVector dx = K * nu;
+  x_ = apply_error(x_, dx);
+  if (observer_ != nullptr) observer_->after_update(dx);
   result.accepted = true;
   return result;
 }

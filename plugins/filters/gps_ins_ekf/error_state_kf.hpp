@@ -17,6 +17,27 @@ struct UpdateResult {
   int dof = 0;
 };
 
+class ErrorStateKf;
+
+/// Sees every update the filter applies and every propagation step, for a
+/// smoother's record of the forward pass (smoothing_record.hpp). Both calls
+/// come with the covariance at the mean's time.
+class UpdateObserver {
+ public:
+  virtual ~UpdateObserver() = default;
+  /// An update passed its gate and is about to be applied: kf holds the prior.
+  virtual void before_update(ErrorStateKf& kf) = 0;
+  /// The correction K ν just applied (x ⊕ dx).
+  virtual void after_update(const ErrorVector& dx) = 0;
+  /// The mean is about to move on from kf's state.
+  virtual void before_propagation(const ErrorStateKf& kf) = 0;
+};
+
+/// The top nine rows of a transition matrix Φ: its bias and scale-factor rows
+/// are those of the identity (those states are random walks or constants), so
+/// they are not stored.
+using TransitionRows = Eigen::Matrix<double, 9, kErrorStates>;
+
 class ErrorStateKf {
  public:
   void initialise(const NavState& x, const ErrorMatrix& P) {
@@ -76,6 +97,17 @@ class ErrorStateKf {
   /// Propagates the samples gathered so far (P() does it before reading).
   void bring_covariance_up_to_date() const;
 
+  /// Hands every update and propagation to `observer` (nullptr: none), and
+  /// from then on multiplies up the transition Φ of the covariance steps (a
+  /// 9×21 by 21×9 product a step, about 1 µs; nothing while none observes).
+  /// Copies keep the observer: predict() clears it on its copy. The product
+  /// starts at the state's time, so set it where no samples are gathered
+  /// (after initialise() or take_transition()).
+  void set_observer(UpdateObserver* observer);
+  /// Φ from the last take_transition() (or set_observer()) to the mean's time,
+  /// which restarts from the identity.
+  TransitionRows take_transition();
+
  private:
   /// IMU samples whose covariance propagation is still to be done.
   struct PendingCovariance {
@@ -90,10 +122,14 @@ class ErrorStateKf {
   mutable ErrorMatrix P_ = ErrorMatrix::Identity();
   double covariance_interval_s_ = 0;
   mutable PendingCovariance pending_;
+  UpdateObserver* observer_ = nullptr;
+  mutable TransitionRows transition_ = TransitionRows::Identity();
 };
 
-/// Φ P Φᵀ + Q_d over dt, with F and G at the state x and the IMU input u.
-void propagate_covariance(ErrorMatrix& P, const NavState& x, const ImuInput& u, double dt_s, const ImuNoise& noise);
+/// Φ P Φᵀ + Q_d over dt, with F and G at the state x and the IMU input u; with
+/// `transition`, also Φ's top rows, so that *transition becomes Φ · *transition.
+void propagate_covariance(ErrorMatrix& P, const NavState& x, const ImuInput& u, double dt_s, const ImuNoise& noise,
+                          TransitionRows* transition = nullptr);
 
 extern template UpdateResult ErrorStateKf::update<1>(const Eigen::Matrix<double, 1, 1>&,
                                                      const Eigen::Matrix<double, 1, kErrorStates>&,

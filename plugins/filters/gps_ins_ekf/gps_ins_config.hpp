@@ -24,6 +24,14 @@ struct VesselConstraintsConfig {
   double water_level_time_constant_s = 60.0;
 };
 
+/// The record a smoother reads after the survey (smoothing_record.hpp;
+/// docs/smoothing.md). Off while `record` is empty.
+struct SmoothingConfig {
+  std::string record;  ///< base path: <record>.epochs and <record>.samples
+  double max_epoch_interval_s = 1.0;
+  double sample_interval_s = 0.0;  ///< 0: every IMU sample
+};
+
 struct GpsInsConfig {
   ImuNoise noise;
   double alignment_s = 5.0;
@@ -83,6 +91,7 @@ struct GpsInsConfig {
   double covariance_interval_s = 0.04;
   int innovation_window = 20;
   VesselConstraintsConfig vessel_constraints;
+  SmoothingConfig smoothing;
 };
 
 }  // namespace sf::ins

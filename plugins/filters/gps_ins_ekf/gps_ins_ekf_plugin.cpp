@@ -124,6 +124,15 @@ ins::GpsInsConfig config_from_yaml(const YamlNode& node) {
   c.innovation_window = p.get<int>("innovation_window", c.innovation_window,
                                    [](const int& v) { return v >= 5 ? "" : "must be at least 5"; });
   c.vessel_constraints = vessel_constraints_from_yaml(p.at("vessel_constraints"), c.current_drift_mps_per_sqrt_s);
+  {
+    Params s(p.at("smoothing"));
+    c.smoothing.record = s.get<std::string>("record", c.smoothing.record);
+    c.smoothing.max_epoch_interval_s =
+        s.get("max_epoch_interval_s", c.smoothing.max_epoch_interval_s,
+              [](const double& v) { return v >= 0.01 && v <= 60 ? std::string() : "must be in [0.01, 60] s"; });
+    c.smoothing.sample_interval_s = s.get("sample_interval_s", c.smoothing.sample_interval_s, non_negative);
+    s.finish();
+  }
   p.finish();
   return c;
 }
@@ -144,6 +153,7 @@ class GpsInsEkfPlugin : public FilterPlugin {
   FilterHealthReport health() const override { return filter_.health(); }
 
   void finish(FilterContext& context) override {
+    filter_.finish();
     const auto& c = filter_.counters();
     context.log().info("fused: " + std::to_string(c.fused_position) + " positions, " +
                        std::to_string(c.fused_velocity) + " velocities, " + std::to_string(c.fused_heading) +

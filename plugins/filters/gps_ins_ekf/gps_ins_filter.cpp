@@ -57,6 +57,15 @@ GpsInsFilter::GpsInsFilter(GpsInsConfig config, std::vector<FilterInput> inputs)
   gate_water_1d_ = gate(config_.gate_gps_velocity, 1);
   gate_constraints_2d_ = gate(config_.gate_vessel_constraints, 2);
   gate_constraints_3d_ = gate(config_.gate_vessel_constraints, 3);
+  if (!config_.smoothing.record.empty()) {
+    recorder_ = std::make_unique<SmoothingRecorder>(config_.smoothing.record, config_.smoothing.max_epoch_interval_s,
+                                                    config_.smoothing.sample_interval_s);
+    kf_.set_observer(recorder_.get());
+  }
+}
+
+void GpsInsFilter::finish() {
+  if (recorder_) recorder_->finish(kf_);
 }
 
 int GpsInsFilter::index_of(std::string_view sensor) const {
@@ -75,6 +84,9 @@ std::uint32_t GpsInsFilter::faulty_inputs() const {
 bool GpsInsFilter::process(const Measurement& m, PluginLog& log) {
   const int index = index_of(m.header.sensor);
   if (index < 0) return false;
+  // An update is applied at the filter's time, the measurement's or, for one a
+  // little older, the last propagated to.
+  if (recorder_) recorder_->set_time(std::max(t_ns_, m.header.t_valid_ns));
   if (const auto* s = m.get_if<ImuSample>()) {
     on_imu(index, m, *s, log);
     return aligned_ && index == primary_ && s->has_specific_force && s->has_angular_rate;
@@ -136,12 +148,17 @@ void GpsInsFilter::on_inertial(int index, TimeNs t, const ImuInput& u, PluginLog
     last_imu_ = u;
     // Checked when the covariance moved: reading it at every sample would
     // propagate it at every sample (ErrorStateKf::set_covariance_interval).
-    if (propagate_to(t) && (!kf_.P().diagonal().allFinite() || (kf_.P().diagonal().array() <= 0).any())) {
+    const bool covariance_moved = propagate_to(t);
+    if (covariance_moved && (!kf_.P().diagonal().allFinite() || (kf_.P().diagonal().array() <= 0).any())) {
       kf_.check_covariance();
       ++counters_.covariance_repairs;
       covariance_repaired_ns_ = t;
     }
     apply_vessel_constraints(t);
+    if (recorder_) {
+      if (covariance_moved) recorder_->after_propagation(kf_);
+      recorder_->on_sample(t, kf_.x());
+    }
     return;
   }
 
@@ -166,6 +183,7 @@ void GpsInsFilter::on_inertial(int index, TimeNs t, const ImuInput& u, PluginLog
     inputs_[primary_].faulty = true;
     primary_ = index;
     ++counters_.imu_switches;
+    if (recorder_) recorder_->close_epoch(kf_);
     kf_.x().bias_gyro_rps.setZero();
     kf_.x().bias_accel_mps2.setZero();
     ErrorMatrix& P = kf_.P();
@@ -177,6 +195,7 @@ void GpsInsFilter::on_inertial(int index, TimeNs t, const ImuInput& u, PluginLog
     P.block<3, 3>(kBg, kBg).diagonal().setConstant(sg * sg);
     P.block<3, 3>(kBa, kBa).diagonal().setConstant(config_.init_sigma_accel_bias_mps2 *
                                                    config_.init_sigma_accel_bias_mps2);
+    if (recorder_) recorder_->restart(kf_);
     last_imu_ = u;
   } else {
     log.warn("IMU " + in.sensor + " disagrees with " + inputs_[primary_].sensor +
@@ -363,7 +382,9 @@ void GpsInsFilter::restart_from_gps_now(TimeNs t, const std::string& reason, Plu
   const double sg = deg_to_rad(config_.init_sigma_gyro_bias_dps);
   add.gyro_bias_var = sg * sg;
   add.accel_bias_var = config_.init_sigma_accel_bias_mps2 * config_.init_sigma_accel_bias_mps2;
+  if (recorder_) recorder_->close_epoch(kf_);
   restart_from_gps(kf_, gps, add);
+  if (recorder_) recorder_->restart(kf_);
   position_track_.clear();
   velocity_track_.clear();
   last_gps_accept_ns_ = t;
@@ -499,6 +520,7 @@ void GpsInsFilter::try_initialise(TimeNs t, PluginLog& log) {
       *fix, inputs_[fix->input].mounting.lever_arm_b_m, velocity ? velocity->velocity.v_ned_mps : Vector3::Zero(), t);
   kf_.initialise(start.x, start.P);
   t_ns_ = t;
+  if (recorder_) recorder_->restart(kf_);
   aligned_ = true;
   last_gps_accept_ns_ = fix->t_ns;
   gps_.aligned();
@@ -538,6 +560,7 @@ std::optional<FusedState> GpsInsFilter::state() const {
 std::optional<FusedState> GpsInsFilter::predict(TimeNs t) const {
   if (!aligned_) return std::nullopt;
   ErrorStateKf copy = kf_;
+  copy.set_observer(nullptr);
   double remaining = t > t_ns_ ? ns_to_seconds(t - t_ns_) : 0.0;
   while (remaining > 1e-12) {
     const double dt = std::min(remaining, config_.max_imu_step_s);

@@ -5,6 +5,7 @@
 // states out.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "noise_scale.hpp"
 #include "recent_gps.hpp"
 #include "sf/filter_plugin.hpp"
+#include "smoothing_record.hpp"
 #include "track_monitor.hpp"
 #include "vessel_constraints.hpp"
 #include "water_current.hpp"
@@ -30,6 +32,8 @@ class GpsInsFilter {
   /// Fuses one measurement (in time order). True when a new state is ready: after
   /// each sample of the primary IMU, once aligned.
   bool process(const Measurement& m, PluginLog& log);
+  /// After the last measurement: completes the smoother's record, if kept.
+  void finish();
 
   bool aligned() const { return aligned_; }
   std::optional<FusedState> state() const;
@@ -131,6 +135,7 @@ class GpsInsFilter {
   AidingHealthTracker health_;
   WaterCurrentTracker current_;
   VesselConstraints constraints_;
+  std::unique_ptr<SmoothingRecorder> recorder_;  ///< config_.smoothing.record set
 };
 
 }  // namespace sf::ins

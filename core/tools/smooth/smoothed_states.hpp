@@ -1,0 +1,31 @@
+#pragma once
+// The smoother from the command line's side: asking a GPS/INS filter to keep
+// the record of its forward pass, and turning the record into smoothed states
+// (plugins/filters/gps_ins_ekf/rts_smoother.hpp does the maths).
+
+#include <filesystem>
+#include <functional>
+
+#include "rts_smoother.hpp"
+#include "sf/fused_state.hpp"
+
+namespace sf {
+
+struct FilterConfig;
+
+/// Sets a gps_ins_ekf filter's `smoothing.record` to `base`; false (and
+/// nothing changed) for a filter of another plugin, which has no smoother.
+bool request_smoothing_record(FilterConfig& filter, const std::filesystem::path& base);
+
+/// A smoothed sample as a filter's state: its covariance from the smoothed
+/// one, kSmoothed set, and kSmootherDisagrees where the forward/backward check
+/// failed.
+FusedState fused_state_of(const ins::SmoothedSample& s);
+
+/// Smooths the record at `base`, handing each smoothed state to `sink` in
+/// time order.
+ins::SmootherStats smooth_recorded_survey(const std::filesystem::path& base,
+                                          const std::function<void(const FusedState&)>& sink,
+                                          const ins::SmootherOptions& options = {});
+
+}  // namespace sf
