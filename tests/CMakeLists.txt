@@ -57,7 +57,8 @@ add_subdirectory(soak)
 
 # `seafuse evaluate` on the independent datasets, against the navigation aims
 # (tests/datasets/independent_datasets_test.py says each).
-foreach(case dev_survey_mems dev_survey_rtk dev_outage_90s walk_0827 walk_0827_degraded three_times_the_noise)
+foreach(case dev_survey_mems dev_survey_rtk dev_outage_90s walk_0827 walk_0827_degraded three_times_the_noise
+             smoothed)
   add_test(NAME independent_${case}
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/datasets/independent_datasets_test.py $<TARGET_FILE:seafuse>
                    ${PROJECT_SOURCE_DIR} ${SEAFUSE_SHARED_DATA} ${case})

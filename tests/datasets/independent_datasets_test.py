@@ -140,6 +140,41 @@ def three_times_the_noise():
     print(f'  the filter learnt the fixes to be {math.sqrt(scale):.2f} times noisier than they claim (they are 3)')
 
 
+def smoothed():
+    # The RTS smoother (seafuse evaluate --smooth) against the forward filter on
+    # every dataset here, and in the middle of the independent 90 s outage
+    # (its fixes stop at 404.8 s and resume at 495.0 s: the window is the
+    # second either side of 450 s).
+    runs = {
+        'dev_survey_mems': (BOAT, BOAT_ARGS),
+        'dev_survey_rtk': (BOAT, BOAT_ARGS),
+        'dev_outage_90s': (BOAT, BOAT_ARGS),
+        'walk_0827': (WALK, WALK_ARGS),
+    }
+    for name, (vessel, args) in runs.items():
+        rows = evaluate(vessel, os.path.join(DATA, name), *args, '--filter', 'ekf', '--smooth')
+        ekf, smooth = rows['ekf'], rows['ekf_smoothed']
+        check(f'{name}: smoothed / forward horizontal RMS', smooth['horizontal_rms_m'] / ekf['horizontal_rms_m'],
+              smooth['horizontal_rms_m'] < ekf['horizontal_rms_m'], '< 1')
+        check(f'{name}: smoother epochs failing the forward/backward check', smooth['smoother']['disagreeing_epochs'],
+              smooth['smoother']['disagreeing_epochs'] <= 0.01 * smooth['smoother']['epochs'], '<= 1 %')
+        if vessel == BOAT:
+            check(f'{name}: smoothed NEES inside its 95 % band', smooth['nees_in_band_fraction'],
+                  smooth['nees_in_band_fraction'] >= 0.9, '>= 0.9')
+    mid = evaluate(BOAT, os.path.join(DATA, 'dev_outage_90s'), *BOAT_ARGS, '--filter', 'ekf', '--smooth',
+                   '--window', '449:451')
+    check('dev_outage_90s: smoothed / forward horizontal RMS in the middle of the outage',
+          mid['ekf_smoothed']['horizontal_rms_m'] / mid['ekf']['horizontal_rms_m'],
+          mid['ekf_smoothed']['horizontal_rms_m'] <= 0.5 * mid['ekf']['horizontal_rms_m'], '<= 0.5')
+    # Four 60 s outages of our own on each boat survey, at their middles.
+    for name in ('dev_survey_mems', 'dev_survey_rtk'):
+        out = evaluate(BOAT, os.path.join(DATA, name), *BOAT_ARGS, '--filter', 'ekf', '--smooth', '--outages', '4:60')
+        ratio = out['ekf_smoothed']['mid_outage_horizontal_rms_m'] / out['ekf']['mid_outage_horizontal_rms_m']
+        check(f'{name} --outages 4:60: smoothed / forward at the outages\' middles', ratio, ratio <= 0.5, '<= 0.5')
+        check(f'{name} --outages 4:60: smoothed NEES inside its 95 % band', out['ekf_smoothed']['nees_in_band_fraction'],
+              out['ekf_smoothed']['nees_in_band_fraction'] >= 0.9, '>= 0.9')
+
+
 if not os.path.isdir(DATA):
     sys.exit(f'{DATA}: the independent datasets are missing (../shared/data next to the repository)')
 print(f'{CASE}:')

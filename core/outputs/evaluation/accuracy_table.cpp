@@ -27,6 +27,11 @@ std::vector<std::string> accuracy_table(const ErrorTable& filters, const ErrorTa
         or_dash(e.nees_count > 0, fmt::format("{:.1f}%", 100 * e.nees_in_band_fraction()))));
   }
   for (const auto& name : never_aligned) lines.push_back(fmt::format("{:<16} never aligned: no state to score", name));
+  std::string middles;
+  for (const auto& [name, e] : filters)
+    if (e.mid_outage_states > 0)
+      middles += fmt::format("{}{} {:.2f} m", middles.empty() ? "" : ", ", name, e.mid_outage_rms_m());
+  if (!middles.empty()) lines.push_back("horizontal RMS within 1 s of the outages' middles: " + middles);
   for (const auto& [name, e] : sensors) {
     lines.push_back(fmt::format("{:<16} {:>7.2f} m {:>7.2f} m {:>10} {:>7} {:>7} {:>8} {:>13} {:>8.1f}% {:>9}",
                                 "raw " + name, e.horizontal_rms_m(), e.vertical_rms_m(), "-", "-", "-", "-", "-",
@@ -55,6 +60,7 @@ nlohmann::json accuracy_json(const ErrorTable& filters, const ErrorTable& sensor
                    {"max_outage_drift_m", known(e.outage_states > 0, e.max_outage_drift_m)},
                    {"outage_horizontal_rms_m", known(e.outage_states > 0, e.outage_rms_m())},
                    {"outage_inside_95_fraction", known(e.outage_states > 0, e.outage_inside_95_fraction())},
+                   {"mid_outage_horizontal_rms_m", known(e.mid_outage_states > 0, e.mid_outage_rms_m())},
                    {"inside_95_fraction", e.inside_95_fraction()},
                    {"nees_in_band_fraction", known(e.nees_count > 0, e.nees_in_band_fraction())},
                    {"nees_above_band_fraction", known(e.nees_count > 0, e.nees_above_band_fraction())},

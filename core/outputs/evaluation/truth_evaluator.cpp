@@ -1,5 +1,7 @@
 #include "evaluation/truth_evaluator.hpp"
 
+#include <algorithm>
+
 #include <Eigen/Cholesky>
 #include <cmath>
 
@@ -38,6 +40,7 @@ double ErrorStats::nees_in_band_fraction() const { return fraction(nees_in_band,
 double ErrorStats::nees_above_band_fraction() const { return fraction(nees_above_band, nees_count); }
 double ErrorStats::outage_rms_m() const { return rms(outage_sum_sq_horizontal_m2, outage_states); }
 double ErrorStats::outage_inside_95_fraction() const { return fraction(outage_inside_95, outage_states); }
+double ErrorStats::mid_outage_rms_m() const { return rms(mid_outage_sum_sq_horizontal_m2, mid_outage_states); }
 
 TruthEvaluator::TruthEvaluator(TruthTrajectory truth, std::map<std::string, Mounting, std::less<>> mountings,
                                double max_rate_hz)
@@ -52,6 +55,13 @@ void TruthEvaluator::add_position(ErrorStats& stats, const Eigen::Vector3d& e, c
   stats.sum_sq_vertical_m2 += e.z() * e.z();
   stats.max_horizontal_m = std::max(stats.max_horizontal_m, h);
   if (h <= horizontal_95_m(cov)) ++stats.inside_95;
+}
+
+bool TruthEvaluator::mid_outage(TimeNs t) const {
+  return std::any_of(outages_.begin(), outages_.end(), [t](const TimeSpan& o) {
+    const TimeNs middle = o.begin_ns + (o.end_ns - o.begin_ns) / 2;
+    return t >= middle - kNsPerSecond && t <= middle + kNsPerSecond;
+  });
 }
 
 bool TruthEvaluator::in_outage(TimeNs t) const {
@@ -139,6 +149,10 @@ void TruthEvaluator::on_state(const FusedState& state) {
     stats.outage_sum_sq_horizontal_m2 += h * h;
     stats.max_outage_drift_m = std::max(stats.max_outage_drift_m, h);
     if (h <= horizontal_95_m(state.cov.topLeftCorner<2, 2>())) ++stats.outage_inside_95;
+  }
+  if (mid_outage(state.t_ns)) {
+    ++stats.mid_outage_states;
+    stats.mid_outage_sum_sq_horizontal_m2 += e_p.head<2>().squaredNorm();
   }
 }
 

@@ -37,6 +37,10 @@ struct ErrorStats {
   std::uint64_t outage_states = 0, outage_inside_95 = 0;
   double outage_sum_sq_horizontal_m2 = 0;
   std::uint64_t nees_count = 0, nees_in_band = 0, nees_above_band = 0;  ///< above: overconfident
+  /// States within a second of the middle of an outage the caller made
+  /// (set_outages): where a smoother is weakest, at the furthest from a fix.
+  std::uint64_t mid_outage_states = 0;
+  double mid_outage_sum_sq_horizontal_m2 = 0;
 
   double horizontal_rms_m() const;
   double vertical_rms_m() const;
@@ -49,6 +53,7 @@ struct ErrorStats {
   double nees_above_band_fraction() const;
   double outage_rms_m() const;
   double outage_inside_95_fraction() const;
+  double mid_outage_rms_m() const;
 };
 
 /// A span of data time [begin, end).
@@ -87,6 +92,7 @@ class TruthEvaluator {
  private:
   void add_position(ErrorStats& stats, const Eigen::Vector3d& error_ned_m, const Eigen::Matrix2d& cov_ne);
   bool in_outage(TimeNs t) const;
+  bool mid_outage(TimeNs t) const;
 
   TruthTrajectory truth_;
   std::map<std::string, Mounting, std::less<>> mountings_;

@@ -17,11 +17,6 @@ struct FilterConfig;
 /// nothing changed) for a filter of another plugin, which has no smoother.
 bool request_smoothing_record(FilterConfig& filter, const std::filesystem::path& base);
 
-/// A smoothed sample as a filter's state: its covariance from the smoothed
-/// one, kSmoothed set, and kSmootherDisagrees where the forward/backward check
-/// failed.
-FusedState fused_state_of(const ins::SmoothedSample& s);
-
 /// Smooths the record at `base`, handing each smoothed state to `sink` in
 /// time order.
 ins::SmootherStats smooth_recorded_survey(const std::filesystem::path& base,

@@ -23,12 +23,13 @@ seafuse_add_plugin(gps_ins_ekf SOURCES gps_ins_ekf_plugin.cpp LINK sf_gps_ins_ma
 
 if(BUILD_TESTING)
   sf_test(test_gps_ins_ekf tests/jacobian_test.cpp tests/propagation_test.cpp tests/track_monitor_test.cpp
-          tests/initial_state_test.cpp
+          tests/initial_state_test.cpp tests/smoother_maths_test.cpp
           LINK sf_gps_ins_math)
   add_library(sf_gps_ins_scenarios STATIC tests/scenario_runner.cpp)
   target_link_libraries(sf_gps_ins_scenarios PUBLIC sf_gps_ins_math seafuse_sim)
   sf_test(test_gps_ins_scenarios tests/consistency_test.cpp tests/scenarios_test.cpp tests/aiding_paths_test.cpp
           tests/recovery_test.cpp tests/sim_motion_test.cpp tests/vessel_constraints_test.cpp
+          tests/smoother_scenarios_test.cpp
           LINK sf_gps_ins_scenarios)
   # ../shared/data beside the repository (CI has it at the same place).
   sf_test(test_gps_ins_independent tests/independent_data_test.cpp LINK sf_gps_ins_math seafuse_runtime)

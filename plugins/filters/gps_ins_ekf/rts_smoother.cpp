@@ -3,7 +3,10 @@
 #include <Eigen/Cholesky>
 #include <vector>
 
+#include "navigation_equations.hpp"
 #include "sf/chi_square.hpp"
+#include "sf/geodesy.hpp"
+#include "sf/mounting.hpp"
 
 namespace sf::ins {
 
@@ -116,6 +119,25 @@ SmootherStats smooth_record(SmoothingRecordReader& record, const SmootherOptions
     ++stats.samples;
   }
   return stats;
+}
+
+FusedState fused_state_of(const SmoothedSample& s) {
+  FusedState out;
+  out.t_ns = s.t_ns;
+  out.lat_deg = rad_to_deg(s.x.p_llh.x());
+  out.lon_deg = rad_to_deg(std::remainder(s.x.p_llh.y(), 2 * kPi));
+  out.height_m = s.x.p_llh.z();
+  out.v_ned_mps = s.x.v_ned_mps;
+  out.q_nb = s.x.q_nb;
+  const Eigen::Vector3d rpy = rpy_from_dcm(s.x.C_nb());
+  out.rpy_deg = {rad_to_deg(rpy.x()), rad_to_deg(rpy.y()), std::fmod(rad_to_deg(rpy.z()) + 360.0, 360.0)};
+  // navigation_covariance reads only the attitude, position and velocity blocks.
+  ErrorMatrix P = ErrorMatrix::Zero();
+  P.topLeftCorner<9, 9>() = s.P9;
+  out.cov = navigation_covariance(s.x, P);
+  out.status = kPositionValid | kVelocityValid | kAttitudeValid | kHeadingValid | kSmoothed;
+  if (s.disagrees) out.status |= kSmootherDisagrees;
+  return out;
 }
 
 }  // namespace sf::ins

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 
+#include "sf/fused_state.hpp"
 #include "smoothing_record.hpp"
 
 namespace sf::ins {
@@ -49,5 +50,10 @@ struct SmootherStats {
 /// `sink`.
 SmootherStats smooth_record(SmoothingRecordReader& record, const SmootherOptions& options,
                             const std::function<void(const SmoothedSample&)>& sink);
+
+/// A smoothed sample as a filter's state: its covariance from the smoothed
+/// one, kSmoothed set, and kSmootherDisagrees where the forward/backward check
+/// failed.
+FusedState fused_state_of(const SmoothedSample& s);
 
 }  // namespace sf::ins

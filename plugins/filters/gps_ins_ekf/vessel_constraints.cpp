@@ -14,6 +14,18 @@ TimeNs period_ns(const VesselConstraintsConfig& c) { return static_cast<TimeNs>(
 // the bow sees of a horizontal current.
 Eigen::Vector2d starboard_ne(const NavState& x) { return x.C_nb().col(1).head<2>(); }
 
+// The variance the n-th pseudo-measurement since the level (or current) was
+// learnt is fused with, when each carries white noise w and all share the
+// learnt value's error b: n of them know the state to w/n + b, never better
+// than b however many come, and fusing the n-th with this variance takes the
+// information from n − 1 such measurements, (n − 1)/(w + (n − 1) b), to
+// n/(w + n b). Fused as independent samples of w + b, an outage's sixty
+// updates would claim the height to √((w + b)/60), a fifth of what the level
+// is known to.
+double shared_error_variance(double white, double shared, int n) {
+  return (white + n * shared) * (white + (n - 1) * shared) / white;
+}
+
 }  // namespace
 
 void VesselConstraints::learn(TimeNs t_ns, const NavState& x, double height_var_m2) {
@@ -21,6 +33,7 @@ void VesselConstraints::learn(TimeNs t_ns, const NavState& x, double height_var_
   if (last_learnt_ns_ != 0 && t_ns - last_learnt_ns_ < period_ns(config_)) return;
   const double dt = last_learnt_ns_ != 0 ? ns_to_seconds(t_ns - last_learnt_ns_) : 1.0 / config_.rate_hz;
   last_learnt_ns_ = t_ns;
+  applied_since_learnt_ = 0;
   const double h = x.p_llh.z();
   if (!level_m_) {
     level_m_ = h;
@@ -71,9 +84,10 @@ VesselConstraints::PseudoMeasurement VesselConstraints::measure(TimeNs t_ns, con
                                                                  config_.current_drift_mps_per_sqrt_s * since_learnt_s
                                  : config_.sigma_current_mps * config_.sigma_current_mps;
   const Vector3 target(level_m_.value_or(0.0), 0.0, 0.0);
-  const Vector3 variance(config_.sigma_heave_m * config_.sigma_heave_m + level_var_m2_,
+  const int n = ++applied_since_learnt_;
+  const Vector3 variance(shared_error_variance(config_.sigma_heave_m * config_.sigma_heave_m, level_var_m2_, n),
                          config_.sigma_heave_rate_mps * config_.sigma_heave_rate_mps,
-                         config_.sigma_leeway_mps * config_.sigma_leeway_mps + current_var);
+                         shared_error_variance(config_.sigma_leeway_mps * config_.sigma_leeway_mps, current_var, n));
   // Without a level yet (no fix since the alignment), the height row is left out.
   const int first = level_m_ ? 0 : 1;
   PseudoMeasurement p;

@@ -55,6 +55,7 @@ class VesselConstraints {
   double level_var_m2_ = 0;
   TimeNs last_learnt_ns_ = 0;
   TimeNs last_applied_ns_ = 0;
+  int applied_since_learnt_ = 0;  ///< updates since the level and current were last learnt
   Eigen::Vector2d current_ = Eigen::Vector2d::Zero();
   Eigen::Matrix2d current_cov_ = Eigen::Matrix2d::Zero();
   bool current_started_ = false;

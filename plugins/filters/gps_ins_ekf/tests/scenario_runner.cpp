@@ -48,16 +48,8 @@ class FilterSink : public sim::ScenarioSink {
     const auto state = filter_.state();
     StateError e;
     e.t_s = r.t_s;
-    const double lat = truth_.p_llh.x(), h = truth_.p_llh.z();
-    const double M = wgs84::meridian_radius_m(lat) + h, N = wgs84::prime_vertical_radius_m(lat) + h;
-    e.error.segment<3>(0) << (deg_to_rad(state->lat_deg) - lat) * M,
-        std::remainder(deg_to_rad(state->lon_deg) - truth_.p_llh.y(), 2 * kPi) * N * std::cos(lat),
-        -(state->height_m - h);
-    e.error.segment<3>(3) = state->v_ned_mps - truth_.v_ned_mps;
-    // C_nb,true = (I + [ψ×]) C_nb,est: ψ is the rotation vector of C_true C_estᵀ, sign
-    // chosen so that error = estimate − truth like the other blocks: −ψ.
-    const Eigen::AngleAxisd aa(Eigen::Matrix3d(truth_.C_nb * state->q_nb.toRotationMatrix().transpose()));
-    e.error.segment<3>(6) = -aa.angle() * aa.axis();
+    e.truth = truth_;
+    e.error = state_error(*state, truth_);
     e.cov = state->cov;
     e.gps_present = gps_present_;
     e.status = state->status;
@@ -118,6 +110,20 @@ class FilterSink : public sim::ScenarioSink {
 };
 
 }  // namespace
+
+Eigen::Matrix<double, 9, 1> state_error(const FusedState& state, const sim::TrueState& truth) {
+  Eigen::Matrix<double, 9, 1> error;
+  const double lat = truth.p_llh.x(), h = truth.p_llh.z();
+  const double M = wgs84::meridian_radius_m(lat) + h, N = wgs84::prime_vertical_radius_m(lat) + h;
+  error.segment<3>(0) << (deg_to_rad(state.lat_deg) - lat) * M,
+      std::remainder(deg_to_rad(state.lon_deg) - truth.p_llh.y(), 2 * kPi) * N * std::cos(lat), -(state.height_m - h);
+  error.segment<3>(3) = state.v_ned_mps - truth.v_ned_mps;
+  // C_nb,true = (I + [ψ×]) C_nb,est: ψ is the rotation vector of C_true C_estᵀ, sign
+  // chosen so that error = estimate − truth like the other blocks: −ψ.
+  const Eigen::AngleAxisd aa(Eigen::Matrix3d(truth.C_nb * state.q_nb.toRotationMatrix().transpose()));
+  error.segment<3>(6) = -aa.angle() * aa.axis();
+  return error;
+}
 
 GpsInsConfig matched_config(const sim::ScenarioConfig& s) {
   GpsInsConfig c;

@@ -14,11 +14,15 @@ namespace sf::ins::test {
 
 struct StateError {
   double t_s;
+  sim::TrueState truth;
   Eigen::Matrix<double, 9, 1> error;  ///< [pos NED m, vel NED m/s, attitude NED rad]
   Eigen::Matrix<double, 9, 9> cov;
   bool gps_present;
   std::uint32_t status;
 };
+
+/// [position NED m, velocity NED m/s, attitude NED rad] of `state` − `truth`.
+Eigen::Matrix<double, 9, 1> state_error(const FusedState& state, const sim::TrueState& truth);
 
 /// A survey of `duration_s` from 2026-06-15 09:00 UTC with the simulator's defaults.
 sim::ScenarioConfig survey(double duration_s, std::uint64_t seed);
