@@ -194,6 +194,12 @@ filters:                      # optional
       #                sigma_gauss: 0.01, rate_hz: 5}  # the field of any input's samples (the GX2's,
       #                                                #   a magnetometer of its own) as a measurement
       innovation_window: 20   # measurements per sensor in the fault monitor's window
+      # smoothing:                # keep the forward pass for `seafuse smooth --record` (docs/smoothing.md):
+      #   record: ../survey/ekf-record   # base path: <record>.epochs and <record>.samples (~6 MB a minute at
+      #                                  #   5 Hz fixes, 10 Hz headings, 100 Hz IMU)
+      #   max_epoch_interval_s: 1        # an epoch without update at least this often (the smoother
+      #                                  #   interpolates its corrections between epochs)
+      #   sample_interval_s: 0           # the states smoothed: at most this often (0: every IMU sample)
 
   - name: kf                  # required, unique
     plugin: linear_kf         # required; constant-velocity Kalman filter on GPS

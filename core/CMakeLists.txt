@@ -156,10 +156,11 @@ add_library(seafuse_tools STATIC
   tools/cli/topic_catalog.cpp
   tools/report/survey_data.cpp
   tools/report/survey_report.cpp
+  tools/smooth/smooth_survey.cpp
 )
 target_include_directories(seafuse_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 target_link_libraries(seafuse_tools PUBLIC seafuse_evaluate seafuse_pipeline seafuse_dds seafuse_survey
-                      seafuse_calibrate)
+                      seafuse_calibrate seafuse_runtime)
 
 # The simulator behind `seafuse sim`, also used by tests to make their data.
 add_library(seafuse_sim STATIC

@@ -16,6 +16,7 @@
 #include "report/survey_report.hpp"
 #include "run/runtime.hpp"
 #include "sim/survey_simulator.hpp"
+#include "smooth/smooth_survey.hpp"
 
 namespace seafuse_app {
 
@@ -176,6 +177,24 @@ Command add_report(CLI::App& app) {
             spdlog::info("wrote {} and {}", files.svg.string(), files.summary.string());
             return 0;
           }};
+}
+
+Command add_smooth(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "smooth", "Smooth a recorded survey (Rauch–Tung–Striebel) and place its samples again on the smoothed track");
+  auto o = std::make_shared<sf::SmoothOptions>();
+  cmd->add_option("vessel", o->vessel, "Vessel YAML file whose sensors replay the survey's recordings")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--filter", o->filter, "The gps_ins_ekf filter to smooth (default: the survey's)");
+  cmd->add_option("--record", o->record,
+                  "The record the filter kept during the survey (its smoothing.record), instead of replaying");
+  cmd->add_option("-o,--output", o->out_dir, "Folder for <filter>_smoothed.csv")->default_val(".");
+  cmd->add_option("--rate", o->rate_hz, "Write states at most this often (Hz; 0: every IMU sample)")
+      ->default_val(0)
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--scratch", o->scratch, "Folder for the forward pass's record (default: the temporary folder)");
+  return {cmd, [o] { return sf::smooth_survey(*o, stdout); }};
 }
 
 namespace {

@@ -26,6 +26,7 @@ Command add_decode(CLI::App& app);
 Command add_import_sonde(CLI::App& app);
 Command add_evaluate(CLI::App& app, std::string& log_level);
 Command add_report(CLI::App& app);
+Command add_smooth(CLI::App& app);
 Command add_calibrate(CLI::App& app);
 // The DDS bus tools (bus_commands.cpp).
 Command add_topics(CLI::App& app);

@@ -26,6 +26,7 @@ extern "C" __attribute__((visibility("default"))) int seafuse_commands_main(int 
                                       add_import_sonde(app),
                                       add_evaluate(app, log_level),
                                       add_report(app),
+                                      add_smooth(app),
                                       add_calibrate(app)};
   CLI11_PARSE(app, argc, argv);
 

@@ -40,6 +40,11 @@ readings=$(sed -n 's/.* \([0-9]*\) speed-log readings.*/\1/p' "$log")
 log_measurements=$(sed -n 's/.*sensor log: [0-9]* bytes, \([0-9]*\) measurements.*/\1/p' "$log")
 [[ -n $readings && $readings -gt 500 && $log_measurements -eq $readings ]] ||
   fail "speed log: $readings readings, $log_measurements measurements"
+# The survey smoothed after it: every sample placed a second time, 10 Hz of smoothed states.
+replaced=$(sed -n 's/.*: \([0-9]*\) of \([0-9]*\) water-quality samples placed again.*/\1 \2/p' "$log")
+[[ -n $replaced && ${replaced% *} -eq $rows && ${replaced#* } -eq $rows ]] || fail "smooth: '$replaced' of $rows samples"
+smoothed_rows=$(($(wc -l <"$build/demo-out/ekf_smoothed.csv") - 1))
+[[ $smoothed_rows -gt 5000 ]] || fail "smooth: $smoothed_rows smoothed states"
 grep -q '<svg' "$build/demo-out/survey.svg" || fail "no picture"
 grep -q "^- $pings soundings, of which" "$build/demo-out/survey-summary.md" || fail "the report has no soundings section"
 echo "demo: raw GPS $raw m, linear KF $fused m, EKF $ekf m; $received of $states states received over DDS; $rows samples and $sounding_rows soundings in the survey"

@@ -1,6 +1,8 @@
 #include "survey/survey_database.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <mutex>
 #include <stdexcept>
 
@@ -77,7 +79,8 @@ std::string SurveyDatabase::column_name(const WaterQualityParameter& p) {
   return out;
 }
 
-SurveyDatabase::SurveyDatabase(const std::filesystem::path& file, bool overwrite) : file_(file) {
+SurveyDatabase::SurveyDatabase(const std::filesystem::path& file, bool overwrite, TrackLayerOptions track)
+    : file_(file), track_filter_(std::move(track.filter)) {
   register_drivers();
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
   if (overwrite) std::filesystem::remove(file);
@@ -97,7 +100,12 @@ SurveyDatabase::SurveyDatabase(const std::filesystem::path& file, bool overwrite
   if (OGRLayer* result = dataset_->ExecuteSQL("PRAGMA cache_size = -256", nullptr, nullptr))
     dataset_->ReleaseResultSet(result);
   point_layer(SurveyRecord::water_quality);  // always there, for QGIS and the exports
-  track_layer_ = layer("track", wkbLineString);
+  if (track.replace) {
+    for (int i = 0; i < dataset_->GetLayerCount(); ++i)
+      if (track.layer == dataset_->GetLayer(i)->GetName() && dataset_->DeleteLayer(i) != OGRERR_NONE)
+        fail(file, "cannot replace layer " + track.layer);
+  }
+  track_layer_ = layer(track.layer.c_str(), wkbLineString);
   if (dataset_->StartTransaction() != OGRERR_NONE) fail(file, "cannot start a transaction");
   in_transaction_ = true;
 }
@@ -186,6 +194,7 @@ void SurveyDatabase::commit() {
     OGRFeature* f = OGRFeature::CreateFeature(track_layer_->GetLayerDefn());
     f->SetField("time_start_utc", format_iso8601(segment_.front().t_ns).c_str());
     f->SetField("time_end_utc", format_iso8601(segment_.back().t_ns).c_str());
+    if (!track_filter_.empty()) f->SetField("filter", track_filter_.c_str());
     f->SetGeometry(&line);
     const OGRErr err = track_layer_->CreateFeature(f);
     OGRFeature::DestroyFeature(f);
@@ -201,6 +210,54 @@ void SurveyDatabase::rollback() {
   segment_.clear();
   if (in_transaction_) dataset_->RollbackTransaction();
   in_transaction_ = dataset_->StartTransaction() == OGRERR_NONE;
+}
+
+std::vector<SurveyRow> SurveyDatabase::rows(SurveyRecord record) {
+  PointLayer& p = point_layer(record);
+  std::vector<SurveyRow> out;
+  p.layer->ResetReading();
+  while (OGRFeature* f = p.layer->GetNextFeature()) {
+    SurveyRow row{f->GetFID(), f->GetFieldAsInteger64("t_ns"), f->GetFieldAsString("sensor")};
+    if (const int depth = f->GetFieldIndex("depth_m"); depth >= 0 && f->IsFieldSetAndNotNull(depth))
+      row.depth_m = f->GetFieldAsDouble(depth);
+    out.push_back(std::move(row));
+    OGRFeature::DestroyFeature(f);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const SurveyRow& a, const SurveyRow& b) { return a.t_ns < b.t_ns; });
+  return out;
+}
+
+void SurveyDatabase::set_second_placement(SurveyRecord record, std::int64_t fid, const GeoreferencedSample& s,
+                                          const std::string& prefix) {
+  PointLayer& p = point_layer(record);
+  const auto field = [&](const char* name, OGRFieldType type) {
+    const std::string full = prefix + name;
+    if (auto it = p.fields.find(full); it != p.fields.end()) return it->second;
+    OGRFieldDefn defn(full.c_str(), type);
+    if (p.layer->CreateField(&defn) != OGRERR_NONE) fail(file_, "cannot add column " + full);
+    return p.fields[full] = p.layer->GetLayerDefn()->GetFieldIndex(full.c_str());
+  };
+  // Every column first: a feature read before its layer gained a column does
+  // not know of it.
+  const int filter_field = field("filter", OFTString), flags_field = field("flags", OFTInteger);
+  const int position_fields[] = {field("lat_deg", OFTReal),      field("lon_deg", OFTReal),
+                                 field("height_m", OFTReal),     field("sigma_north_m", OFTReal),
+                                 field("sigma_east_m", OFTReal), field("sigma_down_m", OFTReal),
+                                 field("h95_m", OFTReal),        field("v95_m", OFTReal)};
+  const int order = field("iho_s44_order", OFTString);
+  OGRFeature* f = p.layer->GetFeature(fid);
+  if (!f) fail(file_, "no record " + std::to_string(fid) + " in layer " + std::string(layer_name(record)));
+  f->SetField(filter_field, s.filter.c_str());
+  f->SetField(flags_field, static_cast<int>(s.flags));
+  if (!std::isnan(s.lat_deg)) {
+    const double values[] = {s.lat_deg,      s.lon_deg,      s.height_m, s.sigma_north_m,
+                             s.sigma_east_m, s.sigma_down_m, s.h95_m,    s.v95_m};
+    for (std::size_t i = 0; i < std::size(values); ++i) f->SetField(position_fields[i], values[i]);
+    f->SetField(order, std::string(iho_s44_name(iho_s44_order(s.h95_m, record_depth_m(s)))).c_str());
+  }
+  const OGRErr err = p.layer->SetFeature(f);
+  OGRFeature::DestroyFeature(f);
+  if (err != OGRERR_NONE) fail(file_, "cannot update record " + std::to_string(fid));
 }
 
 void SurveyDatabase::export_to(const std::filesystem::path& geojson, const std::filesystem::path& csv) {

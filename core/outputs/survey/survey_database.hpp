@@ -10,6 +10,7 @@
 // is one transaction, so a power cut loses at most the last batch.
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -24,11 +25,27 @@ class OGRLayer;
 
 namespace sf {
 
+/// A record already in the database: what placing it again needs.
+struct SurveyRow {
+  std::int64_t fid = 0;
+  TimeNs t_ns = 0;
+  std::string sensor;
+  double depth_m = std::nan("");  ///< its "depth_m" column, which the IHO S-44 limits grow with
+};
+
+/// Where the track goes: the layer, the filter its segments are marked with,
+/// and whether a layer of that name already there is replaced.
+struct TrackLayerOptions {
+  std::string layer = "track";
+  std::string filter;
+  bool replace = false;
+};
+
 class SurveyDatabase {
  public:
   /// Opens (appending) or creates the file; with `overwrite` an existing file is replaced.
   /// Throws std::runtime_error naming the file on failure.
-  SurveyDatabase(const std::filesystem::path& file, bool overwrite);
+  SurveyDatabase(const std::filesystem::path& file, bool overwrite, TrackLayerOptions track = {});
   ~SurveyDatabase();
   SurveyDatabase(const SurveyDatabase&) = delete;
   SurveyDatabase& operator=(const SurveyDatabase&) = delete;
@@ -42,6 +59,14 @@ class SurveyDatabase {
   void commit();
   /// Gives up the current transaction and the track points not yet written.
   void rollback();
+
+  /// The records of a layer, by time.
+  std::vector<SurveyRow> rows(SurveyRecord record);
+  /// A second placement of record `fid` (seafuse smooth's): into the columns
+  /// "<prefix>lat_deg" … "<prefix>flags", made on first use; the record's
+  /// own placement is kept.
+  void set_second_placement(SurveyRecord record, std::int64_t fid, const GeoreferencedSample& placed,
+                            const std::string& prefix);
 
   /// Writes the samples layer to GeoJSON and CSV (longitude/latitude columns).
   void export_to(const std::filesystem::path& geojson, const std::filesystem::path& csv);
@@ -72,6 +97,7 @@ class SurveyDatabase {
   GDALDataset* dataset_ = nullptr;
   std::array<PointLayer, 3> points_;  ///< by SurveyRecord
   OGRLayer* track_layer_ = nullptr;
+  std::string track_filter_;
   struct TrackPoint {
     TimeNs t_ns;
     double lat, lon;

@@ -12,14 +12,29 @@ namespace sf::ins {
 
 namespace {
 
-// What the forward sweep needs of each epoch once the backward pass is done.
+// What the forward sweep needs of each epoch once the backward pass is done,
+// held for every epoch of the survey: ~700 bytes (a 10-hour survey with 15
+// epochs a second, 380 MB).
 struct SmoothedEpoch {
   TimeNs t_ns = 0;
   bool segment_start = false;
   bool disagrees = false;
-  ErrorVector delta = ErrorVector::Zero();  ///< smoothed − filtered, about x⁺
-  ErrorVector dx = ErrorVector::Zero();     ///< the forward updates' correction at this epoch
-  Matrix9 P9 = Matrix9::Zero();
+  ErrorVector delta = ErrorVector::Zero();        ///< smoothed − filtered, about x⁺
+  ErrorVector delta_prior = ErrorVector::Zero();  ///< the same about x⁻: Δ + the updates' correction
+  Eigen::Matrix<double, 45, 1> P9_upper;          ///< P^s's navigation block, its upper triangle
+
+  void set_P9(const Matrix9& P) {
+    int k = 0;
+    for (int j = 0; j < 9; ++j)
+      for (int i = 0; i <= j; ++i) P9_upper[k++] = P(i, j);
+  }
+  Matrix9 P9() const {
+    Matrix9 P;
+    int k = 0;
+    for (int j = 0; j < 9; ++j)
+      for (int i = 0; i <= j; ++i) P(i, j) = P(j, i) = P9_upper[k++];
+    return P;
+  }
 };
 
 // The backward recursion's state: epoch k+1's smoothed error and covariance
@@ -52,7 +67,6 @@ std::vector<SmoothedEpoch> backward_pass(SmoothingRecordReader& record, const Sm
     SmoothedEpoch& s = out[static_cast<std::size_t>(k)];
     s.t_ns = e.t_ns;
     s.segment_start = e.segment_start;
-    s.dx = e.dx;
     ErrorVector delta = ErrorVector::Zero();
     ErrorMatrix Ps = e.P_post;
     if (!next.chain_ends) {
@@ -69,7 +83,8 @@ std::vector<SmoothedEpoch> backward_pass(SmoothingRecordReader& record, const Sm
       }
     }
     s.delta = delta;
-    s.P9 = Ps.topLeftCorner<9, 9>();
+    s.delta_prior = delta + e.dx;
+    s.set_P9(Ps.topLeftCorner<9, 9>());
     s.disagrees = disagrees(delta, e.P_post, Ps, limit);
     stats.disagreeing_epochs += s.disagrees ? 1 : 0;
     stats.segments += e.segment_start ? 1 : 0;
@@ -104,13 +119,13 @@ SmootherStats smooth_record(SmoothingRecordReader& record, const SmootherOptions
     // its smoothed correction goes from a's Δ to b's Δ + δx (about b's prior),
     // taken as linear in time over the second or less between them.
     out.correction = a.delta;
-    out.P9 = a.P9;
+    out.P9 = a.P9();
     out.disagrees = a.disagrees;
     if (b != nullptr && !b->segment_start && b->t_ns > a.t_ns) {
       const double w =
           std::clamp(static_cast<double>(sample.t_ns - a.t_ns) / static_cast<double>(b->t_ns - a.t_ns), 0.0, 1.0);
-      out.correction = (1 - w) * a.delta + w * (b->delta + b->dx);
-      out.P9 = (1 - w) * a.P9 + w * b->P9;
+      out.correction = (1 - w) * a.delta + w * b->delta_prior;
+      out.P9 = (1 - w) * out.P9 + w * b->P9();
       out.disagrees = w < 0.5 ? a.disagrees : b->disagrees;
     }
     out.t_ns = sample.t_ns;

@@ -1,0 +1,206 @@
+#include "smooth/smooth_survey.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "config/vessel_config.hpp"
+#include "output/csv_state_output.hpp"
+#include "run/runtime.hpp"
+#include "sf/geodesy.hpp"
+#include "smooth/smoothed_states.hpp"
+#include "survey/sample_georeferencer.hpp"
+#include "survey/survey_database.hpp"
+
+namespace sf {
+
+namespace {
+
+// The filter to smooth: the one asked for, else the one that places the
+// survey's samples, else the first GPS/INS filter.
+FilterConfig& chosen_filter(VesselConfig& v, const std::string& asked) {
+  std::string name = asked;
+  if (name.empty() && v.survey) name = v.survey->filter;
+  for (auto& f : v.filters) {
+    if (!name.empty() && f.name != name) continue;
+    if (f.plugin == "gps_ins_ekf") return f;
+    if (!name.empty())
+      throw std::runtime_error(v.file.string() + ": filter " + name + " is a " + f.plugin +
+                               " filter; only gps_ins_ekf filters are smoothed");
+  }
+  throw std::runtime_error(v.file.string() + ": " +
+                           (name.empty() ? std::string("no gps_ins_ekf filter to smooth") : "no filter named " + name));
+}
+
+// The vessel as the forward pass runs it: its recordings as fast as they can
+// be read, the one filter keeping its record, nothing published or written.
+VesselConfig forward_pass_config(const VesselConfig& v, const FilterConfig& filter,
+                                 const std::filesystem::path& record) {
+  VesselConfig pass = v;
+  for (auto& s : pass.sensors) {
+    if (s.transport.type != TransportConfig::Type::replay)
+      throw std::runtime_error(v.file.string() + ": sensor " + s.name +
+                               " is live, not a recording: give the record its filter kept during the survey "
+                               "(--record; docs/smoothing.md)");
+    s.transport.speed = 0;
+  }
+  pass.filters = {filter};
+  request_smoothing_record(pass.filters.front(), record);
+  pass.dds.clear();
+  pass.files.clear();
+  pass.truth.reset();
+  pass.survey.reset();
+  return pass;
+}
+
+class ScratchRecord {
+ public:
+  explicit ScratchRecord(std::filesystem::path folder) {
+    if (folder.empty()) folder = std::filesystem::temp_directory_path();
+    std::string pattern = (folder / "seafuse-smooth-XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error(pattern + ": cannot create a scratch folder");
+    dir_ = pattern;
+  }
+  ~ScratchRecord() {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir_, ignored);
+  }
+  ScratchRecord(const ScratchRecord&) = delete;
+  ScratchRecord& operator=(const ScratchRecord&) = delete;
+  std::filesystem::path base() const { return dir_ / "record"; }
+
+ private:
+  std::filesystem::path dir_;
+};
+
+// What the survey database is given: the smoothed track and each water-quality
+// sample placed again, in one pass over the smoothed states.
+class SurveyReplacement {
+ public:
+  SurveyReplacement(const VesselConfig& v, const std::string& name)
+      : db_(v.survey->geopackage, false, {"track_smoothed", name, true}),
+        rows_(db_.rows(SurveyRecord::water_quality)),
+        track_interval_ns_(seconds_to_ns(1.0 / v.survey->track_rate_hz)),
+        georeferencer_(
+            name, v.survey->max_wait_s, v.survey->history_s,
+            [&v](std::string_view sensor) {
+              for (const auto& s : v.sensors)
+                if (s.name == sensor) return s.mounting.lever_arm_b_m;
+              return Eigen::Vector3d::Zero().eval();
+            },
+            nullptr, [this](const GeoreferencedSample& g) { placed(g); }) {}
+
+  void on_state(const FusedState& s) {
+    while (next_row_ < rows_.size() && rows_[next_row_].t_ns <= s.t_ns)
+      georeferencer_.on_sample(row_sample(next_row_++));
+    georeferencer_.on_state(s);
+    georeferencer_.on_time(s.t_ns);
+    if (!last_track_ns_ || s.t_ns - *last_track_ns_ >= track_interval_ns_) {
+      db_.add_track_point(s.t_ns, s.lat_deg, s.lon_deg);
+      last_track_ns_ = s.t_ns;
+      if (++track_points_ % 600 == 0) db_.commit();
+    }
+  }
+  void finish() {
+    while (next_row_ < rows_.size()) georeferencer_.on_sample(row_sample(next_row_++));
+    georeferencer_.flush();
+    db_.commit();
+  }
+
+  std::size_t rows() const { return rows_.size(); }
+  std::size_t placed_count() const { return placed_; }
+  std::size_t no_fix() const { return no_fix_; }
+
+ private:
+  // The row as the georeferencer takes it: only its time, sensor and depth
+  // matter to where it was taken. Its seq carries the row's fid.
+  Measurement row_sample(std::size_t i) const {
+    const SurveyRow& r = rows_[i];
+    Measurement m;
+    m.header.sensor = r.sensor;
+    m.header.t_valid_ns = m.header.t_receive_ns = r.t_ns;
+    m.header.seq = static_cast<std::uint64_t>(r.fid);
+    WaterQualitySample w;
+    if (!std::isnan(r.depth_m)) w.parameters.push_back({"depth", "m", r.depth_m});
+    m.data = std::move(w);
+    return m;
+  }
+  void placed(const GeoreferencedSample& g) {
+    db_.set_second_placement(SurveyRecord::water_quality, static_cast<std::int64_t>(g.seq), g, "smoothed_");
+    ++placed_;
+    no_fix_ += g.has(kSampleNoFix) ? 1 : 0;
+  }
+
+  SurveyDatabase db_;
+  std::vector<SurveyRow> rows_;
+  std::size_t next_row_ = 0;
+  TimeNs track_interval_ns_;
+  std::optional<TimeNs> last_track_ns_;
+  std::size_t track_points_ = 0;
+  SampleGeoreferencer georeferencer_;
+  std::size_t placed_ = 0, no_fix_ = 0;
+};
+
+}  // namespace
+
+int smooth_survey(const SmoothOptions& options, std::FILE* out) {
+  VesselConfig vessel = load_vessel_config(options.vessel, VesselUse::run);
+  const FilterConfig filter = chosen_filter(vessel, options.filter);
+  const std::string name = filter.name + "_smoothed";
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+
+  std::optional<ScratchRecord> scratch;
+  std::filesystem::path record = options.record;
+  if (record.empty()) {
+    scratch.emplace(options.scratch);
+    record = scratch->base();
+    Runtime forward(forward_pass_config(vessel, filter, record));
+    const RunSummary summary = forward.run(/*handle_signals=*/true);
+    spdlog::info("forward pass: {} measurements in {:.1f} s", summary.measurements_in, summary.wall_s);
+  }
+  const double forward_s = elapsed();
+
+  const std::filesystem::path csv = options.out_dir / (name + ".csv");
+  CsvStateOutput trajectory(csv);
+  std::optional<SurveyReplacement> survey;
+  if (vessel.survey && std::filesystem::exists(vessel.survey->geopackage)) survey.emplace(vessel, name);
+  const TimeNs min_spacing_ns = options.rate_hz > 0 ? seconds_to_ns(1.0 / options.rate_hz) : 0;
+  std::optional<TimeNs> last_written_ns;
+  std::uint64_t written = 0;
+  const ins::SmootherStats stats = smooth_recorded_survey(record, [&](FusedState s) {
+    s.filter = name;
+    if (survey) survey->on_state(s);
+    if (last_written_ns && s.t_ns - *last_written_ns < min_spacing_ns) return;
+    trajectory.on_state(s);
+    last_written_ns = s.t_ns;
+    ++written;
+  });
+  if (survey) survey->finish();
+  trajectory.flush();
+
+  const auto record_bytes =
+      std::filesystem::file_size(ins::epochs_path(record)) + std::filesystem::file_size(ins::samples_path(record));
+  fmt::print(out, "{}: {} epochs in {} segment(s), {} of them failing the forward/backward check; record {:.1f} MB\n",
+             name, stats.epochs, stats.segments, stats.disagreeing_epochs, static_cast<double>(record_bytes) / 1e6);
+  fmt::print(out, "{}: {} smoothed states of {} written to {}\n", name, written, stats.samples, csv.string());
+  if (survey)
+    fmt::print(out,
+               "{}: {} of {} water-quality samples placed again (columns smoothed_*, {} without a fix), track in "
+               "layer track_smoothed\n",
+               vessel.survey->geopackage.string(), survey->placed_count(), survey->rows(), survey->no_fix());
+  else
+    fmt::print(out, "no survey database to place samples in (outputs.survey.geopackage{})\n",
+               vessel.survey ? " does not exist yet: run the survey first" : " is not set");
+  fmt::print(out, "forward pass {:.2f} s, smoothing {:.2f} s\n", forward_s, elapsed() - forward_s);
+  if (stats.singular_priors > 0)
+    spdlog::warn("{} epochs had a prior covariance that was not positive definite: the chain was cut there",
+                 stats.singular_priors);
+  return stats.samples > 0 ? 0 : 3;
+}
+
+}  // namespace sf
