@@ -14,8 +14,8 @@ TimeNs period_ns(const VesselConstraintsConfig& c) { return static_cast<TimeNs>(
 // the bow sees of a horizontal current.
 Eigen::Vector2d starboard_ne(const NavState& x) { return x.C_nb().col(1).head<2>(); }
 
-// The variance the n-th pseudo-measurement since the level (or current) was
-// learnt is fused with, when each carries white noise w and all share the
+// The variance the n-th pseudo-measurement since the level was learnt is
+// fused with, when each carries white noise w and all share the
 // learnt value's error b: n of them know the state to w/n + b, never better
 // than b however many come, and fusing the n-th with this variance takes the
 // information from n − 1 such measurements, (n − 1)/(w + (n − 1) b), to
@@ -84,10 +84,15 @@ VesselConstraints::PseudoMeasurement VesselConstraints::measure(TimeNs t_ns, con
                                                                  config_.current_drift_mps_per_sqrt_s * since_learnt_s
                                  : config_.sigma_current_mps * config_.sigma_current_mps;
   const Vector3 target(level_m_.value_or(0.0), 0.0, 0.0);
+  // The level's error is shared by the outage's height updates (docs/gps_ins_ekf.md,
+  // "Vessel constraints"). The current's is too, but its learnt variance is
+  // conservative enough that treating it so only lengthened the drift (4.4 m
+  // against 2.7 m on the independent 90 s outage) with nothing gained in
+  // consistency: its row keeps w + b.
   const int n = ++applied_since_learnt_;
   const Vector3 variance(shared_error_variance(config_.sigma_heave_m * config_.sigma_heave_m, level_var_m2_, n),
                          config_.sigma_heave_rate_mps * config_.sigma_heave_rate_mps,
-                         shared_error_variance(config_.sigma_leeway_mps * config_.sigma_leeway_mps, current_var, n));
+                         config_.sigma_leeway_mps * config_.sigma_leeway_mps + current_var);
   // Without a level yet (no fix since the alignment), the height row is left out.
   const int first = level_m_ ? 0 : 1;
   PseudoMeasurement p;
