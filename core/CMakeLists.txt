@@ -155,6 +155,7 @@ add_library(seafuse_tools STATIC
   tools/cli/import_sonde.cpp
   tools/cli/topic_catalog.cpp
   tools/report/survey_data.cpp
+  tools/report/survey_lines.cpp
   tools/report/survey_report.cpp
   tools/smooth/smooth_survey.cpp
 )

@@ -30,7 +30,7 @@ sf_test(test_core core/vessel_config_test.cpp core/dds_config_test.cpp core/meas
         core/sample_georeferencer_test.cpp core/clock_offset_test.cpp
         core/plugin_loader_test.cpp core/pipeline_test.cpp plugins/linear_kf_plugin_test.cpp
         core/dataset_stream_test.cpp
-        core/capture_file_test.cpp
+        core/capture_file_test.cpp core/survey_lines_test.cpp
         LINK seafuse_runtime seafuse_tools)
 # The shipped vessel files load every in-tree plugin.
 add_dependencies(test_core abi_mismatch_plugin not_a_plugin programs)

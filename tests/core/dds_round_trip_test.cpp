@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <condition_variable>
 #include <mutex>
 #include <thread>
@@ -10,6 +12,7 @@
 #include "dds/fused_state_topic.hpp"
 #include "dds/measurement_topics.hpp"
 #include "dds/participant.hpp"
+#include "sf/iho_s44.hpp"
 #include "temp_dir.hpp"
 
 namespace sf {
@@ -77,6 +80,7 @@ TEST(DdsRoundTrip, EveryFieldArrivesAsPublished) {
     EXPECT_EQ(got.faulty_inputs, sent.faulty_inputs);
     EXPECT_EQ(m.h95_m(), horizontal_95_m(sent.cov.topLeftCorner<2, 2>()));
     EXPECT_EQ(m.v95_m(), vertical_95_m(sent.cov(2, 2)));
+    EXPECT_EQ(m.iho_s44_order(), iho_s44_name(iho_s44_order(m.h95_m(), std::nan(""))));
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
@@ -69,6 +70,22 @@ TEST(DdsWaterQuality, ALateSubscriberReceivesTheSurveySoFar) {
     EXPECT_EQ(got.parameters[1].unit, "NTU");
     EXPECT_EQ(got.parameters[1].value, sent.parameters[1].value);
   }
+}
+
+TEST(DdsWaterQuality, EachSampleCarriesTheIhoOrderItsUncertaintyMeetsAtItsDepth) {
+  // Given a sample 6 m uncertain (95 %, horizontally): beyond order 1a/1b's
+  // fixed 5 m, so order 2 where no depth is known,
+  GeoreferencedSample s = sample(0);
+  s.h95_m = 6.0;
+  s.parameters = {{"temperature", "degC", 18.0}};
+  EXPECT_EQ(to_message(s, "boat").iho_s44_order(), "2");
+  // and 1a/1b in 40 m of water (5 m + 5 % of 40 m = 7 m).
+  s.parameters.push_back({"depth", "m", 40.0});
+  EXPECT_EQ(to_message(s, "boat").iho_s44_order(), "1a/1b");
+  s.h95_m = 0.73;
+  EXPECT_EQ(to_message(s, "boat").iho_s44_order(), "exclusive");
+  s.h95_m = std::nan("");  // no fix
+  EXPECT_EQ(to_message(s, "boat").iho_s44_order(), "none");
 }
 
 }  // namespace

@@ -33,13 +33,14 @@ static void print_state(const sf_msg_FusedState* s) {
   for (int i = 0; i < 4; ++i) printf(" %.17g", s->q_nb_wxyz[i]);
   for (int i = 0; i < 3; ++i) printf(" %.17g", s->rpy_deg[i]);
   for (int i = 0; i < 81; ++i) printf(" %.17g", s->cov[i]);
-  printf(" %.17g %.17g %u %u\n", s->h95_m, s->v95_m, s->status, s->faulty_inputs);
+  printf(" %.17g %.17g %s %u %u\n", s->h95_m, s->v95_m, s->iho_s44_order, s->status, s->faulty_inputs);
 }
 
 static void print_sample(const sf_msg_WaterQualitySample* s) {
-  printf("%s %s %llu %lld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %u %s %u", s->vessel, s->sensor,
+  printf("%s %s %llu %lld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %s %u %s %u", s->vessel, s->sensor,
          (unsigned long long)s->seq, (long long)s->t_ns, s->lat_deg, s->lon_deg, s->height_m, s->sigma_north_m,
-         s->sigma_east_m, s->sigma_down_m, s->h95_m, s->v95_m, s->flags, s->filter, s->parameters._length);
+         s->sigma_east_m, s->sigma_down_m, s->h95_m, s->v95_m, s->iho_s44_order, s->flags, s->filter,
+         s->parameters._length);
   for (uint32_t i = 0; i < s->parameters._length; ++i)
     printf(" %s %s %.17g", s->parameters._buffer[i].name, s->parameters._buffer[i].unit,
            s->parameters._buffer[i].value);

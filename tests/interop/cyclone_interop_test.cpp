@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <atomic>
 #include <cstdio>
 #include <memory>
@@ -14,6 +16,7 @@
 #include "dds/fused_state_topic.hpp"
 #include "dds/participant.hpp"
 #include "dds/water_quality_topic.hpp"
+#include "sf/iho_s44.hpp"
 #include "temp_dir.hpp"
 
 namespace sf {
@@ -78,8 +81,9 @@ TEST(CycloneInterop, ACycloneSubscriberReceivesTheFusedStateFieldByField) {
     EXPECT_EQ(t, sent.t_ns);
     std::vector<double> v;
     for (double x; v.size() < 3 + 3 + 4 + 3 + 81 + 2 && in >> x;) v.push_back(x);
+    std::string order;
     unsigned status, faulty;
-    in >> status >> faulty;
+    in >> order >> status >> faulty;
     ASSERT_EQ(v.size(), 96u);
     // %.17g prints doubles exactly: every field must be bit-identical.
     EXPECT_EQ(v[0], sent.lat_deg);
@@ -91,6 +95,7 @@ TEST(CycloneInterop, ACycloneSubscriberReceivesTheFusedStateFieldByField) {
     for (int k = 0; k < 3; ++k) EXPECT_EQ(v[10 + k], sent.rpy_deg[k]);
     for (int k = 0; k < 81; ++k) EXPECT_EQ(v[13 + k], sent.cov(k / 9, k % 9)) << "cov[" << k << "]";
     EXPECT_EQ(v[94], horizontal_95_m(sent.cov.topLeftCorner<2, 2>()));
+    EXPECT_EQ(order, iho_s44_name(iho_s44_order(v[94], std::nan(""))));
     EXPECT_EQ(status, sent.status);
     EXPECT_EQ(faulty, sent.faulty_inputs);
   }
@@ -124,17 +129,18 @@ TEST(CycloneInterop, ALateCycloneSubscriberReceivesEarlierWaterQualitySamples) {
   ASSERT_EQ(lines.size(), static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     std::stringstream in(lines[i]);
-    std::string vessel, sensor, filter, name1, unit1, name2, unit2;
+    std::string vessel, sensor, filter, order, name1, unit1, name2, unit2;
     unsigned long long seq;
     long long t;
     double lat, lon, h, sn, se, sd, h95, v95, v1, v2;
     unsigned flags, count;
-    in >> vessel >> sensor >> seq >> t >> lat >> lon >> h >> sn >> se >> sd >> h95 >> v95 >> flags >> filter >> count >>
-        name1 >> unit1 >> v1 >> name2 >> unit2 >> v2;
+    in >> vessel >> sensor >> seq >> t >> lat >> lon >> h >> sn >> se >> sd >> h95 >> v95 >> order >> flags >> filter >>
+        count >> name1 >> unit1 >> v1 >> name2 >> unit2 >> v2;
     EXPECT_EQ(sensor, "sonde");
     EXPECT_EQ(seq, static_cast<unsigned long long>(i));
     EXPECT_EQ(lat, 46.49 + 1e-6 * i);
     EXPECT_EQ(h95, 0.61);
+    EXPECT_EQ(order, "exclusive");  // 0.61 m within the 1 m of the exclusive order
     EXPECT_EQ(count, 2u);
     EXPECT_EQ(name1, "temperature");
     EXPECT_EQ(unit1, "degC");

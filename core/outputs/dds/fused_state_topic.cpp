@@ -1,5 +1,9 @@
 #include "dds/fused_state_topic.hpp"
 
+#include <cmath>
+
+#include "sf/iho_s44.hpp"
+
 namespace sf {
 
 msg::FusedState to_message(const FusedState& s, const std::string& vessel) {
@@ -18,6 +22,7 @@ msg::FusedState to_message(const FusedState& s, const std::string& vessel) {
   m.cov(cov);
   m.h95_m(horizontal_95_m(s.cov.topLeftCorner<2, 2>()));
   m.v95_m(vertical_95_m(s.cov(2, 2)));
+  m.iho_s44_order(std::string(iho_s44_name(iho_s44_order(m.h95_m(), std::nan("")))));
   m.status(s.status);
   m.faulty_inputs(s.faulty_inputs);
   return m;

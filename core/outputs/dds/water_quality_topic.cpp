@@ -1,5 +1,7 @@
 #include "dds/water_quality_topic.hpp"
 
+#include "sf/iho_s44.hpp"
+
 namespace sf {
 
 msg::WaterQualitySample to_message(const GeoreferencedSample& s, const std::string& vessel) {
@@ -16,6 +18,7 @@ msg::WaterQualitySample to_message(const GeoreferencedSample& s, const std::stri
   m.sigma_down_m(s.sigma_down_m);
   m.h95_m(s.h95_m);
   m.v95_m(s.v95_m);
+  m.iho_s44_order(std::string(iho_s44_name(iho_s44_order_of(s))));
   m.flags(s.flags);
   m.filter(s.filter);
   for (const auto& p : s.parameters) {

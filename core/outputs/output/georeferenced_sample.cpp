@@ -1,5 +1,6 @@
 #include "output/georeferenced_sample.hpp"
 
+#include <cmath>
 #include <utility>
 
 namespace sf {
@@ -28,5 +29,16 @@ std::string sample_flags_text(std::uint32_t flags) {
     }
   return s;
 }
+
+double record_depth_m(const GeoreferencedSample& s) {
+  double below_transducer = std::nan("");
+  for (const auto& p : s.parameters) {
+    if (p.name == "depth" && p.unit == "m") return p.value;
+    if (p.name == "depth_below_transducer") below_transducer = p.value;
+  }
+  return below_transducer;
+}
+
+IhoOrder iho_s44_order_of(const GeoreferencedSample& s) { return iho_s44_order(s.h95_m, record_depth_m(s)); }
 
 }  // namespace sf

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sf/iho_s44.hpp"
 #include "sf/measurement.hpp"
 
 namespace sf {
@@ -51,5 +52,13 @@ struct GeoreferencedSample {
 };
 
 std::string sample_flags_text(std::uint32_t flags);
+
+/// The depth an IHO S-44 limit grows with: the record's own, below the surface
+/// (a sounding's "depth", else its depth below the transducer; a sonde's
+/// "depth"); NaN when it has none (the limits' fixed parts apply).
+double record_depth_m(const GeoreferencedSample& s);
+
+/// The most stringent IHO S-44 order the record's h95_m meets at its depth.
+IhoOrder iho_s44_order_of(const GeoreferencedSample& s);
 
 }  // namespace sf

@@ -44,18 +44,6 @@ constexpr Column kSampleColumns[] = {
     {"v95_m", OFTReal},         {"iho_s44_order", OFTString}, {"flags", OFTInteger},     {"flags_text", OFTString},
 };
 
-// The depth an IHO S-44 limit grows with: the record's own, below the surface
-// (a sounding's "depth", else its depth below the transducer; a sonde's
-// "depth"); NaN when it has none (the limits' fixed parts apply).
-double record_depth_m(const GeoreferencedSample& s) {
-  double below_transducer = std::nan("");
-  for (const auto& p : s.parameters) {
-    if (p.name == "depth" && p.unit == "m") return p.value;
-    if (p.name == "depth_below_transducer") below_transducer = p.value;
-  }
-  return below_transducer;
-}
-
 }  // namespace
 
 std::string SurveyDatabase::column_name(const WaterQualityParameter& p) {
@@ -172,7 +160,7 @@ void SurveyDatabase::add_sample(const GeoreferencedSample& s) {
     f->SetField("sigma_down_m", s.sigma_down_m);
     f->SetField("h95_m", s.h95_m);
     f->SetField("v95_m", s.v95_m);
-    f->SetField("iho_s44_order", std::string(iho_s44_name(iho_s44_order(s.h95_m, record_depth_m(s)))).c_str());
+    f->SetField("iho_s44_order", std::string(iho_s44_name(iho_s44_order_of(s))).c_str());
     OGRPoint point(s.lon_deg, s.lat_deg);
     f->SetGeometry(&point);
   }  // no fix: the sample is kept, with no geometry and null position fields
@@ -253,7 +241,7 @@ void SurveyDatabase::set_second_placement(SurveyRecord record, std::int64_t fid,
     const double values[] = {s.lat_deg,      s.lon_deg,      s.height_m, s.sigma_north_m,
                              s.sigma_east_m, s.sigma_down_m, s.h95_m,    s.v95_m};
     for (std::size_t i = 0; i < std::size(values); ++i) f->SetField(position_fields[i], values[i]);
-    f->SetField(order, std::string(iho_s44_name(iho_s44_order(s.h95_m, record_depth_m(s)))).c_str());
+    f->SetField(order, std::string(iho_s44_name(iho_s44_order_of(s))).c_str());
   }
   const OGRErr err = p.layer->SetFeature(f);
   OGRFeature::DestroyFeature(f);

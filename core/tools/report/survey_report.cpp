@@ -11,6 +11,7 @@
 
 #include "output/georeferenced_sample.hpp"
 #include "report/survey_data.hpp"
+#include "report/survey_lines.hpp"
 #include "sf/geodesy.hpp"
 #include "sf/time.hpp"
 
@@ -353,8 +354,10 @@ std::string summary_markdown(const SurveyData& data, const SurveyStats& st, cons
                       st.ranges.at(p).hi);
   }
   md += iho_s44_summary(data.samples, "samples");
+  md += survey_lines_summary(survey_lines(data.samples), "samples");
   md += soundings_summary(data);
   md += iho_s44_summary(data.soundings, "soundings");
+  md += survey_lines_summary(survey_lines(data.soundings), "soundings");
   md += fmt::format("\n![survey]({})\n", svg.filename().string());
   return md;
 }
