@@ -166,6 +166,7 @@ target_link_libraries(seafuse_tools PUBLIC seafuse_evaluate seafuse_pipeline sea
 # The simulator behind `seafuse sim`, also used by tests to make their data.
 add_library(seafuse_sim STATIC
   tools/sim/compass_writer.cpp
+  tools/sim/flicker_noise.cpp
   tools/sim/gx2_writer.cpp
   tools/sim/imu_error_model.cpp
   tools/sim/lawnmower_trajectory.cpp

@@ -105,6 +105,14 @@ Command add_sim(CLI::App& app) {
   cmd->add_option("--compass-lag-ms", a->compass_lag_ms, "How late the compass heading is beyond its latency")
       ->check(CLI::Range(0.0, 2000.0));
   cmd->add_flag("--static", a->at_rest, "At rest in still water throughout (for `seafuse calibrate imu`)");
+  cmd->add_option("--gyro-bias-instability", sc.imu.gyro_bias_instability_rps,
+                  "The gyros' bias instability B (flicker), rad/s; 0: none")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--accel-bias-instability", sc.imu.accel_bias_instability_mps2,
+                  "The accelerometers' bias instability B (flicker), m/s²; 0: none")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--start", a->start, "UTC start, YYYY-MM-DDThh:mm:ssZ")->capture_default_str();
   return {cmd, [a] {
             a->apply();

@@ -88,6 +88,67 @@ TEST(NoiseFit, AThreeHourStaticRecordingGivesBackTheSimulatorsTerms) {
   EXPECT_LT(0.664 * g.bias_instability, 0.1 * gyro_floor);
 }
 
+// The simulator's flicker (sim/flicker_noise.hpp) alone: its Allan deviation
+// is flat at √(2 ln 2 / π) B. Over 3 hours a point at τ has about T/τ
+// independent clusters and a relative σ of about 1/√(T/τ) (1.7 % at 10 s,
+// 5.5 % at 100 s): held to the deviation the sum of processes gives there
+// (0.5 % off) plus three of those.
+TEST(NoiseFit, TheSimulatedFlickerIsFlatAtTheBiasInstability) {
+  sim::ImuErrorConfig config;
+  config.gyro_noise_rps_rthz = config.gyro_bias_walk_rps2_rthz = 1e-12;  // flicker only
+  config.gyro_bias_instability_rps = 2e-4;
+  sim::ImuErrors imu(config, 7);
+  const double dt = 0.01;
+  const std::size_t n = 3 * 3600 * 100;
+  std::vector<double> gyro(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Vector3d w, a;
+    imu.measure(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, -9.806), dt, w, a);
+    gyro[i] = w.x();
+  }
+  const double flat = std::sqrt(2 * std::log(2.0) / 3.141592653589793) * config.gyro_bias_instability_rps;
+  for (const AllanPoint& p : overlapping_allan_deviation(gyro, dt)) {
+    if (p.tau_s < 1 || p.tau_s > 100) continue;
+    const double sigma = 1.0 / std::sqrt(3 * 3600 / p.tau_s);
+    EXPECT_NEAR(p.deviation / flat, 1.0, 0.005 + 3 * sigma) << "τ = " << p.tau_s << " s";
+  }
+}
+
+// A 3-hour static recording with every term the fit knows, flicker included
+// at two to three times the white and random-walk terms' floor: N and B come
+// back within the 10 % (over seeds 1–8: gyro B 0.93–0.99 of the truth,
+// accelerometer 0.97–1.03). K is not held: once flicker lifts the floor, the
+// random walk dominates only beyond τ_K = 3 (0.664 B)² / K² (2100 s for this
+// gyro, 530 s for the accelerometer), of which 3 hours hold 5 and 20 pieces:
+// over the same seeds K came back anywhere from 0 to 2.1 times the truth. The
+// test above holds K where no flicker hides it.
+TEST(NoiseFit, TheBiasInstabilityComesBackBesideTheOtherTerms) {
+  sim::ImuErrorConfig config;
+  config.gyro_bias_instability_rps = 4e-4;    // 83 °/h (the floor of N and K alone: 1.1e-4 rad/s)
+  config.accel_bias_instability_mps2 = 2e-3;  // 0.2 mg (the floor: 6.8e-4 m/s²)
+  sim::ImuErrors imu(config, 20261224);
+  const double dt = 0.01;
+  const std::size_t n = 3 * 3600 * 100;
+  std::vector<double> gyro(n), accel(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Vector3d w, a;
+    imu.measure(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, -9.806), dt, w, a);
+    gyro[i] = w.x();
+    accel[i] = a.x();
+  }
+  const NoiseTerms g = fit_noise_terms(overlapping_allan_deviation(gyro, dt));
+  const NoiseTerms a = fit_noise_terms(overlapping_allan_deviation(accel, dt));
+  std::printf("gyro: N %.4g (true %.4g), B %.4g (true %.4g), K %.4g (true %.4g)\n", g.white, config.gyro_noise_rps_rthz,
+              g.bias_instability, config.gyro_bias_instability_rps, g.random_walk, config.gyro_bias_walk_rps2_rthz);
+  std::printf("accel: N %.4g (true %.4g), B %.4g (true %.4g), K %.4g (true %.4g)\n", a.white,
+              config.accel_noise_mps2_rthz, a.bias_instability, config.accel_bias_instability_mps2, a.random_walk,
+              config.accel_bias_walk_mps3_rthz);
+  EXPECT_NEAR(g.white / config.gyro_noise_rps_rthz, 1.0, 0.1);
+  EXPECT_NEAR(a.white / config.accel_noise_mps2_rthz, 1.0, 0.1);
+  EXPECT_NEAR(g.bias_instability / config.gyro_bias_instability_rps, 1.0, 0.1);
+  EXPECT_NEAR(a.bias_instability / config.accel_bias_instability_mps2, 1.0, 0.1);
+}
+
 // An imu.csv of `rows` at 100 Hz, white noise of σ 0.01 on every axis, with
 // the rows from `gap_at` on shifted by `gap_s`.
 std::filesystem::path write_imu_csv(const std::string& name, int rows, int gap_at, double gap_s) {
