@@ -152,6 +152,8 @@ add_library(seafuse_tools STATIC
   tools/cli/decode.cpp
   tools/cli/echo.cpp
   tools/cli/imu_capture.cpp
+  tools/cli/recordings.cpp
+  tools/cli/timing_recordings.cpp
   tools/cli/import_sonde.cpp
   tools/cli/topic_catalog.cpp
   tools/report/survey_data.cpp

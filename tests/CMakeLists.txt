@@ -77,8 +77,10 @@ add_test(NAME survey_sigterm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/survey_sigt
 add_test(NAME bus_tools COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/bus_tools_test.sh $<TARGET_FILE:seafuse>)
 add_test(NAME import_sonde COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/import_sonde_test.sh $<TARGET_FILE:seafuse>)
 add_test(NAME smooth COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/e2e/smooth_test.py $<TARGET_FILE:seafuse>)
+add_test(NAME calibrate_timing_recordings
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/e2e/calibrate_timing_test.py $<TARGET_FILE:seafuse>)
 set_tests_properties(cli out_of_tree_plugin demo survey_sigkill survey_sigterm bus_tools import_sonde smooth
-                     PROPERTIES TIMEOUT 300)
+                     calibrate_timing_recordings PROPERTIES TIMEOUT 300)
 # The demo replays at 20× real time on domain 42; run it alone so the
 # loopback-only DDS it uses is quiet.
 set_tests_properties(demo PROPERTIES RUN_SERIAL TRUE)

@@ -12,6 +12,7 @@
 #include "cli/import_sonde.hpp"
 #include "cli/imu_capture.hpp"
 #include "cli/logging.hpp"
+#include "cli/timing_recordings.hpp"
 #include "config/vessel_config.hpp"
 #include "report/survey_report.hpp"
 #include "run/runtime.hpp"
@@ -220,8 +221,9 @@ Command add_calibrate_timing(CLI::App& calibrate) {
   cmd->add_option("vessel", a->vessel, "Vessel YAML file (its sensors and mountings)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--dataset", a->dataset, "Folder in the dataset layout (docs/dataset-format.md)")
-      ->required()
+  cmd->add_option("--dataset", a->dataset,
+                  "Folder in the dataset layout (docs/dataset-format.md); without it, the vessel's own recordings "
+                  "(its replays) through its plugins")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--map", a->maps, "Attribute a stream to a sensor: imu|gps|mag|heading=<sensor>");
   cmd->add_option("--imu-stamp", a->imu_stamp, "What an imu.csv row's time marks: end or start (as evaluate)")
@@ -232,6 +234,15 @@ Command add_calibrate_timing(CLI::App& calibrate) {
       ->default_str("1000");
   cmd->add_option("--min-speed", a->options.min_speed_mps, "Use courses above this speed, m/s")->capture_default_str();
   return {cmd, [a] {
+            if (a->dataset.empty()) {
+              const sf::VesselConfig vessel = sf::load_vessel_config(a->vessel, sf::VesselUse::run);
+              const sf::DatasetMapping mapping = sf::dataset_mapping_for(vessel, a->maps);
+              for (const auto& s : vessel.sensors)
+                if (s.name == mapping.gps) a->options.gps_lever_arm_b_m = s.mounting.lever_arm_b_m;
+              sf::calibrate::print_timing(sf::calibrate_timing_from_recordings(vessel, mapping, a->options), mapping,
+                                          stdout);
+              return 0;
+            }
             const sf::VesselConfig vessel = sf::load_vessel_config(a->vessel, sf::VesselUse::evaluate);
             const sf::DatasetMapping mapping = sf::dataset_mapping_for(vessel, a->maps);
             sf::DatasetOptions reading;

@@ -88,6 +88,7 @@ struct Runtime::Impl {
   OutputSet outputs;
   std::optional<SurveyPlacement> survey;
   DiagnosticsPublisher diagnostics;
+  std::vector<FusionConsumer*> extra_consumers;
 
   std::mutex mutex;
   std::condition_variable wake;
@@ -222,6 +223,7 @@ void Runtime::Impl::connect_consumers() {
   if (!diagnostics.empty()) pipeline.add_consumer(diagnostics);
   if (truth) pipeline.add_consumer(*truth);
   if (survey) pipeline.add_consumer(*survey);
+  for (FusionConsumer* c : extra_consumers) pipeline.add_consumer(*c);
   pipeline.add_consumer(outputs);
 }
 
@@ -288,6 +290,8 @@ Runtime::Runtime(VesselConfig config) : config_(std::move(config)), impl_(std::m
 }
 
 Runtime::~Runtime() = default;
+
+void Runtime::add_consumer(FusionConsumer& consumer) { impl_->extra_consumers.push_back(&consumer); }
 
 void Runtime::stop() {
   std::lock_guard lock(impl_->mutex);

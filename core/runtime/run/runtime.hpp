@@ -72,6 +72,9 @@ class Runtime {
   RunSummary run(bool handle_signals = false);
   /// Thread-safe; may be called before or during run().
   void stop();
+  /// Another consumer of what fusion releases (before run(); it must outlive
+  /// it): a tool that reads the vessel's recordings through its plugins.
+  void add_consumer(FusionConsumer& consumer);
 
   const VesselConfig& config() const { return config_; }
 

@@ -10,7 +10,9 @@
 
 namespace sf::calibrate {
 
-namespace {
+// A named namespace, not an anonymous one: TimingCalibrator::Impl holds a
+// SignalBuilder, and a member of an exported class may not have internal linkage.
+namespace timing_detail {
 
 // The low-pass on the specific force that finds "down" in the IMU's axes
 // through the waves' roll and pitch.
@@ -133,27 +135,47 @@ ShiftEstimate compass_from(const ShiftEstimate& against_gyro, const ShiftEstimat
   return e;
 }
 
-}  // namespace
+}  // namespace timing_detail
 
-TimingCalibration calibrate_timing(DatasetReader& reader, const TimingOptions& options) {
-  SignalBuilder builder(options.min_speed_mps, options.gps_lever_arm_b_m);
+using namespace timing_detail;
+
+struct TimingCalibrator::Impl {
+  explicit Impl(const TimingOptions& o) : options(o), builder(o.min_speed_mps, o.gps_lever_arm_b_m) {}
+  TimingOptions options;
+  SignalBuilder builder;
   TimingCalibration c;
   double t_first = 0, t_last = 0;
-  while (auto m = reader.next()) {
-    const double t = ns_to_seconds(m->header.t_valid_ns);
-    if (c.imu_samples + c.fixes + c.velocities + c.headings == 0) t_first = t;
-    t_last = t;
-    switch (m->kind()) {
-      case MeasurementKind::imu: c.imu_samples += m->get_if<ImuSample>()->has_angular_rate; break;
-      case MeasurementKind::gnss_fix: ++c.fixes; break;
-      case MeasurementKind::gnss_velocity: ++c.velocities; break;
-      case MeasurementKind::attitude: ++c.headings; break;
-      default: break;
-    }
-    builder.add(*m);
+};
+
+TimingCalibrator::TimingCalibrator(const TimingOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+TimingCalibrator::~TimingCalibrator() = default;
+
+void TimingCalibrator::add(const Measurement& m) {
+  TimingCalibration& c = impl_->c;
+  const double t = ns_to_seconds(m.header.t_valid_ns);
+  if (c.imu_samples + c.fixes + c.velocities + c.headings == 0) impl_->t_first = t;
+  impl_->t_last = t;
+  switch (m.kind()) {
+    case MeasurementKind::imu: c.imu_samples += m.get_if<ImuSample>()->has_angular_rate; break;
+    case MeasurementKind::gnss_fix: ++c.fixes; break;
+    case MeasurementKind::gnss_velocity: ++c.velocities; break;
+    case MeasurementKind::attitude: ++c.headings; break;
+    default: break;
   }
-  c.duration_s = t_last - t_first;
-  Signals& s = builder.s;
+  impl_->builder.add(m);
+}
+
+TimingCalibration calibrate_timing(DatasetReader& reader, const TimingOptions& options) {
+  TimingCalibrator calibrator(options);
+  while (auto m = reader.next()) calibrator.add(*m);
+  return calibrator.finish();
+}
+
+TimingCalibration TimingCalibrator::finish() {
+  const TimingOptions& options = impl_->options;
+  TimingCalibration c = impl_->c;
+  c.duration_s = impl_->t_last - impl_->t_first;
+  Signals& s = impl_->builder.s;
 
   if (s.int_vn.size() > 1 && s.fix_n.size() > 1) {
     const ShiftChannel position[] = {{&s.fix_n, &s.int_vn}, {&s.fix_e, &s.int_ve}};

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,24 @@ struct TimingCalibration {
   std::optional<ShiftEstimate> compass_lag;
   double duration_s = 0;
   std::size_t imu_samples = 0, fixes = 0, velocities = 0, headings = 0;
+};
+
+/// The estimate fed one measurement at a time, in time order (IMU samples in
+/// body axes): from a dataset, or from a vessel's recordings as they replay.
+class TimingCalibrator {
+ public:
+  explicit TimingCalibrator(const TimingOptions& options = {});
+  ~TimingCalibrator();
+  TimingCalibrator(const TimingCalibrator&) = delete;
+  TimingCalibrator& operator=(const TimingCalibrator&) = delete;
+
+  void add(const Measurement& m);
+  /// The three offsets from everything added.
+  TimingCalibration finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Reads every measurement of `reader` and estimates the three offsets.

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "cli/recordings.hpp"
 #include "config/vessel_config.hpp"
 #include "output/csv_state_output.hpp"
 #include "run/runtime.hpp"
@@ -40,20 +41,10 @@ FilterConfig& chosen_filter(VesselConfig& v, const std::string& asked) {
 // be read, the one filter keeping its record, nothing published or written.
 VesselConfig forward_pass_config(const VesselConfig& v, const FilterConfig& filter,
                                  const std::filesystem::path& record) {
-  VesselConfig pass = v;
-  for (auto& s : pass.sensors) {
-    if (s.transport.type != TransportConfig::Type::replay)
-      throw std::runtime_error(v.file.string() + ": sensor " + s.name +
-                               " is live, not a recording: give the record its filter kept during the survey "
-                               "(--record; docs/smoothing.md)");
-    s.transport.speed = 0;
-  }
+  VesselConfig pass =
+      recordings_pass(v, "give the record its filter kept during the survey (--record; docs/smoothing.md)");
   pass.filters = {filter};
   request_smoothing_record(pass.filters.front(), record);
-  pass.dds.clear();
-  pass.files.clear();
-  pass.truth.reset();
-  pass.survey.reset();
   return pass;
 }
 
