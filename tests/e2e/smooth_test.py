@@ -47,6 +47,8 @@ sensors:
      params: {{declination_deg: 2.5, latency_ms: 20}}}}
   - {{name: sonde, plugin: ysi_sonde, transport: {{type: {sonde_transport}}},
      mounting: {{lever_arm_m: [0.5, 0.0, 0.6]}}, params: {{latency_ms: 100}}}}
+  - {{name: sounder, plugin: nmea_depth, transport: {{type: replay, file: sim/sounder.sfcap}},
+     mounting: {{lever_arm_m: [-1.0, 0.0, 0.5]}}, params: {{latency_ms: 50, sigma_m: 0.03, sigma_fraction: 0.002}}}}
 filters:
   - name: ekf
     plugin: gps_ins_ekf
@@ -87,6 +89,31 @@ def placement_errors(db, truth, start_s):
         m_lat, m_lon = 111132.0, 111132.0 * math.cos(math.radians(tlat))
         dist = lambda a, b: math.hypot((a - tlat) * m_lat, (b - tlon) * m_lon)
         out.append((t - start_s, dist(lat, lon), dist(slat, slon), sh95))
+    con.close()
+    return out
+
+
+def sounding_errors(db, tmp):
+    """Horizontal and vertical error of each sounding's real-time and smoothed bottom point."""
+    truth = {}
+    with open(os.path.join(tmp, 'sim/sounder_truth.csv')) as f:
+        for row in csv.DictReader(f):
+            truth[round(float(row['t_s']) * 10)] = (float(row['bottom_lat_deg']), float(row['bottom_lon_deg']),
+                                                   float(row['bottom_h_m']))
+    out = []
+    con = sqlite3.connect(db)
+    for t_ns, *placements in con.execute(
+            'select t_ns, lat_deg, lon_deg, height_m, smoothed_lat_deg, smoothed_lon_deg, smoothed_height_m '
+            'from soundings where lat_deg is not null and smoothed_lat_deg is not null'):
+        k = round(t_ns / 1e8)
+        if k not in truth or abs(t_ns / 1e8 - k) > 0.3:
+            continue
+        tlat, tlon, th = truth[k]
+        m_lat, m_lon = 111132.0, 111132.0 * math.cos(math.radians(tlat))
+        row = []
+        for lat, lon, h in (placements[:3], placements[3:]):
+            row += [math.hypot((lat - tlat) * m_lat, (lon - tlon) * m_lon), h - th]
+        out.append(row)
     con.close()
     return out
 
@@ -136,6 +163,16 @@ def main():
         rt_out, sm_out = rms([e[1] for e in outage]), rms([e[2] for e in outage])
         check('smoothed placements closer to the truth in the outage', sm_out < rt_out,
               f'RMS {rt_out:.2f} m real time, {sm_out:.2f} m smoothed over {len(outage)} samples')
+
+        con = sqlite3.connect(db)
+        soundings, resounded = con.execute('select count(*), count(smoothed_filter) from soundings').fetchone()
+        con.close()
+        check('every sounding placed again', soundings > 500 and resounded == soundings, f'{resounded} of {soundings}')
+        s = sounding_errors(db, tmp)
+        h_rt, h_sm = rms([e[0] for e in s]), rms([e[2] for e in s])
+        v_rt, v_sm = rms([e[1] for e in s]), rms([e[3] for e in s])
+        check('smoothed bottom points closer to the truth', h_sm < h_rt and v_sm < v_rt,
+              f'horizontal RMS {h_rt:.2f} → {h_sm:.2f} m, bottom height {v_rt:.2f} → {v_sm:.2f} m over {len(s)}')
 
         # Smoothed again: the track is replaced, not added to.
         run('smooth', write_vessel(tmp, 'replay.yaml'), '-o', os.path.join(tmp, 'out/replay'))

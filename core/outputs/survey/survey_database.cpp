@@ -206,8 +206,10 @@ std::vector<SurveyRow> SurveyDatabase::rows(SurveyRecord record) {
   p.layer->ResetReading();
   while (OGRFeature* f = p.layer->GetNextFeature()) {
     SurveyRow row{f->GetFID(), f->GetFieldAsInteger64("t_ns"), f->GetFieldAsString("sensor")};
-    if (const int depth = f->GetFieldIndex("depth_m"); depth >= 0 && f->IsFieldSetAndNotNull(depth))
-      row.depth_m = f->GetFieldAsDouble(depth);
+    for (auto [name, value] :
+         {std::pair{"depth_m", &row.depth_m}, std::pair{"depth_below_transducer_m", &row.depth_below_transducer_m},
+          std::pair{"sounder_sigma_m", &row.sounder_sigma_m}, std::pair{"draft_m", &row.draft_m}})
+      if (const int i = f->GetFieldIndex(name); i >= 0 && f->IsFieldSetAndNotNull(i)) *value = f->GetFieldAsDouble(i);
     out.push_back(std::move(row));
     OGRFeature::DestroyFeature(f);
   }

@@ -31,6 +31,9 @@ struct SurveyRow {
   TimeNs t_ns = 0;
   std::string sensor;
   double depth_m = std::nan("");  ///< its "depth_m" column, which the IHO S-44 limits grow with
+  /// A sounding's own columns (NaN elsewhere): what the sounder measured along
+  /// its beam, that depth's 1σ, and the transducer's draft.
+  double depth_below_transducer_m = std::nan(""), sounder_sigma_m = std::nan(""), draft_m = std::nan("");
 };
 
 /// Where the track goes: the layer, the filter its segments are marked with,

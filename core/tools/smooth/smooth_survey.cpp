@@ -1,5 +1,6 @@
 #include "smooth/smooth_survey.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -68,13 +69,13 @@ class ScratchRecord {
   std::filesystem::path dir_;
 };
 
-// What the survey database is given: the smoothed track and each water-quality
-// sample placed again, in one pass over the smoothed states.
+// What the survey database is given: the smoothed track, and each
+// water-quality sample and sounding placed again, in one pass over the
+// smoothed states.
 class SurveyReplacement {
  public:
   SurveyReplacement(const VesselConfig& v, const std::string& name)
       : db_(v.survey->geopackage, false, {"track_smoothed", name, true}),
-        rows_(db_.rows(SurveyRecord::water_quality)),
         track_interval_ns_(seconds_to_ns(1.0 / v.survey->track_rate_hz)),
         georeferencer_(
             name, v.survey->max_wait_s, v.survey->history_s,
@@ -83,11 +84,15 @@ class SurveyReplacement {
                 if (s.name == sensor) return s.mounting.lever_arm_b_m;
               return Eigen::Vector3d::Zero().eval();
             },
-            nullptr, [this](const GeoreferencedSample& g) { placed(g); }) {}
+            nullptr, [this](const GeoreferencedSample& g) { placed(g); }) {
+    for (const SurveyRecord record : {SurveyRecord::water_quality, SurveyRecord::sounding})
+      for (SurveyRow& row : db_.rows(record)) rows_.push_back({record, std::move(row)});
+    std::stable_sort(rows_.begin(), rows_.end(), [](const Row& a, const Row& b) { return a.row.t_ns < b.row.t_ns; });
+  }
 
   void on_state(const FusedState& s) {
-    while (next_row_ < rows_.size() && rows_[next_row_].t_ns <= s.t_ns)
-      georeferencer_.on_sample(row_sample(next_row_++));
+    while (next_row_ < rows_.size() && rows_[next_row_].row.t_ns <= s.t_ns)
+      georeferencer_.on_sample(row_measurement(rows_[next_row_++]));
     georeferencer_.on_state(s);
     georeferencer_.on_time(s.t_ns);
     if (!last_track_ns_ || s.t_ns - *last_track_ns_ >= track_interval_ns_) {
@@ -97,43 +102,57 @@ class SurveyReplacement {
     }
   }
   void finish() {
-    while (next_row_ < rows_.size()) georeferencer_.on_sample(row_sample(next_row_++));
+    while (next_row_ < rows_.size()) georeferencer_.on_sample(row_measurement(rows_[next_row_++]));
     georeferencer_.flush();
     db_.commit();
   }
 
-  std::size_t rows() const { return rows_.size(); }
-  std::size_t placed_count() const { return placed_; }
-  std::size_t no_fix() const { return no_fix_; }
+  struct Counts {
+    std::size_t rows = 0, placed = 0, no_fix = 0;
+  };
+  const Counts& counts(SurveyRecord record) const { return counts_[record == SurveyRecord::sounding ? 1 : 0]; }
 
  private:
-  // The row as the georeferencer takes it: only its time, sensor and depth
-  // matter to where it was taken. Its seq carries the row's fid.
-  Measurement row_sample(std::size_t i) const {
-    const SurveyRow& r = rows_[i];
+  struct Row {
+    SurveyRecord record;
+    SurveyRow row;
+  };
+  // The row as the georeferencer takes it: what matters to where it was
+  // taken (its time and sensor; a sounding's depth along the beam and draft,
+  // which place the bottom it sounded; a sample's depth, which its IHO order
+  // grows with). Its seq carries the row's fid.
+  Measurement row_measurement(const Row& r) {
     Measurement m;
-    m.header.sensor = r.sensor;
-    m.header.t_valid_ns = m.header.t_receive_ns = r.t_ns;
-    m.header.seq = static_cast<std::uint64_t>(r.fid);
-    WaterQualitySample w;
-    if (!std::isnan(r.depth_m)) w.parameters.push_back({"depth", "m", r.depth_m});
-    m.data = std::move(w);
+    m.header.sensor = r.row.sensor;
+    m.header.t_valid_ns = m.header.t_receive_ns = r.row.t_ns;
+    m.header.seq = static_cast<std::uint64_t>(r.row.fid);
+    if (r.record == SurveyRecord::sounding) {
+      DepthSounding d{r.row.depth_below_transducer_m, r.row.sounder_sigma_m, std::nullopt};
+      if (!std::isnan(r.row.draft_m)) d.draft_m = r.row.draft_m;
+      m.data = d;
+    } else {
+      WaterQualitySample w;
+      if (!std::isnan(r.row.depth_m)) w.parameters.push_back({"depth", "m", r.row.depth_m});
+      m.data = std::move(w);
+    }
+    ++counts_[r.record == SurveyRecord::sounding ? 1 : 0].rows;
     return m;
   }
   void placed(const GeoreferencedSample& g) {
-    db_.set_second_placement(SurveyRecord::water_quality, static_cast<std::int64_t>(g.seq), g, "smoothed_");
-    ++placed_;
-    no_fix_ += g.has(kSampleNoFix) ? 1 : 0;
+    db_.set_second_placement(g.record, static_cast<std::int64_t>(g.seq), g, "smoothed_");
+    Counts& c = counts_[g.record == SurveyRecord::sounding ? 1 : 0];
+    ++c.placed;
+    c.no_fix += g.has(kSampleNoFix) ? 1 : 0;
   }
 
   SurveyDatabase db_;
-  std::vector<SurveyRow> rows_;
+  std::vector<Row> rows_;
   std::size_t next_row_ = 0;
   TimeNs track_interval_ns_;
   std::optional<TimeNs> last_track_ns_;
   std::size_t track_points_ = 0;
   SampleGeoreferencer georeferencer_;
-  std::size_t placed_ = 0, no_fix_ = 0;
+  Counts counts_[2];
 };
 
 }  // namespace
@@ -179,12 +198,17 @@ int smooth_survey(const SmoothOptions& options, std::FILE* out) {
   fmt::print(out, "{}: {} epochs in {} segment(s), {} of them failing the forward/backward check; record {:.1f} MB\n",
              name, stats.epochs, stats.segments, stats.disagreeing_epochs, static_cast<double>(record_bytes) / 1e6);
   fmt::print(out, "{}: {} smoothed states of {} written to {}\n", name, written, stats.samples, csv.string());
-  if (survey)
+  if (survey) {
+    const auto& samples = survey->counts(SurveyRecord::water_quality);
+    const auto& soundings = survey->counts(SurveyRecord::sounding);
     fmt::print(out,
                "{}: {} of {} water-quality samples placed again (columns smoothed_*, {} without a fix), track in "
                "layer track_smoothed\n",
-               vessel.survey->geopackage.string(), survey->placed_count(), survey->rows(), survey->no_fix());
-  else
+               vessel.survey->geopackage.string(), samples.placed, samples.rows, samples.no_fix);
+    if (soundings.rows > 0)
+      fmt::print(out, "{}: {} of {} soundings placed again ({} without a fix)\n", vessel.survey->geopackage.string(),
+                 soundings.placed, soundings.rows, soundings.no_fix);
+  } else
     fmt::print(out, "no survey database to place samples in (outputs.survey.geopackage{})\n",
                vessel.survey ? " does not exist yet: run the survey first" : " is not set");
   fmt::print(out, "forward pass {:.2f} s, smoothing {:.2f} s\n", forward_s, elapsed() - forward_s);
