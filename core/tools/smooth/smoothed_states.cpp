@@ -1,5 +1,7 @@
 #include "smooth/smoothed_states.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include "config/vessel_config.hpp"
 
 namespace sf {
@@ -15,6 +17,7 @@ ins::SmootherStats smooth_recorded_survey(const std::filesystem::path& base,
                                           const std::function<void(const FusedState&)>& sink,
                                           const ins::SmootherOptions& options) {
   ins::SmoothingRecordReader record(base);
+  for (const auto& t : record.truncations()) spdlog::warn("{}: the whole records before it are smoothed", t);
   return ins::smooth_record(record, options, [&](const ins::SmoothedSample& s) { sink(ins::fused_state_of(s)); });
 }
 

@@ -99,7 +99,7 @@ class ErrorStateKf {
 
   /// Hands every update and propagation to `observer` (nullptr: none), and
   /// from then on multiplies up the transition Φ of the covariance steps (a
-  /// 9×21 by 21×9 product a step, about 1 µs; nothing while none observes).
+  /// 9×9 by 9×21 product a step, under 1 µs; nothing while none observes).
   /// Copies keep the observer: predict() clears it on its copy. The product
   /// starts at the state's time, so set it where no samples are gathered
   /// (after initialise() or take_transition()).

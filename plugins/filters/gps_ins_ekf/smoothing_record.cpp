@@ -130,11 +130,13 @@ struct SmoothingRecordReader::File {
     char head[8];
     if (std::fread(head, 1, 8, f) != 8 || std::memcmp(head, magic, 8) != 0)
       throw std::runtime_error(path.string() + ": not a smoother's record of this version");
+    // A record cut short (the survey's power cut, a full disk) ends with part
+    // of a record: the whole ones before it are read, the part is reported.
     const auto size = std::filesystem::file_size(path) - 8;
-    if (size % record_bytes != 0)
-      throw std::runtime_error(path.string() + ": truncated: " + std::to_string(size % record_bytes) +
-                               " bytes of a record at byte offset " + std::to_string(8 + size - size % record_bytes));
     count = static_cast<std::int64_t>(size / record_bytes);
+    if (size % record_bytes != 0)
+      truncation = path.string() + ": cut short: " + std::to_string(size % record_bytes) +
+                   " bytes of a record left out at byte offset " + std::to_string(8 + size - size % record_bytes);
   }
   ~File() { std::fclose(f); }
   void read_at(std::int64_t index, std::size_t record_bytes, std::size_t n, unsigned char* out) {
@@ -145,13 +147,17 @@ struct SmoothingRecordReader::File {
   std::filesystem::path path;
   std::FILE* f;
   std::int64_t count = 0;
+  std::string truncation;
 };
 
 SmoothingRecordReader::SmoothingRecordReader(const std::filesystem::path& base)
     : epochs_file_(std::make_unique<File>(epochs_path(base), kEpochsMagic, kEpochBytes)),
       samples_file_(std::make_unique<File>(samples_path(base), kSamplesMagic, kSampleBytes)),
       epoch_count_(epochs_file_->count),
-      sample_count_(samples_file_->count) {}
+      sample_count_(samples_file_->count) {
+  for (const File* file : {epochs_file_.get(), samples_file_.get()})
+    if (!file->truncation.empty()) truncations_.push_back(file->truncation);
+}
 
 SmoothingRecordReader::~SmoothingRecordReader() = default;
 

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "error_state_kf.hpp"
@@ -73,6 +74,9 @@ class SmoothingRecordReader {
   const SmoothingEpoch& epoch(std::int64_t i);
   /// The next sample, or false at the end.
   bool next_sample(SmoothingSample& s);
+  /// What was left out of a record cut short (a file, the byte offset of the
+  /// part record): empty for a whole one.
+  const std::vector<std::string>& truncations() const { return truncations_; }
 
  private:
   struct File;
@@ -80,6 +84,7 @@ class SmoothingRecordReader {
   std::int64_t epoch_count_ = 0, sample_count_ = 0;
   std::int64_t block_first_ = -1;
   std::vector<SmoothingEpoch> block_;
+  std::vector<std::string> truncations_;
 };
 
 /// The files of a record with base path `base`.

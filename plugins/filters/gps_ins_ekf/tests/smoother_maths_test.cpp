@@ -269,7 +269,7 @@ TEST(RtsSmoother, TheRecordedTransitionIsTheDerivativeOfThePropagation) {
   EXPECT_LT(worst_column_error(0.04), 6e-3);
 }
 
-TEST(SmoothingRecord, ReadsBackWhatWasWrittenAndNamesATruncation) {
+TEST(SmoothingRecord, ReadsBackWhatWasWrittenAndWhatACutLeavesWhole) {
   TempBase tmp("roundtrip");
   SmoothingEpoch e;
   e.t_ns = 123456789;
@@ -304,16 +304,23 @@ TEST(SmoothingRecord, ReadsBackWhatWasWrittenAndNamesATruncation) {
     EXPECT_EQ(sample.x.v_ned_mps, moving_state().v_ned_mps);
     EXPECT_FALSE(reader.next_sample(sample));
   }
-  // A record cut short (a full disk) is refused with the offset of the broken record.
+  // A record cut short (a power cut, a full disk): the whole records before
+  // the cut are read, and the part left out is named with its byte offset.
+  {
+    SmoothingRecordWriter writer(tmp.base());
+    writer.write(e);
+    writer.write(e);
+  }
   const auto epochs = epochs_path(tmp.base());
   std::filesystem::resize_file(epochs, std::filesystem::file_size(epochs) - 100);
-  try {
-    SmoothingRecordReader reader(tmp.base());
-    FAIL() << "a truncated record was read";
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("truncated"), std::string::npos) << error.what();
-    EXPECT_NE(std::string(error.what()).find("byte offset 8"), std::string::npos) << error.what();
-  }
+  SmoothingRecordReader reader(tmp.base());
+  EXPECT_EQ(reader.epochs(), 1);
+  EXPECT_EQ(reader.epoch(0).P_post, e.P_post);
+  ASSERT_EQ(reader.truncations().size(), 1u);
+  const std::string cut = reader.truncations().front();
+  const std::size_t record_bytes = (std::filesystem::file_size(epochs) - 8 + 100) / 2;
+  EXPECT_NE(cut.find("cut short: " + std::to_string(record_bytes - 100) + " bytes"), std::string::npos) << cut;
+  EXPECT_NE(cut.find("byte offset " + std::to_string(8 + record_bytes)), std::string::npos) << cut;
 }
 
 }  // namespace
