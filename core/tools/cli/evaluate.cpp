@@ -1,7 +1,6 @@
 #include "cli/evaluate.hpp"
 
 #include <chrono>
-#include <cstdlib>
 #include <limits>
 #include <thread>
 
@@ -171,26 +170,6 @@ class Scoring : public FusionConsumer {
   TimeNs last_t_ns_ = std::numeric_limits<TimeNs>::min();
   bool keep_fixes_ = false;
   std::vector<Measurement> fixes_;
-};
-
-// A folder of its own for the smoother's records, removed with everything in it.
-class ScratchFolder {
- public:
-  ScratchFolder() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "seafuse-smooth-XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error(pattern + ": cannot create a scratch folder");
-    path_ = pattern;
-  }
-  ~ScratchFolder() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  ScratchFolder(const ScratchFolder&) = delete;
-  ScratchFolder& operator=(const ScratchFolder&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
 };
 
 // The filters evaluate smooths: every GPS/INS filter under evaluation, each

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <optional>
 
 #include <fmt/format.h>
@@ -24,10 +23,10 @@ namespace {
 
 // The filter to smooth: the one asked for, else the one that places the
 // survey's samples, else the first GPS/INS filter.
-FilterConfig& chosen_filter(VesselConfig& v, const std::string& asked) {
+const FilterConfig& chosen_filter(const VesselConfig& v, const std::string& asked) {
   std::string name = asked;
   if (name.empty() && v.survey) name = v.survey->filter;
-  for (auto& f : v.filters) {
+  for (const auto& f : v.filters) {
     if (!name.empty() && f.name != name) continue;
     if (f.plugin == "gps_ins_ekf") return f;
     if (!name.empty())
@@ -48,26 +47,6 @@ VesselConfig forward_pass_config(const VesselConfig& v, const FilterConfig& filt
   request_smoothing_record(pass.filters.front(), record);
   return pass;
 }
-
-class ScratchRecord {
- public:
-  explicit ScratchRecord(std::filesystem::path folder) {
-    if (folder.empty()) folder = std::filesystem::temp_directory_path();
-    std::string pattern = (folder / "seafuse-smooth-XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error(pattern + ": cannot create a scratch folder");
-    dir_ = pattern;
-  }
-  ~ScratchRecord() {
-    std::error_code ignored;
-    std::filesystem::remove_all(dir_, ignored);
-  }
-  ScratchRecord(const ScratchRecord&) = delete;
-  ScratchRecord& operator=(const ScratchRecord&) = delete;
-  std::filesystem::path base() const { return dir_ / "record"; }
-
- private:
-  std::filesystem::path dir_;
-};
 
 // What the survey database is given: the smoothed track, and each
 // water-quality sample and sounding placed again, in one pass over the
@@ -158,17 +137,17 @@ class SurveyReplacement {
 }  // namespace
 
 int smooth_survey(const SmoothOptions& options, std::FILE* out) {
-  VesselConfig vessel = load_vessel_config(options.vessel, VesselUse::run);
+  const VesselConfig vessel = load_vessel_config(options.vessel, VesselUse::run);
   const FilterConfig filter = chosen_filter(vessel, options.filter);
   const std::string name = filter.name + "_smoothed";
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
-  std::optional<ScratchRecord> scratch;
+  std::optional<ScratchFolder> scratch;
   std::filesystem::path record = options.record;
   if (record.empty()) {
     scratch.emplace(options.scratch);
-    record = scratch->base();
+    record = scratch->path() / "record";
     Runtime forward(forward_pass_config(vessel, filter, record));
     const RunSummary summary = forward.run(/*handle_signals=*/true);
     spdlog::info("forward pass: {} measurements in {:.1f} s", summary.measurements_in, summary.wall_s);

@@ -1,10 +1,25 @@
 #include "smooth/smoothed_states.hpp"
 
+#include <cstdlib>
+#include <stdexcept>
+
 #include <spdlog/spdlog.h>
 
 #include "config/vessel_config.hpp"
 
 namespace sf {
+
+ScratchFolder::ScratchFolder(std::filesystem::path parent) {
+  if (parent.empty()) parent = std::filesystem::temp_directory_path();
+  std::string pattern = (parent / "seafuse-smooth-XXXXXX").string();
+  if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error(pattern + ": cannot create a scratch folder");
+  path_ = pattern;
+}
+
+ScratchFolder::~ScratchFolder() {
+  std::error_code ignored;
+  std::filesystem::remove_all(path_, ignored);
+}
 
 bool request_smoothing_record(FilterConfig& filter, const std::filesystem::path& base) {
   if (filter.plugin != "gps_ins_ekf") return false;
