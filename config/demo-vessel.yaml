@@ -84,11 +84,12 @@ outputs:
       interfaces: [127.0.0.1] # loopback only: nothing leaves this machine
       peers: [127.0.0.1]
       topics:
-        # Reliable and 10 000 deep, so that the demo's subscriber sees every state even
+        # Reliable and 30 000 deep, so that the demo's subscriber sees every state even
         # when the machine is busy: the replay at speed 20 writes ~2 000 states a
-        # second, so this is 5 s of wall time (1 000 lost 4 % of them to a subscriber
-        # starved by a parallel build). The default for states is best effort, keep last 1.
-        - {type: state, reliability: reliable, history_depth: 10000}
+        # second, so this is 15 s of wall time (1 000 lost 4 % of them to a subscriber
+        # starved by a parallel build; 10 000 lost 6 % once in a sanitizer build's CI,
+        # 1 run in 6). The default for states is best effort, keep last 1.
+        - {type: state, reliability: reliable, history_depth: 30000}
         - {type: water_quality}           # reliable, transient local: late joiners get the survey so far
         - {type: gnss_fix, sensor: gps_main}   # the receiver's raw fixes
         - {type: ros2_odom, filter: ekf, rate_hz: 50}   # ROS 2: rt/demo_boat/odom (ENU/FLU)
