@@ -43,6 +43,7 @@ find_package(fastrtps REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(GDAL 3.6 REQUIRED CONFIG)
+find_package(PostgreSQL REQUIRED)  # libpq: the fleet collector (seafuse collect)
 find_package(Threads REQUIRED)
 
 include(cmake/SeafusePlugin.cmake)

@@ -5,9 +5,9 @@ add_library(seafuse_evaluate_command OBJECT seafuse/evaluate_command.cpp)
 target_link_libraries(seafuse_evaluate_command PRIVATE seafuse_evaluate CLI11::CLI11)
 
 add_library(seafuse_commands SHARED
-  seafuse/commands_main.cpp seafuse/commands.cpp seafuse/bus_commands.cpp)
+  seafuse/commands_main.cpp seafuse/commands.cpp seafuse/bus_commands.cpp seafuse/collect_command.cpp)
 target_link_libraries(seafuse_commands PRIVATE seafuse_evaluate_command seafuse_runtime seafuse_tools seafuse_sim
-  CLI11::CLI11)
+  seafuse_collect CLI11::CLI11)
 target_compile_definitions(seafuse_commands PRIVATE SEAFUSE_VERSION="${PROJECT_VERSION}")
 set_target_properties(seafuse_commands PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/seafuse"

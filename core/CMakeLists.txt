@@ -156,6 +156,7 @@ add_library(seafuse_tools STATIC
   tools/cli/timing_recordings.cpp
   tools/cli/import_sonde.cpp
   tools/cli/topic_catalog.cpp
+  tools/report/fleet_survey_data.cpp
   tools/report/survey_data.cpp
   tools/report/survey_lines.cpp
   tools/report/survey_report.cpp
@@ -164,6 +165,20 @@ add_library(seafuse_tools STATIC
 target_include_directories(seafuse_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 target_link_libraries(seafuse_tools PUBLIC seafuse_evaluate seafuse_pipeline seafuse_dds seafuse_survey
                       seafuse_calibrate seafuse_runtime)
+
+# `seafuse collect`: the shore station's collector into PostgreSQL/PostGIS, through
+# libpq (its upserts and transactions: docs/fleet.md says why not GDAL's driver).
+add_library(seafuse_collect STATIC
+  tools/collect/fleet_collector.cpp
+  tools/collect/fleet_database.cpp
+  tools/collect/fleet_rows.cpp
+  tools/collect/fleet_schema.cpp
+  tools/collect/pg_connection.cpp
+  tools/collect/shore_config.cpp
+  tools/collect/survey_backfill.cpp
+)
+target_include_directories(seafuse_collect PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_link_libraries(seafuse_collect PUBLIC seafuse_pipeline seafuse_dds seafuse_survey PostgreSQL::PostgreSQL)
 
 # The simulator behind `seafuse sim`, also used by tests to make their data.
 add_library(seafuse_sim STATIC

@@ -16,6 +16,7 @@
 #include "config/vessel_config.hpp"
 #include "report/survey_report.hpp"
 #include "run/runtime.hpp"
+#include "sf/time.hpp"
 #include "sim/survey_simulator.hpp"
 #include "smooth/smooth_survey.hpp"
 
@@ -174,14 +175,49 @@ Command add_import_sonde(CLI::App& app) {
           }};
 }
 
+namespace {
+
+// `report --database`: the vessel and the time range, checked.
+struct FleetArgs {
+  sf::FleetSelection selection;
+  std::string from, to;
+
+  sf::FleetSelection resolve() const {
+    sf::FleetSelection s = selection;
+    if (s.vessel.empty()) throw std::runtime_error("report --database: give --vessel");
+    const auto time = [](const std::string& option, const std::string& text, std::int64_t fallback) {
+      if (text.empty()) return fallback;
+      const auto t = sf::parse_iso8601(text);
+      if (!t) throw std::runtime_error("report " + option + " '" + text + "': expected YYYY-MM-DDThh:mm:ssZ");
+      return static_cast<std::int64_t>(*t);
+    };
+    s.from_ns = time("--from", from, s.from_ns);
+    s.to_ns = time("--to", to, s.to_ns);
+    return s;
+  }
+};
+
+}  // namespace
+
 Command add_report(CLI::App& app) {
   auto* cmd = app.add_subcommand("report", "Draw a survey: track coloured by a parameter, time series, summary");
   auto o = std::make_shared<sf::ReportOptions>();
-  cmd->add_option("survey", o->survey, "Survey GeoPackage")->required()->check(CLI::ExistingFile);
+  auto fleet = std::make_shared<FleetArgs>();
+  auto* survey = cmd->add_option("survey", o->survey, "Survey GeoPackage")->check(CLI::ExistingFile);
+  auto* database = cmd->add_option("--database", fleet->selection.connection,
+                                   "Instead: the fleet database (a libpq connection string, e.g. 'dbname=fleet')");
+  survey->excludes(database);
+  cmd->add_option("--schema", fleet->selection.schema, "The fleet database's schema")->default_val("seafuse");
+  cmd->add_option("--vessel", fleet->selection.vessel, "With --database: the vessel to draw");
+  cmd->add_option("--from", fleet->from, "With --database: from this UTC time (YYYY-MM-DDThh:mm:ssZ)");
+  cmd->add_option("--to", fleet->to, "With --database: up to this UTC time");
   cmd->add_option("-o,--output", o->output_dir, "Folder for the picture and the summary")->default_val(".");
   cmd->add_option("--parameter", o->parameter, "Column to colour by (default: the first)");
   cmd->add_option("--title", o->title, "Title (default: the file's name)");
-  return {cmd, [o] {
+  return {cmd, [o, fleet] {
+            if (!fleet->selection.connection.empty()) o->fleet = fleet->resolve();
+            if (o->survey.empty() && !o->fleet)
+              throw std::runtime_error("report: give a survey GeoPackage or --database");
             const auto files = sf::write_report(*o);
             spdlog::info("wrote {} and {}", files.svg.string(), files.summary.string());
             return 0;

@@ -28,6 +28,7 @@ Command add_evaluate(CLI::App& app, std::string& log_level);
 Command add_report(CLI::App& app);
 Command add_smooth(CLI::App& app);
 Command add_calibrate(CLI::App& app);
+Command add_collect(CLI::App& app);  // collect_command.cpp
 // The DDS bus tools (bus_commands.cpp).
 Command add_topics(CLI::App& app);
 Command add_record(CLI::App& app);

@@ -27,7 +27,8 @@ extern "C" __attribute__((visibility("default"))) int seafuse_commands_main(int 
                                       add_evaluate(app, log_level),
                                       add_report(app),
                                       add_smooth(app),
-                                      add_calibrate(app)};
+                                      add_calibrate(app),
+                                      add_collect(app)};
   CLI11_PARSE(app, argc, argv);
 
   for (const Command& c : commands) {

@@ -34,15 +34,16 @@ class StateTopic : public Output {
   Decimator decimator_;
 };
 
-class WaterQualityTopic : public Output {
+/// Georeferenced records of one kind: water-quality samples, or soundings (the
+/// same message type: a position, its uncertainty and named values).
+class SurveyRecordTopic : public Output {
  public:
-  WaterQualityTopic(DomainParticipant& p, const DdsTopicConfig& t, std::string vessel)
-      : writer_(p, t.name, t.qos), config_(t), vessel_(std::move(vessel)) {}
+  SurveyRecordTopic(DomainParticipant& p, const DdsTopicConfig& t, std::string vessel, SurveyRecord record)
+      : writer_(p, t.name, t.qos), config_(t), vessel_(std::move(vessel)), record_(record) {}
   StateDemand state_demand() const override { return {false, "", 0}; }
   void on_sample(const GeoreferencedSample& s) override {
-    // Soundings and other quantities are not water-quality samples: this topic's
-    // subscribers read every record on it as one.
-    if (s.record == SurveyRecord::water_quality) writer_.write(to_message(s, vessel_));
+    // One kind per topic: a subscriber reads every record on it as that kind.
+    if (s.record == record_) writer_.write(to_message(s, vessel_));
   }
   bool wants_samples() const override { return true; }
   std::string describe() const override { return sf::describe(config_); }
@@ -51,6 +52,7 @@ class WaterQualityTopic : public Output {
   WaterQualityWriter writer_;
   DdsTopicConfig config_;
   std::string vessel_;
+  SurveyRecord record_;
 };
 
 /// Raw measurements of one kind (Payload), from one sensor or all of that kind.
@@ -160,7 +162,12 @@ std::vector<std::unique_ptr<Output>> make_dds_outputs(const DdsLinkConfig& link,
   for (const auto& t : link.topics) {
     switch (t.type) {
       case DdsTopicType::state: out.push_back(std::make_unique<StateTopic>(p, t, vessel)); break;
-      case DdsTopicType::water_quality: out.push_back(std::make_unique<WaterQualityTopic>(p, t, vessel)); break;
+      case DdsTopicType::water_quality:
+        out.push_back(std::make_unique<SurveyRecordTopic>(p, t, vessel, SurveyRecord::water_quality));
+        break;
+      case DdsTopicType::soundings:
+        out.push_back(std::make_unique<SurveyRecordTopic>(p, t, vessel, SurveyRecord::sounding));
+        break;
       case DdsTopicType::gnss_fix:
         out.push_back(std::make_unique<MeasurementTopic<GnssFix, GnssFixWriter>>(p, t, vessel));
         break;

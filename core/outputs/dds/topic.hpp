@@ -110,15 +110,23 @@ class TopicWriter {
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
 
-/// Calls back, on a DDS thread, for every sample received on a topic, and with the
+/// Calls back, on a DDS thread, for every sample received on a topic (with its
+/// SampleInfo: the writer's source timestamp, …, when asked for), and with the
 /// number refused when samples arrive that cannot be decoded (GuardedType).
 template <class Message, class PubSubType>
 class TopicReader {
  public:
   using Callback = std::function<void(const Message&)>;
+  using InfoCallback = std::function<void(const Message&, const eprosima::fastdds::dds::SampleInfo&)>;
   using RefusedCallback = std::function<void(std::uint64_t refused)>;
   TopicReader(eprosima::fastdds::dds::DomainParticipant& participant, const std::string& topic, const TopicQos& qos,
               Callback callback, RefusedCallback on_refused = {})
+      : TopicReader(participant, topic, qos,
+                    InfoCallback([c = std::move(callback)](const Message& m,
+                                                           const eprosima::fastdds::dds::SampleInfo&) { c(m); }),
+                    std::move(on_refused)) {}
+  TopicReader(eprosima::fastdds::dds::DomainParticipant& participant, const std::string& topic, const TopicQos& qos,
+              InfoCallback callback, RefusedCallback on_refused = {})
       : participant_(participant), listener_(matched_, std::move(callback), std::move(on_refused)) {
     namespace dds = eprosima::fastdds::dds;
     topic_ = dds_detail::find_or_create_topic(participant, topic, new GuardedType<PubSubType>());
@@ -141,7 +149,7 @@ class TopicReader {
 
  private:
   struct Listener : eprosima::fastdds::dds::DataReaderListener {
-    Listener(std::atomic<int>& m, Callback c, RefusedCallback r)
+    Listener(std::atomic<int>& m, InfoCallback c, RefusedCallback r)
         : matched(m), callback(std::move(c)), on_refused(std::move(r)) {}
     void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
                                  const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
@@ -152,12 +160,12 @@ class TopicReader {
       eprosima::fastdds::dds::SampleInfo info;
       const std::uint64_t refused_before = dds_detail::refused_on_this_thread;
       while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK)
-        if (info.valid_data) callback(sample);
+        if (info.valid_data) callback(sample, info);
       const std::uint64_t refused = dds_detail::refused_on_this_thread - refused_before;
       if (refused > 0 && on_refused) on_refused(refused);
     }
     std::atomic<int>& matched;
-    Callback callback;
+    InfoCallback callback;
     RefusedCallback on_refused;
   };
   eprosima::fastdds::dds::DomainParticipant& participant_;

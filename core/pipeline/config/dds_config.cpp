@@ -16,6 +16,7 @@ using config::choose_key;
 const std::vector<std::pair<std::string, DdsTopicType>> kTopicTypes = {
     {"state", DdsTopicType::state},
     {"water_quality", DdsTopicType::water_quality},
+    {"soundings", DdsTopicType::soundings},
     {"gnss_fix", DdsTopicType::gnss_fix},
     {"gnss_velocity", DdsTopicType::gnss_velocity},
     {"imu", DdsTopicType::imu},
@@ -38,6 +39,7 @@ bool is_ros2(DdsTopicType t) {
 TopicQos default_qos(DdsTopicType t) {
   switch (t) {
     case DdsTopicType::water_quality:
+    case DdsTopicType::soundings:
       // A late joiner gets the survey so far.
       return TopicQos{.reliable = true, .history_depth = 100000, .transient_local = true};
     case DdsTopicType::depth:
@@ -107,6 +109,7 @@ DdsTopicConfig read_topic(YamlNode node, const DdsLinkConfig& link, const std::s
   switch (t.type) {
     case DdsTopicType::state:
     case DdsTopicType::water_quality:
+    case DdsTopicType::soundings:
     case DdsTopicType::diagnostics:
       refuse("sensor", "a " + std::string(to_string(t.type)) + " topic takes no 'sensor'");
       if (t.type != DdsTopicType::state)
@@ -132,7 +135,7 @@ DdsTopicConfig read_topic(YamlNode node, const DdsLinkConfig& link, const std::s
   // Decimation: a shore link carries the state at 1 Hz unless told otherwise.
   const double default_rate = shore && (t.type == DdsTopicType::state || t.type == DdsTopicType::ros2_odom) ? 1.0 : 0.0;
   t.rate_hz = p.get("rate_hz", default_rate, non_negative);
-  if (t.type == DdsTopicType::water_quality || t.type == DdsTopicType::diagnostics)
+  if (t.type == DdsTopicType::water_quality || t.type == DdsTopicType::soundings || t.type == DdsTopicType::diagnostics)
     refuse("rate_hz",
            "every " + std::string(to_string(t.type)) + " sample is published (use period_s for diagnostics)");
   t.period_s = p.get("period_s", shore ? 5.0 : 1.0, positive);
@@ -183,13 +186,32 @@ DdsLinkConfig read_link(YamlNode node, const std::filesystem::path& base_dir, co
   Params p(node);
   DdsLinkConfig link;
   link.name = p.get<std::string>("name", "boat", config::check_name);
-  link.profile = choose_key<DdsLinkConfig::Profile>(
+  link.participant.name = "seafuse/" + vessel + "/" + link.name;
+  link.profile = read_link_participant(p, node, base_dir, link.participant);
+
+  const YamlNode topics = p.at("topics");
+  if (!topics.defined()) p.missing("topics");
+  link.topics = config::read_list<DdsTopicConfig>(
+      topics, [&](YamlNode n) { return read_topic(n, link, vessel, filters, sensors); });
+  if (link.topics.empty()) topics.fail("a link publishes at least one topic");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < link.topics.size(); ++i) {
+    if (!names.insert(link.topics[i].name).second)
+      YamlNode{topics.node[i], topics.file, topics.path + "[" + std::to_string(i) + "]"}.fail(
+          "topic '" + link.topics[i].name + "' is published twice on this link");
+  }
+  p.finish();
+  return link;
+}
+
+}  // namespace
+
+DdsLinkConfig::Profile read_link_participant(Params& p, const YamlNode& node, const std::filesystem::path& base_dir,
+                                             DdsParticipantOptions& o) {
+  const auto profile = choose_key<DdsLinkConfig::Profile>(
       p, "profile", DdsLinkConfig::Profile::boat,
       {{"boat", DdsLinkConfig::Profile::boat}, {"shore", DdsLinkConfig::Profile::shore}});
-  const bool shore = link.profile == DdsLinkConfig::Profile::shore;
-
-  DdsParticipantOptions& o = link.participant;
-  o.name = "seafuse/" + vessel + "/" + link.name;
+  const bool shore = profile == DdsLinkConfig::Profile::shore;
   o.domain = p.get<int>("domain", 0, [](const int& v) {
     return v >= 0 && v <= 232 ? std::string() : "must be a DDS domain id in 0..232";
   });
@@ -223,23 +245,8 @@ DdsLinkConfig read_link(YamlNode node, const std::filesystem::path& base_dir, co
     o.profiles_file = path.string();
     o.participant_profile = p.require<std::string>("participant_profile");
   }
-
-  const YamlNode topics = p.at("topics");
-  if (!topics.defined()) p.missing("topics");
-  link.topics = config::read_list<DdsTopicConfig>(
-      topics, [&](YamlNode n) { return read_topic(n, link, vessel, filters, sensors); });
-  if (link.topics.empty()) topics.fail("a link publishes at least one topic");
-  std::set<std::string> names;
-  for (std::size_t i = 0; i < link.topics.size(); ++i) {
-    if (!names.insert(link.topics[i].name).second)
-      YamlNode{topics.node[i], topics.file, topics.path + "[" + std::to_string(i) + "]"}.fail(
-          "topic '" + link.topics[i].name + "' is published twice on this link");
-  }
-  p.finish();
-  return link;
+  return profile;
 }
-
-}  // namespace
 
 std::string_view to_string(DdsTopicType type) {
   for (const auto& [name, t] : kTopicTypes)

@@ -16,6 +16,7 @@ namespace sf {
 enum class DdsTopicType {
   state,          ///< sf::msg::FusedState, from a filter
   water_quality,  ///< sf::msg::WaterQualitySample, georeferenced (outputs.survey)
+  soundings,      ///< sf::msg::WaterQualitySample holding a georeferenced sounding (the bottom point)
   gnss_fix,       ///< raw measurements, sf::msg::GnssFix …
   gnss_velocity,
   imu,
@@ -70,6 +71,13 @@ struct DdsLinkConfig {
     return nullptr;
   }
 };
+
+/// The participant keys of a link (profile, domain, interfaces, peers,
+/// peer_participants, shared_memory, max_bytes_per_s, discovery_servers, security,
+/// profiles_file) from `p` into `o`; returns the profile. The shore station's file
+/// reads its participant with the same keys and defaults.
+DdsLinkConfig::Profile read_link_participant(Params& p, const YamlNode& node, const std::filesystem::path& base_dir,
+                                             DdsParticipantOptions& o);
 
 /// Reads outputs.dds: a list of links. `vessel` makes the default topic names;
 /// `filters` and `sensors` are the vessel's names, for checking references.

@@ -24,8 +24,10 @@ const std::set<std::string> kFixedColumns{
 // cannot be reported; without a position a sample has no fix; a missing flags or
 // h95 column reads as 0. (GDAL does not check a field index of -1: it reads before
 // the feature's fields.)
-void read_points(const std::filesystem::path& gpkg, OGRLayer* layer, std::vector<SurveyData::Sample>& out,
-                 std::vector<std::string>& columns) {
+}  // namespace
+
+void read_survey_points(const std::string& source, OGRLayer* layer, std::vector<SurveyData::Sample>& out,
+                        std::vector<std::string>& columns) {
   OGRFeatureDefn* defn = layer->GetLayerDefn();
   std::vector<int> value_fields;
   for (int i = 0; i < defn->GetFieldCount(); ++i) {
@@ -38,7 +40,7 @@ void read_points(const std::filesystem::path& gpkg, OGRLayer* layer, std::vector
   const int t_field = defn->GetFieldIndex("t_ns"), flags_field = defn->GetFieldIndex("flags");
   const int lat_field = defn->GetFieldIndex("lat_deg"), lon_field = defn->GetFieldIndex("lon_deg");
   const int h95_field = defn->GetFieldIndex("h95_m"), iho_field = defn->GetFieldIndex("iho_s44_order");
-  if (t_field < 0) throw std::runtime_error(gpkg.string() + ": layer '" + layer->GetName() + "' has no 't_ns' column");
+  if (t_field < 0) throw std::runtime_error(source + ": layer '" + layer->GetName() + "' has no 't_ns' column");
   auto is_set = [](OGRFeature& f, int field) { return field >= 0 && f.IsFieldSetAndNotNull(field); };
   layer->ResetReading();
   for (auto& f : *layer) {
@@ -65,8 +67,6 @@ void read_points(const std::filesystem::path& gpkg, OGRLayer* layer, std::vector
   }
 }
 
-}  // namespace
-
 SurveyData read_survey(const std::filesystem::path& gpkg) {
   GDALAllRegister();
   std::unique_ptr<GDALDataset> ds(static_cast<GDALDataset*>(
@@ -75,9 +75,9 @@ SurveyData read_survey(const std::filesystem::path& gpkg) {
   OGRLayer* samples = ds->GetLayerByName("samples");
   if (!samples) throw std::runtime_error(gpkg.string() + ": no 'samples' layer (not a seafuse survey?)");
   SurveyData data;
-  read_points(gpkg, samples, data.samples, data.parameters);
+  read_survey_points(gpkg.string(), samples, data.samples, data.parameters);
   if (OGRLayer* soundings = ds->GetLayerByName("soundings"))
-    read_points(gpkg, soundings, data.soundings, data.sounding_columns);
+    read_survey_points(gpkg.string(), soundings, data.soundings, data.sounding_columns);
   if (OGRLayer* track = ds->GetLayerByName("track")) {
     track->ResetReading();
     for (auto& f : *track) {

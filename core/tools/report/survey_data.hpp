@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+class OGRLayer;
+
 namespace sf {
 
 struct SurveyData {
@@ -25,6 +27,12 @@ struct SurveyData {
   std::vector<Sample> soundings;
   std::vector<std::string> sounding_columns;
 };
+
+/// The points of a layer (or an SQL result) with the survey layers' columns: a
+/// time (t_ns), a position, flags and every other real column as a value.
+/// `source` names the file or database in errors.
+void read_survey_points(const std::string& source, OGRLayer* layer, std::vector<SurveyData::Sample>& out,
+                        std::vector<std::string>& columns);
 
 /// Reads the "samples", "soundings" and "track" layers. Throws std::runtime_error naming the file.
 SurveyData read_survey(const std::filesystem::path& gpkg);

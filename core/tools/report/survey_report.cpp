@@ -139,6 +139,11 @@ namespace {
 
 // The column to colour by: the one asked for, else what a reader of a lake survey
 // looks at first, else the first column with values.
+// What the report is of, for messages: the file, or the vessel in the database.
+std::string source_name(const ReportOptions& o) {
+  return o.fleet ? "vessel '" + o.fleet->vessel + "' in the fleet database" : o.survey.string();
+}
+
 std::string choose_parameter(const SurveyData& data, const ReportOptions& options) {
   std::string parameter = options.parameter;
   if (parameter.empty()) {
@@ -151,7 +156,7 @@ std::string choose_parameter(const SurveyData& data, const ReportOptions& option
       if (parameter.empty() && has_values(p)) parameter = p;
   }
   if (std::find(data.parameters.begin(), data.parameters.end(), parameter) == data.parameters.end())
-    throw std::runtime_error(options.survey.string() + ": no parameter column '" + parameter + "'");
+    throw std::runtime_error(source_name(options) + ": no parameter column '" + parameter + "'");
   return parameter;
 }
 
@@ -365,18 +370,18 @@ std::string summary_markdown(const SurveyData& data, const SurveyStats& st, cons
 }  // namespace
 
 ReportFiles write_report(const ReportOptions& options) {
-  const SurveyData data = read_survey(options.survey);
-  if (data.samples.empty()) throw std::runtime_error(options.survey.string() + ": no samples");
+  const SurveyData data = options.fleet ? read_fleet_survey(*options.fleet) : read_survey(options.survey);
+  if (data.samples.empty()) throw std::runtime_error(source_name(options) + ": no samples");
   const std::string parameter = choose_parameter(data, options);
   std::filesystem::create_directories(options.output_dir);
-  const std::string title = options.title.empty() ? options.survey.stem().string() : options.title;
+  const std::string stem = options.fleet ? options.fleet->vessel : options.survey.stem().string();
+  const std::string title = options.title.empty() ? stem : options.title;
   const SurveyStats st = survey_stats(data);
-  if (!st.lat.valid()) throw std::runtime_error(options.survey.string() + ": no sample has a position");
+  if (!st.lat.valid()) throw std::runtime_error(source_name(options) + ": no sample has a position");
   const Range shown = st.ranges.at(parameter);
   const MapFrame map(st);
 
-  ReportFiles files{options.output_dir / (options.survey.stem().string() + ".svg"),
-                    options.output_dir / (options.survey.stem().string() + "-summary.md")};
+  ReportFiles files{options.output_dir / (stem + ".svg"), options.output_dir / (stem + "-summary.md")};
   std::ofstream(files.svg) << svg_heading(data, st, title, parameter) << svg_map(data, map, parameter, shown)
                            << svg_colour_bar(parameter, shown) << svg_time_series(data, st, parameter) << "</svg>\n";
   std::ofstream(files.summary) << summary_markdown(data, st, map, title, files.svg);

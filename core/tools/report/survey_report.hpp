@@ -4,15 +4,19 @@
 // series — as SVG written directly, and a one-page summary in Markdown.
 
 #include <filesystem>
+#include <optional>
 #include <string>
+
+#include "report/fleet_survey_data.hpp"
 
 namespace sf {
 
 struct ReportOptions {
-  std::filesystem::path survey;  ///< the GeoPackage
+  std::filesystem::path survey;         ///< the GeoPackage
+  std::optional<FleetSelection> fleet;  ///< instead: a vessel and a time range in the fleet database
   std::filesystem::path output_dir;
   std::string parameter;  ///< column to colour by; empty: the first with values
-  std::string title;      ///< empty: the file's name
+  std::string title;      ///< empty: the file's name (the vessel's, from the database)
 };
 
 struct ReportFiles {
