@@ -49,3 +49,7 @@ if(CycloneDDS_FOUND)
   target_compile_definitions(dds_latency PRIVATE SF_CYCLONE_PONG="$<TARGET_FILE:cyclone_pong>")
   add_dependencies(dds_latency cyclone_pong)
 endif()
+
+# A fleet's water-quality samples on DDS, for `seafuse collect`'s figures (scripts/bench-collect).
+add_executable(fleet_load fleet_load.cpp)
+target_link_libraries(fleet_load PRIVATE seafuse_dds fmt::fmt)

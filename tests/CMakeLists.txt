@@ -79,8 +79,12 @@ add_test(NAME import_sonde COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/import_sonde_
 add_test(NAME smooth COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/e2e/smooth_test.py $<TARGET_FILE:seafuse>)
 add_test(NAME calibrate_timing_recordings
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/e2e/calibrate_timing_test.py $<TARGET_FILE:seafuse>)
+# Two vessels, the shore collector and a throwaway PostgreSQL/PostGIS server; the
+# collector killed, the database crashed and the radio cut mid-survey (as root, in
+# a network namespace of its own).
+add_test(NAME collect COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/e2e/collect_test.py $<TARGET_FILE:seafuse>)
 set_tests_properties(cli out_of_tree_plugin demo survey_sigkill survey_sigterm bus_tools import_sonde smooth
-                     calibrate_timing_recordings PROPERTIES TIMEOUT 300)
+                     calibrate_timing_recordings collect PROPERTIES TIMEOUT 300)
 # The demo replays at 20× real time on domain 42; run it alone so the
 # loopback-only DDS it uses is quiet.
 set_tests_properties(demo PROPERTIES RUN_SERIAL TRUE)

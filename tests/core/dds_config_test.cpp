@@ -119,6 +119,24 @@ TEST_F(DdsConfigTest, AShoreLinkDefaultsToARadioLink) {
   EXPECT_EQ(link.participant.max_bytes_per_s, 16000);
   EXPECT_EQ(link.find(DdsTopicType::state)->rate_hz, 1.0);
   EXPECT_EQ(link.find(DdsTopicType::diagnostics)->period_s, 5.0);
+  // Behind the cap, keep-last 1 lost most states (dds_config.cpp): 10 by default.
+  EXPECT_EQ(link.find(DdsTopicType::state)->qos.history_depth, 10);
+  EXPECT_EQ(link.find(DdsTopicType::diagnostics)->qos.history_depth, 1);  // reliable: as on any link
+}
+
+TEST_F(DdsConfigTest, AShoreLinkCarriesGeoreferencedSoundings) {
+  const auto v = load(R"(outputs:
+  dds:
+    - {name: shore, profile: shore, peers: [127.0.0.1], max_bytes_per_s: 0,
+       topics: [{type: soundings}, {type: state, history_depth: 1}]}
+)");
+  const auto* soundings = v.dds[0].find(DdsTopicType::soundings);
+  ASSERT_NE(soundings, nullptr);
+  EXPECT_EQ(soundings->name, "seafuse/test_boat/soundings");
+  EXPECT_TRUE(soundings->qos.reliable);
+  EXPECT_TRUE(soundings->qos.transient_local);
+  EXPECT_EQ(soundings->qos.history_depth, 100000);
+  EXPECT_EQ(v.dds[0].find(DdsTopicType::state)->qos.history_depth, 1);
 }
 
 TEST_F(DdsConfigTest, ADdsSensorTakesMeasurementsFromALink) {

@@ -149,6 +149,12 @@ DdsTopicConfig read_topic(YamlNode node, const DdsLinkConfig& link, const std::s
   t.qos.reliable = choose_key<bool>(p, "reliability", t.qos.reliable, {{"best_effort", false}, {"reliable", true}});
   t.qos.transient_local =
       choose_key<bool>(p, "durability", t.qos.transient_local, {{"volatile", false}, {"transient_local", true}});
+  // Behind a link cap every writer is asynchronous, through the cap's flow
+  // controller, and Fast DDS 2.9 then loses most samples of a keep-last-1
+  // best-effort writer although the link is idle: a shore link delivered 20 of
+  // 55 states at 1 Hz (16 000 B/s), 40 of 115 at 10 Hz; keeping 10, all of them
+  // (tests/e2e/collect_test.py checks the track it makes).
+  if (!t.qos.reliable && link.participant.max_bytes_per_s > 0) t.qos.history_depth = std::max(t.qos.history_depth, 10);
   t.qos.history_depth = p.get<int>("history_depth", t.qos.history_depth,
                                    [](const int& v) { return v > 0 ? std::string() : "must be greater than 0"; });
   t.qos.deadline_ms = p.get("deadline_ms", 0.0, non_negative);

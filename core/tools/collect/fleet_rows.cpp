@@ -1,5 +1,7 @@
 #include "collect/fleet_rows.hpp"
 
+#include <cmath>
+
 #include "output/georeferenced_sample.hpp"
 #include "sf/fused_state.hpp"
 #include "survey/survey_database.hpp"
@@ -15,6 +17,8 @@ PgValue sql_count(std::uint64_t n) { return sql_integer(static_cast<std::int64_t
 FleetRow placed_record_row(FleetTable table, const msg::WaterQualitySample& m) {
   FleetRow row;
   row.table = table;
+  // Without a position there is no order to meet (the GeoPackage leaves it empty too).
+  const PgValue iho_order = std::isfinite(m.lat_deg()) ? sql_text(m.iho_s44_order()) : std::nullopt;
   row.values = {sql_text(m.vessel()),
                 sql_text(m.sensor()),
                 sql_integer(m.t_ns()),
@@ -28,7 +32,7 @@ FleetRow placed_record_row(FleetTable table, const msg::WaterQualitySample& m) {
                 sql_double(m.sigma_down_m()),
                 sql_double(m.h95_m()),
                 sql_double(m.v95_m()),
-                sql_text(m.iho_s44_order()),
+                iho_order,
                 sql_integer(m.flags()),
                 sql_text(sample_flags_text(m.flags())),
                 sql_text("dds")};
