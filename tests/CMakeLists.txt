@@ -50,6 +50,7 @@ add_dependencies(test_runtime programs misbehaving_gnss)
 
 add_subdirectory(interop)
 add_subdirectory(links)
+add_subdirectory(collect)
 add_subdirectory(security)
 add_subdirectory(fuzz)
 add_subdirectory(faults)

@@ -79,3 +79,28 @@ class PgCluster:
 
     def __exit__(self, *exc):
         self.close()
+
+
+def main(argv):
+    """For tests in other languages: `pg_cluster.py serve` starts a cluster,
+    prints its connection string and root folder on one line each, then stops
+    it and removes the folder when its standard input closes (the test ended,
+    or died); `stop`/`start` lines on standard input stop it as in a crash and
+    start it again."""
+    import sys
+    if argv[1:] != ['serve']:
+        sys.exit('usage: pg_cluster.py serve')
+    with PgCluster() as pg:
+        print(pg.conninfo(), flush=True)
+        print(pg.root, flush=True)
+        for line in sys.stdin:
+            if line.strip() == 'stop':
+                pg.stop('immediate')
+            elif line.strip() == 'start':
+                pg.start()
+            print('done', flush=True)
+
+
+if __name__ == '__main__':
+    import sys
+    main(sys.argv)

@@ -89,8 +89,7 @@ FleetWriteCounts FleetDatabase::write(const std::vector<FleetRow>& rows) {
     if (e.connection_lost()) throw;
     connection_.execute("ROLLBACK");
     if (rows.size() == 1) {
-      spdlog::error("{}: a {} row refused and left out: {}", connection_.describe(), table_spec(rows[0].table).name,
-                    e.what());
+      spdlog::error("a {} row refused and left out: {}", table_spec(rows[0].table).name, e.what());
       return FleetWriteCounts{0, 0, 1};
     }
   }
