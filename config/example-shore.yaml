@@ -34,7 +34,8 @@ vessels:                      # each vessel's id (its file's `vessel:`) and topi
                               #   seafuse/<id>/water_quality, …/soundings, …/state, …/diagnostics
                               #   ('-' in the id becomes '_')
     water_quality: seafuse/example_boat/shore/water_quality   # as the example vessel's shore link names them
-    soundings: ""             # "": not collected (this vessel publishes none on its shore link)
+    soundings: seafuse/example_boat/shore/soundings
     state: seafuse/example_boat/shore/state                   # the track: decimated states (1 Hz on a shore link)
-    diagnostics: ""           # …/sensors, …/filters and …/outputs under this name
+    diagnostics: seafuse/example_boat/shore/diagnostics       # …/sensors, …/filters and …/outputs under this name
+                              # "" for any of these: not collected
   - id: survey-2              # a second boat publishing every topic under the default names

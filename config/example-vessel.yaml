@@ -281,6 +281,11 @@ outputs:                      # optional
       topics:
         - {type: state, name: seafuse/example_boat/shore/state, filter: ekf}   # 1 Hz (the shore default)
         - {type: water_quality, name: seafuse/example_boat/shore/water_quality}
+        # What the shore's `seafuse collect` (config/example-shore.yaml) writes into the fleet database
+        # with the two above: georeferenced soundings (as water_quality: reliable, transient local) and
+        # the health of every sensor, filter and output (every 5 s on a shore link).
+        - {type: soundings, name: seafuse/example_boat/shore/soundings}
+        - {type: diagnostics, name: seafuse/example_boat/shore/diagnostics}
   files:
     - {type: csv, path: out/state.csv}                                 # fused states, one row each
     - {type: jsonl, content: states, path: out/state.jsonl}            # the same as JSON lines

@@ -29,6 +29,14 @@ struct ResultSet {
   }
 };
 
+/// GDAL's messages silenced for a scope.
+struct QuietGdal {
+  QuietGdal() { CPLPushErrorHandler(CPLQuietErrorHandler); }
+  ~QuietGdal() { CPLPopErrorHandler(); }
+  QuietGdal(const QuietGdal&) = delete;
+  QuietGdal& operator=(const QuietGdal&) = delete;
+};
+
 std::string where(const FleetSelection& s) {
   return fmt::format("vessel = {} AND t_ns >= {} AND t_ns < {}", sql_literal(s.vessel), s.from_ns, s.to_ns);
 }
@@ -37,6 +45,10 @@ std::string where(const FleetSelection& s) {
 
 SurveyData read_fleet_survey(const FleetSelection& s) {
   GDALAllRegister();
+  // The driver warns about every table with a key of several columns (all of
+  // ours), which it need not understand for a query; its errors still reach
+  // CPLGetLastErrorMsg below.
+  const QuietGdal quiet;
   const std::string source = "PostgreSQL '" + s.connection + "'";
   std::unique_ptr<GDALDataset> ds(static_cast<GDALDataset*>(
       GDALOpenEx(("PG:" + s.connection).c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
