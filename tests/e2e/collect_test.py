@@ -219,13 +219,14 @@ def check_track(pg, tmp):
                or abs(states[int(t)][0] - float(lat)) > 0.51e-9 or abs(states[int(t)][1] - float(lon)) > 0.51e-9]
         # The shore link carries states at 1 Hz, best effort: lost while the link or
         # the collector is down, but once the vessel has found the collector (within
-        # 2 s of wall time, 20 s of survey) and before the first fault (8 s, 80 s of
-        # survey), every second must be there.
-        window = [(int(t) - t0) / 1e9 for t, _, _ in track if 20 <= (int(t) - t0) / 1e9 < 70]
+        # 2 s of wall time, 20 s of survey) and well before the first fault (8 s of
+        # wall time after the vessels started, less of survey on a busy machine),
+        # every second must be there.
+        window = [(int(t) - t0) / 1e9 for t, _, _ in track if 20 <= (int(t) - t0) / 1e9 < 60]
         gap = max((b - a for a, b in zip(window, window[1:])), default=99)
-        whole = bool(window) and window[0] - 20 < 1.5 and 70 - window[-1] < 1.5 and gap < 1.5
+        whole = bool(window) and window[0] - 20 < 1.5 and 60 - window[-1] < 1.5 and gap < 1.5
         check(f'{vessel} track', whole and len(track) <= SURVEY_S + 1 and not off,
-              f'{len(track)} states (1 Hz over {SURVEY_S} s, best effort), {len(window)} in 20-70 s '
+              f'{len(track)} states (1 Hz over {SURVEY_S} s, best effort), {len(window)} in 20-60 s '
               f'(longest gap {gap:.1f} s), '
               f'{len(off)} unlike the vessel\'s own')
         lines = pg.psql(f"SELECT count(*), coalesce(sum(ST_NPoints(geom)), 0) FROM seafuse.track_lines "

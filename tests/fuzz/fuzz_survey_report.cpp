@@ -168,7 +168,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const sf::SurveyData survey = sf::read_survey(file);
     for (const auto& s : survey.samples)
       require(has_positions || !s.has_fix, "a sample with a fix from a layer without lat_deg and lon_deg");
-    sf::write_report({file, dir / "report", "", "fuzz"});
+    sf::write_report({.survey = file, .output_dir = dir / "report", .title = "fuzz"});
   } catch (const std::runtime_error& e) {
     require(std::string(e.what()).find(file.string()) != std::string::npos,
             std::string("an error that does not name the file: ") + e.what());
