@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "collect/fleet_schema.hpp"
 #include "collect/row_buffer.hpp"
 #include "collect/shore_config.hpp"
+#include "config/vessel_config.hpp"
 #include "sf/config_error.hpp"
 #include "temp_dir.hpp"
 
@@ -87,6 +89,27 @@ TEST_F(ShoreConfigTest, TopicsDefaultToTheVesselsDefaultNames) {
   EXPECT_EQ(c.vessels[0].diagnostics, "seafuse/boat_a/diagnostics");
   EXPECT_EQ(c.vessels[1].soundings, "");
   EXPECT_EQ(c.vessels[1].state, "seafuse/b2/shore/state");
+}
+
+TEST_F(ShoreConfigTest, TheExampleShoreFileLoadsAndMatchesTheExampleVessel) {
+  const ShoreConfig c = load_shore_config(std::filesystem::path(SF_TEST_SOURCE_DIR) / "config/example-shore.yaml");
+  ASSERT_EQ(c.vessels.size(), 2u);
+  EXPECT_EQ(c.vessels[0].id, "example-boat");
+  EXPECT_EQ(c.vessels[0].soundings, "seafuse/example_boat/shore/soundings");
+  EXPECT_EQ(c.vessels[1].state, "seafuse/survey_2/state");
+  EXPECT_EQ(c.batch_rows, 1000u);
+  // Every topic it collects from the example boat is one that boat's shore link publishes.
+  const VesselConfig boat =
+      load_vessel_config(std::filesystem::path(SF_TEST_SOURCE_DIR) / "config/example-vessel.yaml");
+  const auto shore = std::find_if(boat.dds.begin(), boat.dds.end(), [](const auto& l) { return l.name == "shore"; });
+  ASSERT_NE(shore, boat.dds.end());
+  EXPECT_EQ(shore->participant.domain, c.dds.domain);
+  const auto published = [&](const std::string& topic) {
+    return std::any_of(shore->topics.begin(), shore->topics.end(), [&](const auto& t) { return t.name == topic; });
+  };
+  for (const std::string& topic :
+       {c.vessels[0].water_quality, c.vessels[0].soundings, c.vessels[0].state, c.vessels[0].diagnostics})
+    EXPECT_TRUE(published(topic)) << topic;
 }
 
 TEST_F(ShoreConfigTest, MistakesNameTheFileLineAndColumn) {

@@ -168,6 +168,10 @@ def compare_tables(pg, schema, tmp, label):
             missing = set(expected) - set(got)
             extra = set(got) - set(expected)
             differing = [k for k in set(expected) & set(got) if expected[k] != got[k]]
+            if missing:
+                last = max(t for _, t in expected)
+                print(f'    {vessel} {table} missing: ' + ', '.join(
+                    f'{sensor} at {(t - last) / 1e9:+.1f} s from the last' for sensor, t in sorted(missing)[:10]))
             check(f'{label}: {vessel} {table}', not missing and not extra and not differing and expected,
                   f'{len(expected)} in the GeoPackage, {len(got)} in the database; {len(missing)} missing, '
                   f'{len(extra)} extra, {len(differing)} with other values'
@@ -218,17 +222,14 @@ def check_track(pg, tmp):
         off = [t for t, lat, lon in track if int(t) not in states
                or abs(states[int(t)][0] - float(lat)) > 0.51e-9 or abs(states[int(t)][1] - float(lon)) > 0.51e-9]
         # The shore link carries states at 1 Hz, best effort: lost while the link or
-        # the collector is down, but once the vessel has found the collector (within
-        # 2 s of wall time, 20 s of survey) and well before the first fault (8 s of
-        # wall time after the vessels started, less of survey on a busy machine),
-        # every second must be there.
-        window = [(int(t) - t0) / 1e9 for t, _, _ in track if 20 <= (int(t) - t0) / 1e9 < 60]
-        gap = max((b - a for a, b in zip(window, window[1:])), default=99)
-        whole = bool(window) and window[0] - 20 < 1.5 and 60 - window[-1] < 1.5 and gap < 1.5
-        check(f'{vessel} track', whole and len(track) <= SURVEY_S + 1 and not off,
-              f'{len(track)} states (1 Hz over {SURVEY_S} s, best effort), {len(window)} in 20-60 s '
-              f'(longest gap {gap:.1f} s), '
-              f'{len(off)} unlike the vessel\'s own')
+        # the collector is down. Between faults every second must be there: before
+        # the first (the collector killed 8 s after the vessels started: 80 s of
+        # survey, less on a busy machine) a run of at least 30 s without a gap.
+        # (Keep-last 1 behind the link's cap lost 2 states in 3: runs of 1 to 3 s.)
+        longest = max((b - a for a, b in runs), default=0)
+        check(f'{vessel} track', longest >= 30 and len(track) <= SURVEY_S + 1 and not off,
+              f'{len(track)} states (1 Hz over {SURVEY_S} s, best effort), the longest run without a gap '
+              f'{longest:.0f} s, {len(off)} unlike the vessel\'s own')
         lines = pg.psql(f"SELECT count(*), coalesce(sum(ST_NPoints(geom)), 0) FROM seafuse.track_lines "
                         f"WHERE vessel = '{vessel}'")[0]
         check(f'{vessel} track_lines', int(lines[0]) >= 1 and int(lines[1]) == len(track),
@@ -340,6 +341,19 @@ def main():
                         os.path.join(tmp, 'report-file')], check=True, capture_output=True)
         subprocess.run([SEAFUSE, 'report', '--database', pg.conninfo(), '--vessel', 'boat-a', '-o',
                         os.path.join(tmp, 'report-db')], check=True, capture_output=True)
+        # A time range: 100-200 s into the survey (the simulator starts at 09:00:00Z).
+        subprocess.run([SEAFUSE, 'report', '--database', pg.conninfo(), '--vessel', 'boat-a', '--from',
+                        '2026-06-15T09:01:40Z', '--to', '2026-06-15T09:03:20Z', '-o', os.path.join(tmp, 'report-range')],
+                       check=True, capture_output=True)
+        db = sqlite3.connect(os.path.join(folder, 'out', 'survey.gpkg'))
+        start_ns = 1781514000 * 10**9  # 2026-06-15T09:00:00Z
+        in_range = db.execute('SELECT count(*) FROM samples WHERE t_ns >= ? AND t_ns < ?',
+                              (start_ns + 100 * 10**9, start_ns + 200 * 10**9)).fetchone()[0]
+        db.close()
+        with open(os.path.join(tmp, 'report-range', 'boat-a-summary.md')) as f:
+            line = next((x for x in f if x.startswith('- Samples: ')), '')
+        check('report of a time range', line.startswith(f'- Samples: {in_range},') and in_range > 0,
+              f'{line.strip()!r}; the GeoPackage holds {in_range} in 100-200 s')
         from_file = parameter_table(os.path.join(tmp, 'report-file', 'survey-summary.md'))
         from_db = parameter_table(os.path.join(tmp, 'report-db', 'boat-a-summary.md'))
         check('report from the database', from_file == from_db and from_file,

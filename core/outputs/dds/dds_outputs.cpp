@@ -2,6 +2,8 @@
 
 #include <optional>
 
+#include <spdlog/spdlog.h>
+
 #include "dds/fused_state_topic.hpp"
 #include "dds/measurement_topics.hpp"
 #include "dds/ros2_messages.hpp"
@@ -40,6 +42,16 @@ class SurveyRecordTopic : public Output {
  public:
   SurveyRecordTopic(DomainParticipant& p, const DdsTopicConfig& t, std::string vessel, SurveyRecord record)
       : writer_(p, t.name, t.qos), config_(t), vessel_(std::move(vessel)), record_(record) {}
+  // The survey's last records are written just before the vessel stops, and an
+  // asynchronous writer deleted with samples unsent drops them: the shore
+  // collector missed one in 1 200 this way (tests/e2e/collect_test.py). So the
+  // readers get a moment to acknowledge them all.
+  ~SurveyRecordTopic() override {
+    if (!config_.qos.reliable || writer_.matched() == 0) return;
+    if (!writer_.wait_for_acknowledgments(kAcknowledgeAtCloseS))
+      spdlog::warn("{}: its readers had not acknowledged every record after {} s; the survey database keeps them",
+                   describe(), kAcknowledgeAtCloseS);
+  }
   StateDemand state_demand() const override { return {false, "", 0}; }
   void on_sample(const GeoreferencedSample& s) override {
     // One kind per topic: a subscriber reads every record on it as that kind.
@@ -49,6 +61,7 @@ class SurveyRecordTopic : public Output {
   std::string describe() const override { return sf::describe(config_); }
 
  private:
+  static constexpr double kAcknowledgeAtCloseS = 2.0;
   WaterQualityWriter writer_;
   DdsTopicConfig config_;
   std::string vessel_;

@@ -92,6 +92,11 @@ class TopicWriter {
 
   void write(const Message& message) { writer_->write(const_cast<Message*>(&message)); }
   int matched() const { return matched_.load(); }
+  /// Waits until every matched reader acknowledged every sample written (a
+  /// reliable writer), for at most `seconds`; false when some are still unacknowledged.
+  bool wait_for_acknowledgments(double seconds) {
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(seconds)) == ReturnCode_t::RETCODE_OK;
+  }
 
  private:
   struct Listener : eprosima::fastdds::dds::DataWriterListener {

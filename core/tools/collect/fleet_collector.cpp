@@ -69,9 +69,15 @@ struct FleetCollector::Impl {
         [this, to_row](const Message& m, const SampleInfo& info) {
           FleetRow row = to_row(m);
           row.published_ns = info.source_timestamp.to_ns();
-          if (!buffer.push(std::move(row)))
-            spdlog::warn("collector: buffer full ({} rows): the oldest row given up (the boat's GeoPackage keeps it)",
-                         config.buffer_rows);
+          if (buffer.push(std::move(row))) return;
+          // Once at the first row given up, then at each power of ten: not a line per row.
+          const std::uint64_t given_up = buffer.counts().given_up;
+          for (std::uint64_t p = 1; p <= given_up; p *= 10)
+            if (p == given_up)
+              spdlog::warn(
+                  "collector: buffer full ({} rows): {} oldest given up so far (the boats' GeoPackages "
+                  "keep them: --backfill)",
+                  config.buffer_rows, given_up);
         });
   }
 
@@ -186,15 +192,17 @@ CollectorStats FleetCollector::run(const std::atomic<bool>& stop, double flush_s
 
   std::atomic<bool> draining{false};
   Clock::time_point deadline = Clock::time_point::max();
-  std::exception_ptr failure;
+  std::exception_ptr failure;  // written by the writer before it sets `failed`
+  std::atomic<bool> failed{false};
   std::thread writer([&] {
     try {
       impl_->write_loop(draining, deadline);
     } catch (...) {
       failure = std::current_exception();
+      failed = true;
     }
   });
-  while (!stop && !failure) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  while (!stop && !failed) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   // No new rows from here: the readers go first, then what is buffered is written.
   readers.clear();
   participant.reset();
