@@ -124,6 +124,15 @@ TEST_F(FleetDatabaseTest, ANewParameterAddsAColumnAndEarlierRowsHaveNoValue) {
   EXPECT_EQ(r.rows[2][1], PgValue("4.25"));
 }
 
+TEST_F(FleetDatabaseTest, AParameterSentTwiceIsOneColumnWithTheLastValue) {
+  FleetDatabase db(server_->conninfo(), schema_);
+  const FleetWriteCounts c = db.write({placed_record_row(
+      FleetTable::samples,
+      sample_message(0, {{"depth", "m", 0.5}, {"temperature", "degC", 18.0}, {"depth", "m", 0.7}}))});
+  EXPECT_EQ(c.inserted, 1u);
+  EXPECT_EQ(query("SELECT depth_m FROM " + schema_ + ".samples").rows[0][0], PgValue("0.7"));
+}
+
 TEST_F(FleetDatabaseTest, ARowTheServerRefusesIsLeftOutAndTheOthersWritten) {
   FleetDatabase db(server_->conninfo(), schema_);
   std::vector<FleetRow> rows = samples(0, 3);

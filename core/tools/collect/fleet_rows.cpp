@@ -1,5 +1,6 @@
 #include "collect/fleet_rows.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "output/georeferenced_sample.hpp"
@@ -37,9 +38,16 @@ FleetRow placed_record_row(FleetTable table, const msg::WaterQualitySample& m) {
                 sql_text(sample_flags_text(m.flags())),
                 sql_text("dds")};
   // The GeoPackage's column names, so that a backfilled row and a received one agree.
-  for (const auto& p : m.parameters())
-    row.parameters.emplace_back(parameter_column(table, SurveyDatabase::column_name({p.name(), p.unit(), p.value()})),
-                                p.value());
+  for (const auto& p : m.parameters()) {
+    const std::string column = parameter_column(table, SurveyDatabase::column_name({p.name(), p.unit(), p.value()}));
+    // Two values for one column (a parameter sent twice): the last counts, as in the GeoPackage.
+    const auto same = std::find_if(row.parameters.begin(), row.parameters.end(),
+                                   [&](const auto& existing) { return existing.first == column; });
+    if (same != row.parameters.end())
+      same->second = p.value();
+    else
+      row.parameters.emplace_back(column, p.value());
+  }
   return row;
 }
 
