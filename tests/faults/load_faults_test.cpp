@@ -169,11 +169,13 @@ TEST(LoadFaults, ADdsSubscriberKilledAndRestartedLeavesTheVesselUnaffected) {
   // Given a live vessel publishing reliable states, a subscriber in this
   // process and `seafuse echo` in another,
   const int domain = test_domain(4);
-  // 22 s: the restarted subscriber has 13 s. With 7 s it received nothing in 2
-  // CI runs of about 30 under the sanitizers (a new participant's start-up and
-  // discovery there, while the writer still holds the killed reader), and
-  // every time when run alone.
-  auto options = live_options(22);
+  // 40 s: the restarted subscriber has 31 s. `seafuse echo <topic>` first finds
+  // the topic's writer to learn its type (up to 10 s), then matches it: two
+  // rounds of discovery, slow under the sanitizers on a loaded machine, while
+  // the writer still holds the killed reader (its lease is 20 s). With 13 s it
+  // received nothing in 1 of 3 runs beside two busy loops (and in CI twice);
+  // with 31 s, 8 of 8 received from their start (about 3 000 lines each).
+  auto options = live_options(40);
   options.outputs = dds_outputs(domain);
   LiveVessel v(options);
   StateArrivals here(domain, "seafuse/fault_boat/state");
@@ -214,7 +216,7 @@ TEST(LoadFaults, ADdsSubscriberKilledAndRestartedLeavesTheVesselUnaffected) {
   // (The first one's discovery takes part of its 6 s, and SIGKILL loses what
   // its standard output still buffered.)
   EXPECT_GT(lines_in(v.dir / "first.jsonl"), 10u);
-  EXPECT_GT(lines_in(v.dir / "second.jsonl"), 100u) << "up to 13 s at 100 Hz";
+  EXPECT_GT(lines_in(v.dir / "second.jsonl"), 100u) << "up to 31 s at 100 Hz";
   // the vessel's sensors never paused,
   EXPECT_LT(largest_receive_gap_s(v.measurements("imu"), v.at(2), v.at(15)), 0.3);
   // and the subscriber that stayed got states steadily throughout: the writer
