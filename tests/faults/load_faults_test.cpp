@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <mutex>
 
 #include "FusedState.h"
@@ -139,7 +140,8 @@ class Process {
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+    // Its log beside its output: what a failure shows (see log_of).
+    posix_spawn_file_actions_addopen(&actions, 2, (out.string() + ".log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     std::vector<char*> args;
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
@@ -158,6 +160,13 @@ class Process {
   pid_t pid_ = -1;
 };
 
+/// The last lines a Process wrote on its standard error.
+std::string log_of(const std::filesystem::path& out) {
+  std::ifstream in(out.string() + ".log");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text.size() > 3000 ? text.substr(text.size() - 3000) : text;
+}
+
 std::size_t lines_in(const std::filesystem::path& file) {
   std::ifstream in(file);
   std::size_t n = 0;
@@ -169,28 +178,21 @@ TEST(LoadFaults, ADdsSubscriberKilledAndRestartedLeavesTheVesselUnaffected) {
   // Given a live vessel publishing reliable states, a subscriber in this
   // process and `seafuse echo` in another,
   const int domain = test_domain(4);
-  // 40 s: the restarted subscriber has 31 s. `seafuse echo <topic>` first finds
-  // the topic's writer to learn its type (up to 10 s), then matches it: two
-  // rounds of discovery, slow under the sanitizers on a loaded machine, while
-  // the writer still holds the killed reader (its lease is 20 s). With 13 s it
-  // received nothing in 1 of 3 runs beside two busy loops (and in CI twice);
-  // with 31 s, 8 of 8 received from their start (about 3 000 lines each).
-  auto options = live_options(40);
+  // 22 s: the restarted subscriber has 13 s, its discovery slow under the
+  // sanitizers on a loaded machine while the writer still holds the killed reader.
+  auto options = live_options(22);
   options.outputs = dds_outputs(domain);
   LiveVessel v(options);
   StateArrivals here(domain, "seafuse/fault_boat/state");
   const std::string seafuse = std::string(SF_TEST_BINARY_DIR) + "/bin/seafuse";
-  const std::vector<std::string> echo = {seafuse,
-                                         "echo",
-                                         "seafuse/fault_boat/state",
-                                         "--domain",
-                                         std::to_string(domain),
-                                         "--interface",
-                                         "127.0.0.1",
-                                         "--peer",
-                                         "127.0.0.1",
-                                         "--timeout",
-                                         "60"};
+  // `--topic`: a fused-state reader from the start (reliable, as the writer), not
+  // the generic `echo <topic>`, which first looks the topic's type up from its
+  // writer and gives up after 10 s: twice in CI the restarted subscriber got
+  // nothing at all, with 13 s and with 31 s to run.
+  const std::vector<std::string> echo = {seafuse,       "echo",       "--topic",  "seafuse/fault_boat/state",
+                                         "--json",      "--reliable", "--domain", std::to_string(domain),
+                                         "--interface", "127.0.0.1",  "--peer",   "127.0.0.1",
+                                         "--timeout",   "60"};
   std::unique_ptr<Process> subscriber;
   bool started = false, killed = false, restarted = false;
   // when the other subscriber is killed (SIGKILL: no goodbye) at 6 s and started
@@ -216,7 +218,8 @@ TEST(LoadFaults, ADdsSubscriberKilledAndRestartedLeavesTheVesselUnaffected) {
   // (The first one's discovery takes part of its 6 s, and SIGKILL loses what
   // its standard output still buffered.)
   EXPECT_GT(lines_in(v.dir / "first.jsonl"), 10u);
-  EXPECT_GT(lines_in(v.dir / "second.jsonl"), 100u) << "up to 31 s at 100 Hz";
+  EXPECT_GT(lines_in(v.dir / "second.jsonl"), 100u) << "up to 13 s at 100 Hz; its log:\n"
+                                                    << log_of(v.dir / "second.jsonl");
   // the vessel's sensors never paused,
   EXPECT_LT(largest_receive_gap_s(v.measurements("imu"), v.at(2), v.at(15)), 0.3);
   // and the subscriber that stayed got states steadily throughout: the writer
